@@ -1,0 +1,44 @@
+# my_gurdy_description: the two commands are `make demo` and `make test`.
+SHELL := /bin/bash
+ROOT := $(CURDIR)
+ENV := source $(ROOT)/env.sh &&
+ARGS ?=
+
+.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench clean
+
+setup:
+	@bash setup/setup.sh
+
+## test: unit tests (pytest, no roscore), then every rostest; non-zero on any failure
+test: setup
+	@$(ENV) bash test/run_all.sh
+
+unit: setup
+	@$(ENV) python3 -m pytest -q test/unit
+
+rostest: setup
+	@$(ENV) bash test/run_rostests.sh
+
+## demo: the main job
+demo: setup
+	@$(ENV) bash scripts/demo.sh $(ARGS)
+
+## urdf: regenerate urdf/gurdy.urdf from urdf/gurdy.urdf.xacro (fails clearly on a broken xacro)
+urdf: setup
+	@$(ENV) python3 -m my_gurdy_description.description.generate urdf/gurdy.urdf.xacro urdf/gurdy.urdf
+
+check-urdf: setup
+	@$(ENV) python3 -m my_gurdy_description.description.generate --check urdf/gurdy.urdf
+
+## graph: the link/joint tree as build/graph/gurdy.pdf
+graph: setup
+	@$(ENV) python3 -m my_gurdy_description.description.graph urdf/gurdy.urdf build/graph
+
+meshes: setup
+	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
+
+bench: setup
+	@$(ENV) python3 -m my_gurdy_description.tools.bench $(ARGS)
+
+clean:
+	rm -rf build

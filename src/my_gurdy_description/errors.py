@@ -1,0 +1,5 @@
+"""The package's one exception type."""
+
+
+class GurdyError(Exception):
+    """Any error this package reports to a user (a clear one-line message)."""
