@@ -1,0 +1,1 @@
+"""Sensor models (clean value first, noise applied separately)."""
