@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<!-- Gurdy, the three-legged spider of the "URDF for ROS" course (Unit 3).
+     All numbers live in config/gurdy/*.yaml; the macros live in inc/.
+     Regenerate urdf/gurdy.urdf with `make urdf` after any change. -->
+<robot name="gurdy" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <!-- gazebo:=false drops the simulation-only tags (transmissions, <gazebo>), as ur_description does -->
+  <xacro:arg name="gazebo" default="true"/>
+  <!-- meshes:=false is the course's first stage: a basic geometric model, no dae files -->
+  <xacro:arg name="meshes" default="true"/>
+
+  <xacro:include filename="inc/gurdy.xacro"/>
+
+  <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)"/>
+</robot>

@@ -1,0 +1,37 @@
+<?xml version="1.0"?>
+<!-- The whole Gurdy: base_link -> head_link (fixed), three legs under the head, and with
+     gazebo the ros_control plugin, the head/base Gazebo tags and the IMU.
+     Variants (issue 5: yaw_joints, camera_arm, prismatic_feet) are meant to arrive as further
+     params defaulting to false, each adding its own xacro:if block, so the base output stays the same. -->
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:include filename="common.xacro"/>
+  <xacro:include filename="materials.xacro"/>
+  <xacro:include filename="leg.xacro"/>
+  <xacro:include filename="transmission.xacro"/>
+  <xacro:include filename="gazebo.xacro"/>
+  <xacro:include filename="sensors.xacro"/>
+
+  <xacro:macro name="gurdy" params="gazebo:=true meshes:=true">
+    <xacro:gurdy_bool name="sim" value="${gazebo}"/>
+    <xacro:gurdy_bool name="mesh" value="${meshes}"/>
+    <xacro:property name="hip" value="${gurdy_joints.hip}"/>
+
+    <xacro:gurdy_materials/>
+
+    <xacro:gurdy_link name="base_link" role="base_link" meshes="${mesh}"/>
+    <xacro:gurdy_link name="head_link" role="head_link" meshes="${mesh}"/>
+    <xacro:gurdy_joint name="base_head_joint" type="fixed" parent="base_link" child="head_link"
+                       placement="${gurdy_joints.base_head}"/>
+
+    <xacro:gurdy_leg n="1" xyz="${hip.M1.xyz}" rpy="${hip.M1.rpy}" gazebo="${sim}" meshes="${mesh}"/>
+    <xacro:gurdy_leg n="2" xyz="${hip.M2.xyz}" rpy="${hip.M2.rpy}" gazebo="${sim}" meshes="${mesh}"/>
+    <xacro:gurdy_leg n="3" xyz="${hip.M3.xyz}" rpy="${hip.M3.rpy}" gazebo="${sim}" meshes="${mesh}"/>
+
+    <xacro:if value="${sim}">
+      <xacro:gurdy_ros_control/>
+      <xacro:gurdy_gazebo_link link="base_link" role="base_link"/>
+      <xacro:gurdy_gazebo_link link="head_link" role="head_link"/>
+      <xacro:gurdy_imu/>
+    </xacro:if>
+  </xacro:macro>
+</robot>
