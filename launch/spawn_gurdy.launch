@@ -1,0 +1,40 @@
+<?xml version="1.0"?>
+<!-- Spawn Gurdy with its controllers: (world unless told not to), robot_description from the xacro,
+     FIRST spawn the robot, THEN load the controllers (gurdy_control.launch). -->
+<launch>
+  <arg name="start_world" default="true" doc="start the simulation server; false when one already runs (course flow)"/>
+  <arg name="paused" default="false" doc="start the world paused (passed to empty_world.launch)"/>
+  <arg name="gui" default="false" doc="pybullet GUI window (passed to empty_world.launch)"/>
+  <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible (passed to empty_world.launch)"/>
+  <arg name="time_step" default="0.001" doc="physics step in s (passed to empty_world.launch)"/>
+  <arg name="model" default="$(find my_gurdy_description)/urdf/gurdy.urdf.xacro" doc="robot description (.xacro or .urdf)"/>
+  <arg name="robot_name" default="gurdy" doc="model name in the simulation"/>
+  <arg name="namespace" default="gurdy" doc="robot namespace for controllers and sensors"/>
+  <arg name="x" default="0.0" doc="spawn position x (m)"/>
+  <arg name="y" default="0.0" doc="spawn position y (m)"/>
+  <arg name="z" default="0.18" doc="spawn height (m): Gurdy drops onto its three feet"/>
+  <arg name="yaw" default="0.0" doc="spawn heading (rad)"/>
+  <arg name="control_config" default="$(find my_gurdy_description)/config/gurdy_control.yaml" doc="controller configuration"/>
+
+  <include file="$(find my_gurdy_description)/launch/empty_world.launch" if="$(arg start_world)">
+    <arg name="paused" value="$(arg paused)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="time_step" value="$(arg time_step)"/>
+  </include>
+
+  <include file="$(find my_gurdy_description)/launch/inc/description.launch.xml">
+    <arg name="model" value="$(arg model)"/>
+  </include>
+
+  <!-- first: spawn the robot -->
+  <node name="spawn_$(arg robot_name)" pkg="my_gurdy_description" type="spawn_model" output="screen"
+        args="-urdf -param robot_description -model $(arg robot_name) -robot_namespace /$(arg namespace)
+              -x $(arg x) -y $(arg y) -z $(arg z) -Y $(arg yaw)"/>
+
+  <!-- then: the controllers (the spawner waits for the robot's controller manager) -->
+  <include file="$(find my_gurdy_description)/launch/gurdy_control.launch">
+    <arg name="namespace" value="$(arg namespace)"/>
+    <arg name="control_config" value="$(arg control_config)"/>
+  </include>
+</launch>
