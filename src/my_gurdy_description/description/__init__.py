@@ -1,0 +1,1 @@
+"""The robot description tools: xacro -> URDF generation and checks, the link graph, a URDF reader."""
