@@ -27,3 +27,37 @@ def tilt_from_quaternion(q):
     x, y, _, _ = q
     cos_tilt = 1 - 2 * (x * x + y * y)
     return math.acos(max(-1.0, min(1.0, cos_tilt)))
+
+
+def quaternion_multiply(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz)
+
+
+def quaternion_conjugate(q):
+    return (-q[0], -q[1], -q[2], q[3])
+
+
+def rotate(q, v):
+    """The vector v rotated by the unit quaternion q."""
+    x, y, z, _ = quaternion_multiply(quaternion_multiply(q, (v[0], v[1], v[2], 0.0)),
+                                     quaternion_conjugate(q))
+    return (x, y, z)
+
+
+def relative_pose(frame_pos, frame_q, pos, q):
+    """Pose (pos, q) given in the world, expressed in the frame (frame_pos, frame_q)."""
+    inv = quaternion_conjugate(frame_q)
+    d = (pos[0] - frame_pos[0], pos[1] - frame_pos[1], pos[2] - frame_pos[2])
+    return rotate(inv, d), quaternion_multiply(inv, q)
+
+
+def compose_pose(frame_pos, frame_q, pos, q):
+    """Pose (pos, q) given in the frame, expressed in the world."""
+    r = rotate(frame_q, pos)
+    return ((frame_pos[0] + r[0], frame_pos[1] + r[1], frame_pos[2] + r[2]),
+            quaternion_multiply(frame_q, q))

@@ -1,0 +1,49 @@
+"""Wall-clock pacing of a lockstep simulation, and sim-time throttles (ROS-free)."""
+import time
+
+
+class Pacer:
+    """Sleeps so that sim time runs at real_time_factor x wall time (0 = never sleeps).
+
+    Tracks an absolute schedule (no drift) and sleeps only when ahead by more than `slack`
+    seconds, so a 1 kHz loop costs few system calls. When it falls behind by more than `resync`
+    seconds (a stall), it restarts the schedule instead of running flat out to catch up."""
+
+    def __init__(self, time_step, real_time_factor, slack=0.002, resync=0.1, clock=time.perf_counter,
+                 sleep=time.sleep):
+        self.period = time_step / real_time_factor if real_time_factor > 0 else 0.0
+        self.slack, self.resync = slack, resync
+        self.clock, self.sleep = clock, sleep
+        self.restart()
+
+    def restart(self):
+        self.start = self.clock()
+        self.steps = 0
+
+    def wait(self):
+        """Call once per step, after the step."""
+        if not self.period:
+            return
+        self.steps += 1
+        ahead = self.start + self.steps * self.period - self.clock()
+        if ahead > self.slack:
+            self.sleep(ahead)
+        elif ahead < -self.resync:
+            self.restart()
+
+
+class Throttle:
+    """Is a publish due at this step? rate_hz in sim time; 0 = every step."""
+
+    def __init__(self, rate_hz, time_step):
+        self.every = max(1, int(round(1.0 / (rate_hz * time_step)))) if rate_hz > 0 else 1
+        self.reset()
+
+    def reset(self):
+        self.last = None
+
+    def due(self, step):
+        if self.last is None or step - self.last >= self.every or step < self.last:
+            self.last = step
+            return True
+        return False

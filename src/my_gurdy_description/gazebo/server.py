@@ -1,0 +1,303 @@
+"""The simulation server node: Gazebo's ROS API (gazebo_ros_api_plugin) over the pybullet world.
+
+ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
+  Services  ~spawn_urdf_model (gazebo_msgs/SpawnModel)   ~delete_model (gazebo_msgs/DeleteModel)
+            ~get_model_state (GetModelState)   ~set_model_state (SetModelState)
+            ~set_model_configuration (SetModelConfiguration)   ~get_world_properties
+            ~reset_simulation ~reset_world ~pause_physics ~unpause_physics (std_srvs/Empty)
+  Topics    /clock (rosgraph_msgs/Clock)   ~model_states (gazebo_msgs/ModelStates)
+  Params    ~time_step (0.001)  ~real_time_factor (1.0; 0 = as fast as possible)  ~paused (false)
+            ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
+  Sets      /use_sim_time true (unless already set false).
+Per spawned model, its <gazebo> plugins get their own ROS interfaces (see gazebo/plugins.py).
+
+Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
+the services answer. Services and the stepping loop share one lock, so a service sees a whole step.
+"""
+import threading
+import time
+
+import rospy
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import Empty, EmptyResponse
+from gazebo_msgs import msg as gmsg, srv as gsrv
+
+from ..errors import GurdyError
+from ..sim.world import World
+from ..sim.simulation import Simulation
+from .. import sim_math
+from . import conversions as conv
+from .plugins import attach_plugins
+from .pacing import Pacer, Throttle
+
+
+CLOCK_WALL_PERIOD = 0.0008  # s: /clock at most ~1250 times per wall second
+
+
+class GazeboServer:
+    """The /gazebo services and topics; see the module docstring for the ROS API."""
+
+    def __init__(self):
+        self.time_step = float(rospy.get_param('~time_step', 0.001))
+        self.real_time_factor = float(rospy.get_param('~real_time_factor', 1.0))
+        self.paused = bool(rospy.get_param('~paused', False))
+        self.verbose = bool(rospy.get_param('~verbose', False))
+        if self.time_step <= 0 or self.real_time_factor < 0:
+            raise GurdyError('time_step must be > 0 and real_time_factor >= 0')
+        if rospy.get_param('/use_sim_time', None) is None:
+            rospy.set_param('/use_sim_time', True)
+        self.world = World(time_step=self.time_step, gui=bool(rospy.get_param('~gui', False)))
+        self.sim = Simulation(self.world)
+        self.lock = threading.RLock()
+        self.plugins = {}  # model name -> list of plugin objects
+        self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
+        self.states_pub = rospy.Publisher('~model_states', gmsg.ModelStates, queue_size=1)
+        clock_hz = float(rospy.get_param('~pub_clock_frequency', 0))
+        self.clock_throttle = Throttle(clock_hz, self.time_step)
+        self.states_throttle = Throttle(0, self.time_step)
+        self._clock_msg = Clock()
+        self._clock_wall = 0.0
+        self._advertise()
+        self._publish_clock(force=True)
+
+    # ---- services ---------------------------------------------------------------------------
+    def _advertise(self):
+        s = rospy.Service
+        self.services = [
+            s('~spawn_urdf_model', gsrv.SpawnModel, self._locked(self.spawn_urdf_model)),
+            s('~delete_model', gsrv.DeleteModel, self._locked(self.delete_model)),
+            s('~get_model_state', gsrv.GetModelState, self._locked(self.get_model_state)),
+            s('~set_model_state', gsrv.SetModelState, self._locked(self.set_model_state)),
+            s('~set_model_configuration', gsrv.SetModelConfiguration,
+              self._locked(self.set_model_configuration)),
+            s('~get_world_properties', gsrv.GetWorldProperties, self._locked(self.get_world_properties)),
+            s('~reset_simulation', Empty, self._locked(self.reset_simulation)),
+            s('~reset_world', Empty, self._locked(self.reset_world)),
+            s('~pause_physics', Empty, self._locked(self.pause_physics)),
+            s('~unpause_physics', Empty, self._locked(self.unpause_physics)),
+        ]
+
+    def _locked(self, handler):
+        def call(req):
+            with self.lock:
+                if self.verbose:
+                    rospy.loginfo('service %s', handler.__name__)
+                return handler(req)
+        return call
+
+    def spawn_urdf_model(self, req):
+        name = req.model_name
+        if not name:
+            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - model name is empty.')
+        if name in self.world.models:
+            return gsrv.SpawnModelResponse(
+                False, 'SpawnModel: Failure - entity [%s] already exists.' % name)
+        pos, q = conv.pose_from_msg(req.initial_pose)
+        if req.reference_frame not in ('', 'world', 'map', '/map'):
+            try:
+                ref = self._frame(req.reference_frame)
+            except GurdyError as e:
+                return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s' % e)
+            pos, q = sim_math.compose_pose(ref[0], ref[1], pos, q)
+        try:
+            robot = self.world.spawn(name, req.model_xml, pose=(pos, q))
+            self.sim.add_robot(robot)
+            self.plugins[name] = attach_plugins(self, robot, req.robot_namespace or None)
+        except GurdyError as e:
+            if name in self.world.models:
+                self._remove(name)
+            rospy.logerr('SpawnModel: Failure - %s', e)
+            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s' % e)
+        rospy.loginfo('Spawned model [%s]', name)
+        return gsrv.SpawnModelResponse(True, 'SpawnModel: Successfully spawned entity')
+
+    def _remove(self, name):
+        for plugin in self.plugins.pop(name, []):
+            plugin.shutdown()
+        robot = self.world.models[name]
+        self.sim.remove_robot(robot)
+        self.world.delete(name)
+
+    def delete_model(self, req):
+        if req.model_name not in self.world.models:
+            return gsrv.DeleteModelResponse(False, 'DeleteModel: model [%s] does not exist' % req.model_name)
+        self._remove(req.model_name)
+        rospy.loginfo('Deleted model [%s]', req.model_name)
+        return gsrv.DeleteModelResponse(True, 'DeleteModel: successfully deleted model')
+
+    def _frame(self, name):
+        """(position, orientation) of a model (or 'model::link' = the model's base) in the world."""
+        model = name.split('::')[0]
+        if model not in self.world.models:
+            raise GurdyError('reference frame [%s] does not exist' % name)
+        return self.world.models[model].base_pose()
+
+    def get_model_state(self, req):
+        resp = gsrv.GetModelStateResponse()
+        robot = self.world.models.get(req.model_name)
+        if robot is None:
+            resp.success = False
+            resp.status_message = 'GetModelState: model [%s] does not exist' % req.model_name
+            return resp
+        pos, q = robot.base_pose()
+        lin, ang = robot.base_twist()
+        frame = req.relative_entity_name
+        if frame not in ('', 'world', 'map', '/map'):
+            try:
+                fpos, fq = self._frame(frame)
+            except GurdyError as e:
+                resp.success, resp.status_message = False, 'GetModelState: %s' % e
+                return resp
+            pos, q = sim_math.relative_pose(fpos, fq, pos, q)
+            inv = sim_math.quaternion_conjugate(fq)
+            lin, ang = sim_math.rotate(inv, lin), sim_math.rotate(inv, ang)
+        resp.header.stamp = self._now()
+        resp.header.frame_id = frame
+        conv.pose_to_msg(pos, q, resp.pose)
+        conv.twist_to_msg(lin, ang, resp.twist)
+        resp.success, resp.status_message = True, 'GetModelState: got properties'
+        return resp
+
+    def set_model_state(self, req):
+        st = req.model_state
+        robot = self.world.models.get(st.model_name)
+        if robot is None:
+            return gsrv.SetModelStateResponse(
+                False, 'SetModelState: model [%s] does not exist' % st.model_name)
+        pos, q = conv.pose_from_msg(st.pose)
+        lin, ang = conv.twist_from_msg(st.twist)
+        if not conv.is_finite(*pos, *q, *lin, *ang):
+            return gsrv.SetModelStateResponse(False, 'SetModelState: pose or twist is not finite')
+        if st.reference_frame not in ('', 'world', 'map', '/map'):
+            try:
+                fpos, fq = self._frame(st.reference_frame)
+            except GurdyError as e:
+                return gsrv.SetModelStateResponse(False, 'SetModelState: %s' % e)
+            pos, q = sim_math.compose_pose(fpos, fq, pos, q)
+            lin, ang = sim_math.rotate(fq, lin), sim_math.rotate(fq, ang)
+        robot.set_base_pose(pos, q)
+        robot.set_base_twist(lin, ang)
+        return gsrv.SetModelStateResponse(True, 'SetModelState: set model state done')
+
+    def set_model_configuration(self, req):
+        robot = self.world.models.get(req.model_name)
+        if robot is None:
+            return gsrv.SetModelConfigurationResponse(
+                False, 'SetModelConfiguration: model [%s] does not exist' % req.model_name)
+        if len(req.joint_names) != len(req.joint_positions):
+            return gsrv.SetModelConfigurationResponse(
+                False, 'SetModelConfiguration: joint_names and joint_positions differ in length')
+        if not conv.is_finite(*req.joint_positions):
+            return gsrv.SetModelConfigurationResponse(
+                False, 'SetModelConfiguration: joint positions must be finite')
+        try:
+            robot.set_joint_positions(dict(zip(req.joint_names, req.joint_positions)))
+        except GurdyError as e:
+            return gsrv.SetModelConfigurationResponse(False, 'SetModelConfiguration: %s' % e)
+        # gazebo_ros_pkgs #93 fixed: controllers on these joints now hold the new positions.
+        for plugin in self.plugins.get(req.model_name, []):
+            plugin.joints_set(self.world.time, req.joint_names)
+        return gsrv.SetModelConfigurationResponse(True, 'SetModelConfiguration: success')
+
+    def get_world_properties(self, req):
+        resp = gsrv.GetWorldPropertiesResponse()
+        resp.sim_time = self.world.time
+        resp.model_names = list(self.world.models)
+        resp.rendering_enabled = False
+        resp.success, resp.status_message = True, 'GetWorldProperties: got properties'
+        return resp
+
+    def reset_simulation(self, req):
+        self.world.reset_simulation()
+        for plugins in self.plugins.values():
+            for plugin in plugins:
+                plugin.reset(self.world.time)
+        self.clock_throttle.reset()
+        self.states_throttle.reset()
+        self._publish_clock(force=True)
+        return EmptyResponse()
+
+    def reset_world(self, req):
+        self.world.reset_world()
+        return EmptyResponse()
+
+    def pause_physics(self, req):
+        self.paused = True
+        self._publish_clock(force=True)
+        return EmptyResponse()
+
+    def unpause_physics(self, req):
+        self.paused = False
+        return EmptyResponse()
+
+    # ---- stepping ---------------------------------------------------------------------------
+    def _now(self):
+        return rospy.Time.from_sec(self.world.time)
+
+    def _publish_clock(self, force=False):
+        # Due by sim time (pub_clock_frequency), and at most once per CLOCK_WALL_PERIOD of wall
+        # time: in fast mode every subscriber of /clock (every node with use_sim_time) would
+        # otherwise cost a publish per 1 ms step.
+        if force or (self.clock_throttle.due(self.world.steps)
+                     and time.perf_counter() - self._clock_wall >= CLOCK_WALL_PERIOD):
+            self._clock_wall = time.perf_counter()
+            self._clock_msg.clock = rospy.Time(*divmod_ns(self.world.steps, self.time_step))
+            self.clock_pub.publish(self._clock_msg)
+
+    def _publish_model_states(self):
+        if self.states_pub.get_num_connections() == 0 or not self.states_throttle.due(self.world.steps):
+            return
+        msg = gmsg.ModelStates()
+        for name, robot in self.world.models.items():
+            msg.name.append(name)
+            msg.pose.append(conv.pose_to_msg(*robot.base_pose()))
+            msg.twist.append(conv.twist_to_msg(*robot.base_twist()))
+        self.states_pub.publish(msg)
+
+    def step_once(self):
+        """One physics step with controllers and sensors, then the world topics."""
+        self.sim.step()
+        self._publish_clock()
+        self._publish_model_states()
+
+    def spin(self):
+        pacer = Pacer(self.time_step, self.real_time_factor)
+        while not rospy.is_shutdown():
+            with self.lock:
+                paused = self.paused
+                if not paused:
+                    self.step_once()
+            if paused:
+                pacer.restart()
+                time.sleep(0.005)
+            else:
+                pacer.wait()
+
+    def shutdown(self):
+        with self.lock:
+            for name in list(self.world.models):
+                self._remove(name)
+            self.world.close()
+
+
+def divmod_ns(steps, time_step):
+    """(secs, nsecs) of steps * time_step, exact for step sizes that are whole nanoseconds."""
+    ns = steps * int(round(time_step * 1e9))
+    return divmod(ns, 1000000000)
+
+
+def main():
+    rospy.init_node('gazebo')
+    try:
+        server = GazeboServer()
+    except GurdyError as e:
+        rospy.logfatal('gazebo: %s', e)
+        return 1
+    rospy.on_shutdown(server.shutdown)
+    rospy.loginfo('simulation ready: step %.4f s, real time factor %s%s', server.time_step,
+                  server.real_time_factor or 'max', ', paused' if server.paused else '')
+    try:
+        server.spin()
+    except rospy.ROSInterruptException:
+        pass
+    return 0
