@@ -3,8 +3,12 @@
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:include filename="config.xacro"/>
 
-  <!-- Set property `name` in the caller's scope to a real bool; rejects anything but true/false/1/0. -->
-  <xacro:macro name="gurdy_bool" params="name value">
+  <!-- Set property `name` in the caller's scope to a real bool from the value of xacro arg `arg`;
+       anything but true/false/1/0 is an error. -->
+  <xacro:macro name="gurdy_bool" params="name arg value">
+    <xacro:unless value="${value in (True, False, 'true', 'false', 'True', 'False', '1', '0')}">
+      ${xacro.fatal('arg ' + arg + ' must be true or false, not "' + str(value) + '"')}
+    </xacro:unless>
     <xacro:if value="${value}">
       <xacro:property name="${name}" value="${True}" scope="parent"/>
     </xacro:if>

@@ -12,8 +12,8 @@
   <xacro:include filename="sensors.xacro"/>
 
   <xacro:macro name="gurdy" params="gazebo:=true meshes:=true">
-    <xacro:gurdy_bool name="sim" value="${gazebo}"/>
-    <xacro:gurdy_bool name="mesh" value="${meshes}"/>
+    <xacro:gurdy_bool name="sim" arg="gazebo" value="${gazebo}"/>
+    <xacro:gurdy_bool name="mesh" arg="meshes" value="${meshes}"/>
     <xacro:property name="hip" value="${gurdy_joints.hip}"/>
 
     <xacro:gurdy_materials/>

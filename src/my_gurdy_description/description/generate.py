@@ -61,6 +61,9 @@ def run_xacro(xacro_path, mappings=None):
     if not os.path.isfile(xacro_path):
         raise GurdyError('no such xacro file: %s' % xacro_path)
     directory, name = os.path.split(os.path.abspath(xacro_path))
+    for key, value in (mappings or {}).items():
+        if not str(value):
+            raise GurdyError('empty value for xacro arg %s (xacro would silently use the default)' % key)
     args = ['%s:=%s' % kv for kv in sorted((mappings or {}).items())]
     proc = _run(XACRO_CMD + [name] + args, cwd=directory)
     if proc.returncode != 0:
