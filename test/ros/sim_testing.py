@@ -1,0 +1,112 @@
+"""Helpers shared by the rostest nodes: wait for topics, sample messages, call /gazebo services."""
+import math
+import threading
+import time
+
+import rospy
+from gazebo_msgs import srv as gsrv
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+from std_srvs.srv import Empty
+
+WALL_TIMEOUT = 60.0
+
+
+class Recorder:
+    """Keeps every message of a topic (with its arrival sim time)."""
+
+    def __init__(self, topic, msg_type):
+        self.msgs = []
+        self.lock = threading.Lock()
+        self.sub = rospy.Subscriber(topic, msg_type, self._cb, queue_size=1000)
+
+    def _cb(self, msg):
+        with self.lock:
+            self.msgs.append(msg)
+
+    def clear(self):
+        with self.lock:
+            self.msgs = []
+
+    def last(self):
+        with self.lock:
+            return self.msgs[-1] if self.msgs else None
+
+    def wait(self, count=1, timeout=WALL_TIMEOUT):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            with self.lock:
+                if len(self.msgs) >= count:
+                    return list(self.msgs)
+            time.sleep(0.01)
+        raise AssertionError('%s: %d messages within %.0f s wall, wanted %d'
+                             % (self.sub.name, len(self.msgs), timeout, count))
+
+    def unregister(self):
+        self.sub.unregister()
+
+
+def service(name, srv_type, timeout=WALL_TIMEOUT):
+    rospy.wait_for_service(name, timeout)
+    return rospy.ServiceProxy(name, srv_type)
+
+
+def gazebo(name, srv_type=Empty):
+    return service('/gazebo/' + name, srv_type)
+
+
+def sim_now():
+    msg = rospy.wait_for_message('/clock', Clock, timeout=WALL_TIMEOUT)
+    return msg.clock.to_sec()
+
+
+def wait_sim(seconds):
+    """Let `seconds` of sim time pass (the world must be unpaused)."""
+    start = sim_now()
+    deadline = time.time() + WALL_TIMEOUT
+    while sim_now() < start + seconds:
+        if time.time() > deadline:
+            raise AssertionError('sim time did not advance %.2f s' % seconds)
+        time.sleep(0.002)
+
+
+def joint_positions(ns='/gurdy'):
+    msg = rospy.wait_for_message(ns + '/joint_states', JointState, timeout=WALL_TIMEOUT)
+    return dict(zip(msg.name, msg.position)), msg
+
+
+def command_publishers(joints, ns='/gurdy'):
+    pubs = {j: rospy.Publisher('%s/%s_position_controller/command' % (ns, j), Float64, queue_size=1,
+                               latch=True) for j in joints}
+    deadline = time.time() + WALL_TIMEOUT
+    while any(p.get_num_connections() == 0 for p in pubs.values()):
+        if time.time() > deadline:
+            raise AssertionError('command topics have no subscriber')
+        time.sleep(0.05)
+    return pubs
+
+
+def wait_joints_at(targets, tolerance=0.1, sim_timeout=0.5, ns='/gurdy'):
+    """Sim seconds until every joint is within tolerance of its target (AssertionError if never)."""
+    start = None
+    deadline = time.time() + WALL_TIMEOUT
+    while time.time() < deadline:
+        pos, msg = joint_positions(ns)
+        t = msg.header.stamp.to_sec()
+        start = t if start is None else start
+        errors = {j: abs(pos[j] - v) for j, v in targets.items()}
+        if max(errors.values()) <= tolerance:
+            return t - start
+        if t - start > sim_timeout:
+            raise AssertionError('not at target after %.2f s sim: %s' % (
+                t - start, ', '.join('%s off by %.3f' % kv for kv in errors.items() if kv[1] > tolerance)))
+    raise AssertionError('no joint_states progress')
+
+
+def tilt_deg(q):
+    return math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * (q.x * q.x + q.y * q.y)))))
+
+
+def model_state(name='gurdy'):
+    return gazebo('get_model_state', gsrv.GetModelState)(name, '')
