@@ -1,0 +1,1 @@
+"""Developer tools: the mesh generator, picture rendering, benchmarks."""
