@@ -70,8 +70,11 @@ def test_gazebo_false_keeps_links_joints_inertials(base):
     assert bare.links == base.links and bare.joints == base.joints
 
 
-@pytest.mark.parametrize('value', ['yes', '2', ''])
-def test_bad_arg_value_is_a_clear_error(value):
+@pytest.mark.parametrize('value, message', [
+    ('yes', 'arg meshes must be true or false, not "yes"'),
+    ('2', 'arg meshes must be true or false, not "2"'),
+    ('', 'empty value for xacro arg meshes')])
+def test_bad_arg_value_is_a_clear_error(value, message):
     with pytest.raises(GurdyError) as err:
         run_xacro(XACRO, {'meshes': value})
-    assert '\n' not in str(err.value) and 'xacro failed' in str(err.value)
+    assert '\n' not in str(err.value) and message in str(err.value)

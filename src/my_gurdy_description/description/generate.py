@@ -12,6 +12,7 @@ import subprocess
 import sys
 import tempfile
 
+from my_gurdy_description.description.cli import run_cli
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
 
@@ -136,27 +137,26 @@ class _Parser(argparse.ArgumentParser):
         raise GurdyError(message)
 
 
-def main(argv=None):
+def _main(args):
     parser = _Parser(prog='generate', description=__doc__.split('\n\n')[0])
     parser.add_argument('--check', metavar='FILE', help='validate a .urdf or .xacro file')
     parser.add_argument('files', nargs='*', help='IN.xacro OUT.urdf, then name:=value args')
-    try:
-        opts = parser.parse_args(argv)
-        files = [f for f in opts.files if ':=' not in f]
-        mappings = parse_mappings([f for f in opts.files if ':=' in f])
-        if opts.check:
-            if files:
-                raise GurdyError('--check takes one file, got also %s' % ' '.join(files))
-            print('ok: %s: %s, check_urdf passed' % (opts.check, summary(check(opts.check, mappings))))
-        else:
-            if len(files) != 2:
-                raise GurdyError('usage: generate IN.xacro OUT.urdf [name:=value ...] | --check FILE')
-            model = generate(files[0], files[1], mappings)
-            print('wrote %s: %s, check_urdf passed' % (files[1], summary(model)))
-    except GurdyError as exc:
-        print('error: %s' % exc, file=sys.stderr)
-        return 1
-    return 0
+    opts = parser.parse_args(args)
+    files = [f for f in opts.files if ':=' not in f]
+    mappings = parse_mappings([f for f in opts.files if ':=' in f])
+    if opts.check:
+        if files:
+            raise GurdyError('--check takes one file, got also %s' % ' '.join(files))
+        print('ok: %s: %s, check_urdf passed' % (opts.check, summary(check(opts.check, mappings))))
+        return
+    if len(files) != 2:
+        raise GurdyError('usage: generate IN.xacro OUT.urdf [name:=value ...] | --check FILE')
+    model = generate(files[0], files[1], mappings)
+    print('wrote %s: %s, check_urdf passed' % (files[1], summary(model)))
+
+
+def main(argv=None):
+    return run_cli(_main, argv)
 
 
 if __name__ == '__main__':

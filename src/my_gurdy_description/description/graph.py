@@ -11,6 +11,7 @@ import shutil
 import subprocess
 import sys
 
+from my_gurdy_description.description.cli import run_cli
 from my_gurdy_description.description.urdf_model import load_urdf
 from my_gurdy_description.errors import GurdyError
 
@@ -48,17 +49,15 @@ def graph(urdf_path, outdir):
     return pdf
 
 
+def _main(args):
+    if len(args) != 2:
+        raise GurdyError('usage: graph URDF OUTDIR')
+    pdf = graph(args[0], args[1])
+    print('wrote %s (%d bytes)' % (pdf, os.path.getsize(pdf)))
+
+
 def main(argv=None):
-    args = sys.argv[1:] if argv is None else argv
-    try:
-        if len(args) != 2:
-            raise GurdyError('usage: graph URDF OUTDIR')
-        pdf = graph(args[0], args[1])
-        print('wrote %s (%d bytes)' % (pdf, os.path.getsize(pdf)))
-    except GurdyError as exc:
-        print('error: %s' % exc, file=sys.stderr)
-        return 1
-    return 0
+    return run_cli(_main, argv)
 
 
 if __name__ == '__main__':

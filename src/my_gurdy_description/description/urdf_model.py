@@ -26,7 +26,8 @@ class Pose:
 
 @dataclass(frozen=True)
 class Geometry:
-    """A <geometry>: kind is box (size), cylinder (radius, length), sphere (radius) or mesh (filename, scale)."""
+    """A <geometry>: kind is box (size), cylinder (radius, length), sphere (radius) or mesh
+    (filename, scale)."""
     kind: str
     size: Optional[Vec3] = None
     radius: Optional[float] = None
