@@ -1,0 +1,59 @@
+"""Angle helpers with the semantics of ROS's `angles` package (angles/angles.h, noetic).
+
+The controllers use them exactly as ros_controllers does, so errors across +-pi and limits
+behave the same as under Gazebo.
+"""
+import math
+
+TWO_PI = 2.0 * math.pi
+
+
+def normalize_angle_positive(angle):
+    """The angle in [0, 2 pi)."""
+    result = math.fmod(angle, TWO_PI)
+    if result < 0:
+        return result + TWO_PI
+    return result
+
+
+def normalize_angle(angle):
+    """The angle in (-pi, pi]."""
+    result = math.fmod(angle + math.pi, TWO_PI)
+    if result <= 0.0:
+        return result + math.pi
+    return result - math.pi
+
+
+def shortest_angular_distance(from_angle, to_angle):
+    """The signed shortest turn from `from_angle` to `to_angle`, in (-pi, pi]."""
+    return normalize_angle(to_angle - from_angle)
+
+
+def two_pi_complement(angle):
+    """The same turn the other way round the circle (in [-2 pi, 2 pi])."""
+    if angle > TWO_PI or angle < -TWO_PI:
+        angle = math.fmod(angle, TWO_PI)
+    if angle < 0:
+        return TWO_PI + angle
+    if angle > 0:
+        return -TWO_PI + angle
+    return TWO_PI
+
+
+def shortest_angular_distance_with_large_limits(from_angle, to_angle, left_limit, right_limit):
+    """(ok, delta): the shortest turn from `from_angle` towards `to_angle` (mod 2 pi) that stays
+    within [left_limit, right_limit]; limits may exceed +-pi. `ok` is False when `from_angle`
+    lies outside the limits, no turn stays within them, or left_limit > right_limit; `delta` is
+    then still upstream's "coherent" fallback (the shorter turn), which the controllers use."""
+    delta = shortest_angular_distance(from_angle, to_angle)
+    delta_2pi = two_pi_complement(delta)
+    if abs(delta) > abs(delta_2pi):
+        delta, delta_2pi = delta_2pi, delta
+    if left_limit > right_limit:
+        return False, delta
+    inside = left_limit <= from_angle <= right_limit
+    if left_limit <= from_angle + delta <= right_limit:
+        return inside, delta
+    if left_limit <= from_angle + delta_2pi <= right_limit:
+        return inside, delta_2pi
+    return False, delta
