@@ -1,0 +1,33 @@
+# The course's joint mover (Unit 3, Exercise U3-1 solution) as data, for gurdy_joint_mover.
+# Targets are written per role (a role = the joints whose names match its regular expression);
+# a key that is a joint name sets that joint alone and wins over its role.
+roles:
+  upper: '^head_upperleg'     # the hips, head_upperlegM{n}_joint (URDF limits -1.55 .. 0.0)
+  lower: '_lowerleg'          # the knees, upperlegM{n}_lowerlegM{n}_joint (-2.9 .. 1.5708)
+
+init:                         # gurdy_init_pos_sequence: two moves
+  - name: init_upper          # upper legs to -1.55 with the lower legs at 0
+    targets: {upper: -1.55, lower: 0.0}
+  - name: init_lower          # then the lower legs to -1.55
+    targets: {upper: -1.55, lower: -1.55}
+
+hop:                          # gurdy_hop
+  basic_angle: -1.55          # b
+  angle_change_range: [0.2, 0.7]  # c is drawn uniformly from here (seeded) unless given
+  hops: 15                    # moves, as the course's num_hops (one move per loop turn)
+  # Move i targets b + k * c for each role, k from phases[i % len(phases)]. The course's loop:
+  #   upper_delta = +1: upper = b,     lower = b - upper_delta * 2c = b - 2c
+  #   upper_delta = -1: upper = b + c, lower = b - upper_delta * 2c = b + 2c
+  # Targets beyond the URDF limits (b - 2c < -2.9 for c > 0.675) are clamped, as the controller does.
+  phases:
+    - {upper: 0.0, lower: -2.0}
+    - {upper: 1.0, lower: 2.0}
+
+random:                       # gurdy_moverandomly: uniform targets within the URDF limits
+  moves: 5
+
+run:                          # defaults of the command line options
+  tolerance: 0.1              # rad; readings and targets compared modulo 2 pi
+  timeout: 5.0                # sim s per move before it is reported as not arrived
+  check_rate: 50.0            # Hz; arrival checks (joint_states come at 50 Hz)
+  resend_rate: 5.0            # Hz; targets republished while waiting (the course's check_rate)
