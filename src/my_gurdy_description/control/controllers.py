@@ -1,0 +1,270 @@
+"""Joint controllers of ros_controllers (noetic-devel), ROS-free.
+
+Each controller reads and writes `JointData` records of a `RobotHW`; the ROS side (topics,
+dynamic_reconfigure) is attached by `ros_manager` through the `on_state` / `on_publish` hooks and
+the command setters. Setters only store one float or tuple (an atomic swap), so rospy callback
+threads may call them while the control loop runs.
+
+Types (upstream names):
+  effort_controllers/JointPositionController   PID on position error -> joint effort
+  effort_controllers/JointEffortController      forwards the command as effort
+  position_controllers/JointPositionController  forwards the command as a position target
+  joint_state_controller/JointStateController   samples every joint at publish_rate (sim time)
+"""
+import math
+from typing import NamedTuple
+
+from ..errors import GurdyError
+from .angles import shortest_angular_distance, shortest_angular_distance_with_large_limits
+from .hardware import INTERFACE_NAMES
+from .pid import pid_from_params
+
+BASE_CLASS = 'controller_interface::ControllerBase'
+JOINT_STATE_INTERFACE = 'hardware_interface::JointStateInterface'
+STATE_EVERY = 10   # effort JointPositionController: state snapshot every 10th update (upstream)
+
+# ControllerState.state strings of controller_manager (noetic)
+INITIALIZED, RUNNING, STOPPED = 'initialized', 'running', 'stopped'
+
+
+def is_finite(value):
+    return isinstance(value, (int, float)) and -math.inf < value < math.inf
+
+
+def to_nsec(t):
+    """ros::Time(double) in integer nanoseconds (so rate decisions match roscpp's)."""
+    sec = math.floor(t)
+    return int(sec) * 1000000000 + int(math.floor((t - sec) * 1e9 + 0.5))
+
+
+class Controller:
+    """Base: lifecycle (init -> starting / update / stopping) and the claimed resources.
+
+    Subclasses set TYPE and INTERFACE (a hardware_interface C++ type name) and implement
+    _init(params, namespace, hw); state is one of 'initialized', 'running', 'stopped'."""
+    TYPE = None
+    INTERFACE = None
+
+    def __init__(self):
+        self.name = None
+        self.namespace = None
+        self.state = None
+        self.resources = []
+        self.rejected_commands = 0   # NaN/inf commands ignored (the ROS side warns, throttled)
+
+    def init(self, name, params, hw, namespace=None):
+        """Read params (the controller's parameter dict) and bind joints; GurdyError on failure."""
+        self.name = name
+        self.namespace = namespace or '/' + name
+        if not isinstance(params, dict):
+            params = {}
+        self._init(params, self.namespace, hw)
+        self.state = INITIALIZED
+
+    def _init(self, params, namespace, hw):
+        raise NotImplementedError
+
+    @property
+    def claimed_resources(self):
+        """[(hardware_interface, [resources])], as controller_manager lists them."""
+        return [(self.INTERFACE, list(self.resources))]
+
+    def starting(self, time):
+        pass
+
+    def update(self, time, period):
+        raise NotImplementedError
+
+    def stopping(self, time):
+        pass
+
+    def _reject(self, value):
+        if is_finite(value):
+            return False
+        self.rejected_commands += 1
+        return True
+
+
+def _joint_param(params, namespace):
+    joint = params.get('joint')
+    if not isinstance(joint, str) or not joint:
+        raise GurdyError('No joint given (namespace: %s)' % namespace)
+    return joint
+
+
+def _command_joint(hw, name, interface):
+    """hardware_interface getHandle(): the joint must exist and offer this command interface."""
+    joint = hw.joints.get(name)
+    if joint is None or INTERFACE_NAMES.get(joint.interface) != interface:
+        raise GurdyError("Could not find resource '%s' in '%s'." % (name, interface))
+    return joint
+
+
+class JointStateSnapshot(NamedTuple):
+    """control_msgs/JointControllerState contents (without the header)."""
+    time: float
+    set_point: float
+    process_value: float
+    process_value_dot: float
+    error: float
+    time_step: float
+    command: float
+    p: float
+    i: float
+    d: float
+    i_clamp: float
+    antiwindup: bool
+
+
+class EffortJointPositionController(Controller):
+    """effort_controllers/JointPositionController.
+
+    Params: joint, pid/{p, i, d, i_clamp, i_clamp_min, i_clamp_max, antiwindup}.
+    The position command is clamped to the URDF limits (revolute, prismatic); the error is
+    shortest_angular_distance_with_large_limits (revolute), shortest_angular_distance
+    (continuous) or linear (prismatic). starting() holds the current (clamped) position and
+    resets the PID. Every 10th update a JointStateSnapshot goes to `on_state`."""
+    TYPE = 'effort_controllers/JointPositionController'
+    INTERFACE = INTERFACE_NAMES['effort']
+
+    def _init(self, params, namespace, hw):
+        joint_name = _joint_param(params, namespace)
+        self.pid = pid_from_params(params.get('pid'), namespace + '/pid')
+        self.joint = _command_joint(hw, joint_name, self.INTERFACE)
+        self.resources = [joint_name]
+        self._kind = {'revolute': 0, 'continuous': 1}.get(self.joint.type, 2)
+        self._limited = self.joint.type in ('revolute', 'prismatic')
+        self._command = (self.joint.position, 0.0, False)
+        self.loop_count = 0
+        self.snapshot = None
+        self.on_state = None
+
+    def enforce_joint_limits(self, command):
+        j = self.joint
+        if self._limited:
+            if command > j.upper:
+                return j.upper
+            if command < j.lower:
+                return j.lower
+        return command
+
+    def set_command(self, position, velocity=None):
+        """Position target (and optional velocity target); NaN/inf ignored -> False."""
+        if self._reject(position) or (velocity is not None and self._reject(velocity)):
+            return False
+        if velocity is None:
+            self._command = (float(position), 0.0, False)
+        else:
+            self._command = (float(position), float(velocity), True)
+        return True
+
+    @property
+    def command(self):
+        return self._command[0]
+
+    def starting(self, time):
+        self._command = (self.enforce_joint_limits(self.joint.position), 0.0, False)
+        self.pid.reset()
+
+    def update(self, time, period):
+        position, velocity, has_velocity = self._command
+        joint = self.joint
+        current = joint.position
+        position = self.enforce_joint_limits(position)
+        kind = self._kind
+        if kind == 0:
+            error = shortest_angular_distance_with_large_limits(
+                current, position, joint.lower, joint.upper)[1]
+        elif kind == 1:
+            error = shortest_angular_distance(current, position)
+        else:
+            error = position - current
+        if has_velocity:
+            effort = self.pid.compute_command_with_rate(error, velocity - joint.velocity, period)
+        else:
+            effort = self.pid.compute_command(error, period)
+        joint.command = effort
+        if self.loop_count % STATE_EVERY == 0:
+            g = self.pid.gains
+            self.snapshot = JointStateSnapshot(time, position, current, joint.velocity, error, period,
+                                               effort, g.p, g.i, g.d, g.i_max, g.antiwindup)
+            if self.on_state is not None:
+                self.on_state(self.snapshot)
+        self.loop_count += 1
+
+
+class ForwardCommandController(Controller):
+    """forward_command_controller: update() writes the last command to the joint."""
+
+    def _init(self, params, namespace, hw):
+        joint_name = _joint_param(params, namespace)
+        self.joint = _command_joint(hw, joint_name, self.INTERFACE)
+        self.resources = [joint_name]
+        self.command = 0.0
+
+    def set_command(self, value):
+        if self._reject(value):
+            return False
+        self.command = float(value)
+        return True
+
+    def starting(self, time):
+        self.command = 0.0
+
+    def update(self, time, period):
+        self.joint.command = self.command
+
+
+class EffortJointEffortController(ForwardCommandController):
+    """effort_controllers/JointEffortController (param: joint); starts with effort 0."""
+    TYPE = 'effort_controllers/JointEffortController'
+    INTERFACE = INTERFACE_NAMES['effort']
+
+
+class PositionJointPositionController(ForwardCommandController):
+    """position_controllers/JointPositionController (param: joint); starts holding the current
+    position."""
+    TYPE = 'position_controllers/JointPositionController'
+    INTERFACE = INTERFACE_NAMES['position']
+
+    def starting(self, time):
+        self.command = self.joint.position
+
+
+class JointStateController(Controller):
+    """joint_state_controller/JointStateController (param: publish_rate, required).
+
+    Joints in alphabetical order (hardware_interface's ResourceManager is a std::map). A sample
+    is due when publish_rate > 0 and last + 1/publish_rate < time (sim time, in ns as roscpp);
+    then last += 1/publish_rate and `on_publish(time, names, positions, velocities, efforts)`."""
+    TYPE = 'joint_state_controller/JointStateController'
+    INTERFACE = JOINT_STATE_INTERFACE
+
+    def _init(self, params, namespace, hw):
+        rate = params.get('publish_rate')
+        if isinstance(rate, bool) or not isinstance(rate, (int, float)):
+            raise GurdyError("Parameter 'publish_rate' not set")
+        self.publish_rate = float(rate)
+        self.names = sorted(hw.joints)
+        self.joints = [hw.joints[n] for n in self.names]
+        self._period_ns = to_nsec(1.0 / self.publish_rate) if self.publish_rate > 0.0 else 0
+        self._last_ns = 0
+        self.on_publish = None
+        self.published = 0
+
+    def starting(self, time):
+        self._last_ns = to_nsec(time)
+
+    def update(self, time, period):
+        if self.publish_rate > 0.0 and self._last_ns + self._period_ns < to_nsec(time):
+            self._last_ns += self._period_ns
+            self.published += 1
+            if self.on_publish is not None:
+                joints = self.joints
+                self.on_publish(time, self.names, [j.position for j in joints],
+                                [j.velocity for j in joints], [j.effort for j in joints])
+
+
+CONTROLLER_TYPES = {c.TYPE: c for c in (
+    EffortJointPositionController, EffortJointEffortController,
+    PositionJointPositionController, JointStateController)}
