@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(controller_manager_msgs)
+
+# Stand-in for ros_control/controller_manager_msgs (noetic-devel): same messages, fields and order.
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
+
+add_message_files(
+  FILES
+  ControllerState.msg
+  ControllerStatistics.msg
+  ControllersStatistics.msg
+  HardwareInterfaceResources.msg
+)
+
+add_service_files(
+  FILES
+  ListControllerTypes.srv
+  ListControllers.srv
+  LoadController.srv
+  ReloadControllerLibraries.srv
+  SwitchController.srv
+  UnloadController.srv
+)
+
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

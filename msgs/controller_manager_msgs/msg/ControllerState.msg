@@ -1,0 +1,4 @@
+string name
+string state
+string type
+HardwareInterfaceResources[] claimed_resources

@@ -1,0 +1,4 @@
+# Type of hardware interface
+string hardware_interface
+# List of resources belonging to the hardware interface
+string[] resources

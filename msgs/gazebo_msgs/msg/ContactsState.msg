@@ -1,0 +1,2 @@
+Header header                                   # stamp
+gazebo_msgs/ContactState[] states            # array of geom pairs in contact

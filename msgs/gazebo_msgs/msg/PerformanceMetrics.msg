@@ -1,0 +1,4 @@
+Header header
+
+float64 real_time_factor
+gazebo_msgs/SensorPerformanceMetric[] sensors

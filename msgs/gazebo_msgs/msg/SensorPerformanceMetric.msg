@@ -1,0 +1,4 @@
+string name
+float64 sim_update_rate
+float64 real_update_rate
+float64 fps
