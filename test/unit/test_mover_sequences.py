@@ -67,9 +67,9 @@ def test_hop_zero_hops_is_just_the_init():
 def test_random_is_seeded_and_within_limits():
     planner = gurdy_planner()
     table = gurdy_table()
-    a, _ = planner.plan('random', hops=20, rng=random.Random(1))
-    b, _ = planner.plan('random', hops=20, rng=random.Random(1))
-    c, _ = planner.plan('random', hops=20, rng=random.Random(2))
+    a, _ = planner.plan('random', moves=20, rng=random.Random(1))
+    b, _ = planner.plan('random', moves=20, rng=random.Random(1))
+    c, _ = planner.plan('random', moves=20, rng=random.Random(2))
     assert a == b and a != c
     assert len(a) == 20 and [m.name for m in a[:2]] == ['random_1', 'random_2']
     for move in a:

@@ -100,9 +100,9 @@ class MovePlanner:
             raise GurdyError('unknown pose %s (known: %s)' % (name, ', '.join(sorted(self.poses)) or 'none'))
         return self._move('pose_%s' % name, self.poses[name], 'pose %s' % name)
 
-    def plan(self, mode, hops=None, angle_change=None, pose=None, rng=None, init=True):
+    def plan(self, mode, hops=None, angle_change=None, pose=None, rng=None, init=True, moves=None):
         """(moves, angle change used or None) for one run of `mode`; hop runs the init first
-        unless init=False, as the course's loop does."""
+        unless init=False, as the course's loop does. None = the gait config's value."""
         rng = rng or random.Random()
         if mode == 'init':
             return self.init(), None
@@ -111,7 +111,7 @@ class MovePlanner:
             count = self.gait.hop.hops if hops is None else hops
             return (self.init() if init else []) + self.hop(count, c), c
         if mode == 'random':
-            return self.random(self.gait.random_moves if hops is None else hops, rng), None
+            return self.random(self.gait.random_moves if moves is None else moves, rng), None
         if mode == 'pose':
             if not pose:
                 raise GurdyError('mode pose needs a pose name (known: %s)' % ', '.join(sorted(self.poses)))
