@@ -14,6 +14,7 @@ cleanup() {
   [[ -n $server_pid ]] && kill "$server_pid" 2>/dev/null || true
   [[ -n $core_pid ]] && kill "$core_pid" 2>/dev/null || true
   wait 2>/dev/null || true
+  rm -rf "$out"
 }
 trap cleanup EXIT
 
