@@ -45,7 +45,7 @@ for pkg in "$ROOT"/msgs/*/; do
   [[ -f "$pkg/package.xml" ]] && ln -sfn "${pkg%/}" "$WS/src/$(basename "$pkg")"
 done
 export PATH="$VENV/bin:$PATH"
-src_sum=$( (cd "$ROOT" && cat package.xml CMakeLists.txt setup.py msgs/*/package.xml msgs/*/CMakeLists.txt msgs/*/*/*.msg msgs/*/*/*.srv msgs/*/*/*.cfg cfg/*.cfg 2>/dev/null; ls scripts msgs) | sha256sum | cut -d' ' -f1)
+src_sum=$( (cd "$ROOT" && cat package.xml CMakeLists.txt setup.py msgs/*/package.xml msgs/*/CMakeLists.txt msgs/*/*/*.msg msgs/*/*/*.srv msgs/*/*/*.cfg msgs/*/*/*.action cfg/*.cfg 2>/dev/null; ls scripts msgs) | sha256sum | cut -d' ' -f1)
 if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/setup.bash" ]]; then
   say "catkin_make in build/ws"
   (cd "$WS" && catkin_make -DPYTHON_EXECUTABLE="$VENV/bin/python3" -DCATKIN_ENABLE_TESTING=ON >"$BUILD/catkin_make.log" 2>&1) \
