@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""rostest: `rosrun my_gurdy_description spawner` as controller_manager's spawner behaves."""
+import signal
+import subprocess
+import time
+import unittest
+
+import rospy
+import rostest
+from controller_manager_msgs import srv as cm
+
+from sim_testing import service
+
+NS = '/gurdy'
+JSC = 'joint_state_controller'
+HIP = 'head_upperlegM1_joint_position_controller'
+WALL = 60.0
+
+
+def spawner(*args):
+    return subprocess.Popen(['rosrun', 'my_gurdy_description', 'spawner'] + list(args),
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def states():
+    lst = service(NS + '/controller_manager/list_controllers', cm.ListControllers)
+    return {c.name: c.state for c in lst().controller}
+
+
+def wait_states(expected, what):
+    deadline = time.time() + WALL
+    while time.time() < deadline:
+        if states() == expected:
+            return
+        time.sleep(0.1)
+    raise AssertionError('%s: controllers %s, wanted %s' % (what, states(), expected))
+
+
+class SpawnerTest(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_spawner')
+        service(NS + '/controller_manager/list_controllers', cm.ListControllers)
+
+    def test_no_controller_manager(self):
+        p = spawner('--namespace', '/nobody', '--timeout', '1', JSC)
+        out, _ = p.communicate(timeout=WALL)
+        self.assertEqual(p.returncode, 1, out)
+        self.assertIn("Controller Spawner couldn't find the expected controller_manager ROS "
+                      "interface.", out)
+
+    def test_bad_config(self):
+        p = spawner('--namespace', NS, '--config', '/nonexistent.yaml')
+        out, _ = p.communicate(timeout=WALL)
+        self.assertEqual(p.returncode, 1, out)
+        self.assertIn('cannot read controller configuration /nonexistent.yaml', out)
+
+    def test_no_controllers_is_a_usage_error(self):
+        p = spawner('--namespace', NS)
+        out, _ = p.communicate(timeout=WALL)
+        self.assertEqual(p.returncode, 2, out)
+        self.assertIn('the following arguments are required', out)
+
+    def test_start_then_shutdown_unloads(self):
+        p = spawner('--namespace', NS, JSC, HIP)
+        try:
+            wait_states({JSC: 'running', HIP: 'running'}, 'after spawning')
+            p.send_signal(signal.SIGINT)
+            out, _ = p.communicate(timeout=WALL)
+        finally:
+            if p.poll() is None:
+                p.kill()
+        self.assertEqual(states(), {}, out)
+        self.assertIn('Unloading all loaded controllers', out)
+
+    def test_stopped_loads_only(self):
+        p = spawner('--stopped', '--namespace', NS, HIP)
+        try:
+            wait_states({HIP: 'initialized'}, 'with --stopped')
+            p.send_signal(signal.SIGINT)
+            p.communicate(timeout=WALL)
+        finally:
+            if p.poll() is None:
+                p.kill()
+        self.assertEqual(states(), {})
+
+
+if __name__ == '__main__':
+    rostest.rosrun('my_gurdy_description', 'spawner', SpawnerTest)
