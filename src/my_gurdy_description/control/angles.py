@@ -45,7 +45,8 @@ def shortest_angular_distance_with_large_limits(from_angle, to_angle, left_limit
     within [left_limit, right_limit]; limits may exceed +-pi. `ok` is False when `from_angle`
     lies outside the limits, no turn stays within them, or left_limit > right_limit; `delta` is
     then still upstream's "coherent" fallback (the shorter turn), which the controllers use."""
-    delta = shortest_angular_distance(from_angle, to_angle)
+    delta = math.fmod(to_angle - from_angle + math.pi, TWO_PI)   # normalize_angle, inlined
+    delta = delta + math.pi if delta <= 0.0 else delta - math.pi  # (a 1 kHz x 6 hot path)
     delta_2pi = two_pi_complement(delta)
     if abs(delta) > abs(delta_2pi):
         delta, delta_2pi = delta_2pi, delta

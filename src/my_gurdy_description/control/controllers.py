@@ -120,7 +120,8 @@ class EffortJointPositionController(Controller):
     """effort_controllers/JointPositionController.
 
     Params: joint, pid/{p, i, d, i_clamp, i_clamp_min, i_clamp_max, antiwindup}.
-    The position command is clamped to the URDF limits (revolute, prismatic); the error is
+    The position command is clamped to the URDF limits (revolute, prismatic) when it is set
+    (the same as upstream's clamping in every update, the limits being fixed); the error is
     shortest_angular_distance_with_large_limits (revolute), shortest_angular_distance
     (continuous) or linear (prismatic). starting() holds the current (clamped) position and
     resets the PID. Every 10th update a JointStateSnapshot goes to `on_state`."""
@@ -134,7 +135,7 @@ class EffortJointPositionController(Controller):
         self.resources = [joint_name]
         self._kind = {'revolute': 0, 'continuous': 1}.get(self.joint.type, 2)
         self._limited = self.joint.type in ('revolute', 'prismatic')
-        self._command = (self.joint.position, 0.0, False)
+        self._command = (self.enforce_joint_limits(self.joint.position), 0.0, False)
         self.loop_count = 0
         self.snapshot = None
         self.on_state = None
@@ -152,10 +153,11 @@ class EffortJointPositionController(Controller):
         """Position target (and optional velocity target); NaN/inf ignored -> False."""
         if self._reject(position) or (velocity is not None and self._reject(velocity)):
             return False
+        position = self.enforce_joint_limits(float(position))
         if velocity is None:
-            self._command = (float(position), 0.0, False)
+            self._command = (position, 0.0, False)
         else:
-            self._command = (float(position), float(velocity), True)
+            self._command = (position, float(velocity), True)
         return True
 
     @property
@@ -170,7 +172,6 @@ class EffortJointPositionController(Controller):
         position, velocity, has_velocity = self._command
         joint = self.joint
         current = joint.position
-        position = self.enforce_joint_limits(position)
         kind = self._kind
         if kind == 0:
             error = shortest_angular_distance_with_large_limits(
@@ -249,15 +250,22 @@ class JointStateController(Controller):
         self.joints = [hw.joints[n] for n in self.names]
         self._period_ns = to_nsec(1.0 / self.publish_rate) if self.publish_rate > 0.0 else 0
         self._last_ns = 0
+        self._due = math.inf      # a float just below the next due time: the cheap first test
         self.on_publish = None
         self.published = 0
 
     def starting(self, time):
         self._last_ns = to_nsec(time)
+        self._set_due()
+
+    def _set_due(self):
+        due = (self._last_ns + self._period_ns) * 1e-9
+        self._due = due - 1e-6 if self.publish_rate > 0.0 else math.inf
 
     def update(self, time, period):
-        if self.publish_rate > 0.0 and self._last_ns + self._period_ns < to_nsec(time):
+        if time > self._due and self._last_ns + self._period_ns < to_nsec(time):
             self._last_ns += self._period_ns
+            self._set_due()
             self.published += 1
             if self.on_publish is not None:
                 joints = self.joints
