@@ -68,14 +68,16 @@ class ControllerManagerTest(unittest.TestCase):
 
     def test_services_and_types(self):
         for name, srv in SERVICES.items():
-            self.assertEqual(rosservice.get_service_type(CM + name), 'controller_manager_msgs/' + srv)
+            self.assertEqual(rosservice.get_service_type(CM + name),
+                             'controller_manager_msgs/' + srv)
         types = service(CM + 'list_controller_types', cm.ListControllerTypes)()
         self.assertIn('effort_controllers/JointPositionController', types.types)
         self.assertEqual(set(types.base_classes), {'controller_interface::ControllerBase'})
 
     def test_controllers_listed_as_upstream(self):
         c = controllers()
-        self.assertEqual(c['joint_state_controller'].type, 'joint_state_controller/JointStateController')
+        self.assertEqual(c['joint_state_controller'].type,
+                         'joint_state_controller/JointStateController')
         res = c[HIP].claimed_resources
         self.assertEqual([(r.hardware_interface, r.resources) for r in res],
                          [('hardware_interface::EffortJointInterface', ['head_upperlegM1_joint'])])
@@ -107,7 +109,8 @@ class ControllerManagerTest(unittest.TestCase):
         rec.unregister()
         stamps = [m.header.stamp.to_nsec() for m in msgs]
         self.assertEqual({b - a for a, b in zip(stamps, stamps[1:])}, {10000000})
-        self.assertEqual((msgs[-1].p, msgs[-1].i, msgs[-1].d, msgs[-1].i_clamp), (3.0, 1.0, 0.0, 0.0))
+        last = msgs[-1]
+        self.assertEqual((last.p, last.i, last.d, last.i_clamp), (3.0, 1.0, 0.0, 0.0))
 
     def test_pid_gains_live_via_dynparam(self):
         ctrl = 'upperlegM3_lowerlegM3_joint_position_controller'

@@ -92,8 +92,8 @@ def test_switch_start_stop_and_unload_rules(mgr):
     assert states(mgr)['hip_ctrl'] == 'stopped'
     assert mgr.unload('hip_ctrl')
     assert not mgr.unload('hip_ctrl')
-    assert mgr.log.texts('error')[-1] == \
-        "Could not unload controller with name 'hip_ctrl' because no controller with this name exists"
+    assert mgr.log.texts('error')[-1] == ("Could not unload controller with name 'hip_ctrl' "
+                                          "because no controller with this name exists")
 
 
 def test_switch_strict_errors(mgr):
@@ -102,7 +102,8 @@ def test_switch_strict_errors(mgr):
     assert mgr.log.texts('error')[-1] == \
         "Could not start controller with name 'nope' because no controller with this name exists"
     assert not switch(mgr, [], ['hip_ctrl'])
-    assert mgr.log.texts('error')[-1] == "Could not stop controller 'hip_ctrl' since it is not running"
+    assert mgr.log.texts('error')[-1] == \
+        "Could not stop controller 'hip_ctrl' since it is not running"
     assert switch(mgr, ['hip_ctrl'], [])
     assert not switch(mgr, ['hip_ctrl'], [])
     assert mgr.log.texts('error')[-1] == "Controller 'hip_ctrl' is already running"

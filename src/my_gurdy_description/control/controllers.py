@@ -187,8 +187,8 @@ class EffortJointPositionController(Controller):
         joint.command = effort
         if self.loop_count % STATE_EVERY == 0:
             g = self.pid.gains
-            self.snapshot = JointStateSnapshot(time, position, current, joint.velocity, error, period,
-                                               effort, g.p, g.i, g.d, g.i_max, g.antiwindup)
+            self.snapshot = JointStateSnapshot(time, position, current, joint.velocity, error,
+                                               period, effort, g.p, g.i, g.d, g.i_max, g.antiwindup)
             if self.on_state is not None:
                 self.on_state(self.snapshot)
         self.loop_count += 1

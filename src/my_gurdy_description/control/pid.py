@@ -2,7 +2,8 @@
 
     cmd = p*e + i_term + d*e_dot
     i_error += dt*e
-    antiwindup:     i_error clamped to [i_min/i, i_max/i] (sorted; only when i != 0), i_term = i*i_error
+    antiwindup:     i_error clamped to [i_min/i, i_max/i] (sorted; only when i != 0),
+                    i_term = i*i_error
     no antiwindup:  i_term = clamp(i*i_error, i_min, i_max)
 
 So with i_clamp = 0 (the default) the integral term is always 0, whatever i is.
@@ -42,11 +43,13 @@ class Pid:
     __slots__ = ('gains', 'p_error_last', 'p_error', 'i_error', 'd_error', 'cmd')
 
     def __init__(self, p=0.0, i=0.0, d=0.0, i_max=0.0, i_min=-0.0, antiwindup=False):
-        self.gains = Gains(float(p), float(i), float(d), float(i_max), float(i_min), bool(antiwindup))
+        self.set_gains(p, i, d, i_max, i_min, antiwindup)
         self.reset()
 
     def set_gains(self, p, i, d, i_max, i_min, antiwindup=False):
-        self.gains = Gains(float(p), float(i), float(d), float(i_max), float(i_min), bool(antiwindup))
+        """Swap all gains at once (safe against a concurrent compute_command)."""
+        self.gains = Gains(float(p), float(i), float(d), float(i_max), float(i_min),
+                           bool(antiwindup))
 
     def reset(self):
         self.p_error_last = 0.0
