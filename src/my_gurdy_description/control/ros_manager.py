@@ -173,9 +173,10 @@ class RosControllerManager:
                               ('reload_controller_libraries', ReloadControllerLibraries,
                                self._reload))]
 
-    def reset(self):
-        """For /gazebo/reset_simulation: running controllers restart at the next update()."""
-        self.manager.reset()
+    def reset(self, time=None):
+        """For /gazebo/reset_simulation: running controllers restart (stopping + starting, so
+        they hold the reset positions with zeroed PIDs) at the next update(); `time` unused."""
+        self.manager.reset(time)
 
     def shutdown(self):
         """Remove every ROS endpoint (services, controllers' topics); waiting switches fail."""
