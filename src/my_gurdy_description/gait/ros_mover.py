@@ -211,8 +211,9 @@ class JointMoverNode:
         """Run the mode (repeatedly with --loop); return the SessionSummary."""
         a = self.args
         self.wait_for_robot()
-        rospy.loginfo('gurdy_joint_mover: mode %s, tolerance %g rad, timeout %g s per move, seed %d',
-                      a.mode, self.tolerance, self.timeout, self.seed)
+        rospy.loginfo('gurdy_joint_mover: mode %s, tolerance %g rad, timeout %g s per move, seed %d '
+                      '(times in %s s)', a.mode, self.tolerance, self.timeout, self.seed,
+                      'wall' if rospy.rostime.is_wallclock() else 'sim')
         summary = SessionSummary()
         try:
             while True:
@@ -226,8 +227,9 @@ class JointMoverNode:
                     break
         except rospy.ROSInterruptException:
             rospy.loginfo('gurdy_joint_mover: shut down')
-        for line in summary.lines():
-            (rospy.logerr if line.startswith('timed out') else rospy.loginfo)('summary: %s', line)
+        finally:                      # also when the simulation stops under us (GurdyError)
+            for line in summary.lines():
+                (rospy.logerr if line.startswith('timed out') else rospy.loginfo)('summary: %s', line)
         return summary
 
     def _run_moves(self, moves, summary):

@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""gurdy_joint_mover as a user runs it (rosrun), against fake_joint_sim.py: exit codes, a line per
+move, the summary, the joints named on a timeout, clear messages when nothing is there."""
+import subprocess
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Bool, Float64
+
+PKG = 'my_gurdy_description'
+
+
+def mover(*args, timeout=120):
+    proc = subprocess.run(['rosrun', PKG, 'gurdy_joint_mover'] + list(args), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
+    return proc.returncode, proc.stdout
+
+
+class JointMover(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_joint_mover')
+        rospy.wait_for_message('/gurdy/joint_states', JointState, timeout=30)
+
+    def test_hop_runs_init_then_hops_and_exits_0(self):
+        commands = []
+        sub = rospy.Subscriber('/gurdy/upperlegM1_lowerlegM1_joint_position_controller/command',
+                               Float64, lambda m: commands.append(m.data))
+        rc, out = mover('--mode', 'hop', '--hops', '3', '--angle-change', '0.5')
+        sub.unregister()
+        self.assertEqual(rc, 0, out)
+        for i, name in enumerate(['init_upper', 'init_lower', 'hop_1', 'hop_2', 'hop_3'], 1):
+            self.assertIn('[%d/5] %s: arrived in ' % (i, name), out)
+        self.assertIn('hop angle change c = 0.5000 rad', out)
+        self.assertIn('summary: moves: 5 done, 5 arrived, 0 timed out', out)
+        self.assertIn('6 joints under /gurdy', out)
+        # the knee saw the course's values in order: 0, -1.55, b - 2c, b + 2c, b - 2c
+        distinct = [v for i, v in enumerate(commands) if i == 0 or v != commands[i - 1]]
+        self.assertEqual([round(v, 6) for v in distinct], [0.0, -1.55, -2.55, -0.55, -2.55])
+
+    def test_pose_and_seeded_random(self):
+        rc, out = mover('--mode', 'pose', '--pose', 'lift_m1')
+        self.assertEqual(rc, 0, out)
+        self.assertIn('[1/1] pose_lift_m1: arrived in ', out)
+        rc, out = mover('--mode', 'random', '--moves', '2', '--seed', '4')
+        self.assertEqual(rc, 0, out)
+        self.assertIn('seed 4', out)
+        self.assertIn('[2/2] random_2: arrived in ', out)
+
+    def test_stuck_joint_is_named_and_exit_1(self):
+        rc, out = mover('--namespace', '/stuckbot/gurdy', '--mode', 'init', '--timeout', '1.5')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('[1/2] init_upper: arrived', out)
+        self.assertIn('[2/2] init_lower: NOT ARRIVED after 1.5', out)
+        self.assertIn('upperlegM2_lowerlegM2_joint off by 1.5', out)
+        self.assertIn('summary: moves: 2 done, 1 arrived, 1 timed out', out)
+        self.assertNotIn('upperlegM1_lowerlegM1_joint off by', out)
+
+    def test_nothing_publishing_joint_states(self):
+        rc, out = mover('--namespace', '/nobody/gurdy', '--wait-timeout', '6')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('still waiting for /nobody/gurdy/joint_states', out)
+        self.assertIn('gave up waiting for /nobody/gurdy/joint_states after 6 s: nothing published on '
+                      '/nobody/gurdy/joint_states (is joint_state_controller running?)', out)
+
+    def test_simulation_paused_mid_session_is_an_error_with_the_summary(self):
+        pause = rospy.Publisher('/fake_joint_sim/pause', Bool, queue_size=1, latch=True)
+        proc = subprocess.Popen(['rosrun', PKG, 'gurdy_joint_mover', '--hops', '15', '--wait-timeout', '2'],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        try:
+            out = ''
+            while '[2/17]' not in out and proc.poll() is None:     # pause once it is moving
+                out += proc.stdout.readline()
+            pause.publish(Bool(True))
+            out += proc.communicate(timeout=60)[0]
+        finally:
+            pause.publish(Bool(False))
+            if proc.poll() is None:
+                proc.kill()
+        self.assertEqual(proc.returncode, 1, out)
+        self.assertIn('[1/17] init_upper: arrived', out)
+        self.assertIn('sim time has stood still at ', out)
+        self.assertIn('(is the simulation paused?)', out)
+        self.assertRegex(out, r'summary: moves: \d+ done, \d+ arrived, 0 timed out')
+        self.assertNotIn('[17/17]', out)
+
+    def test_no_controller_params(self):
+        rc, out = mover('--namespace', '/none', '--wait-timeout', '1')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('no parameters under /none', out)
+
+    def test_bad_options(self):
+        rc, out = mover('--mode', 'hop', '--angle-change', '0.9')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('angle change 0.9 is outside 0.2..0.7', out)
+        rc, out = mover('--mode', 'pose', '--pose', 'nope')
+        self.assertEqual(rc, 1, out)
+        self.assertIn('unknown pose nope', out)
+
+
+if __name__ == '__main__':
+    rostest.rosrun(PKG, 'joint_mover', JointMover)
