@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # make setup: install everything the project needs, idempotently (fast when already done).
 #   Debian packages (setup/apt-packages.txt), the venv (requirements.txt), the catkin workspace
-#   under build/ws with this package and msgs/* linked into its src/, then catkin_make.
+#   under .build/ws with this package and msgs/* linked into its src/, then catkin_make.
+#   The machinery lives in the hidden .build/ because roslaunch/rosrun search a package's folder
+#   recursively, following links but skipping dot-folders: a workspace inside the package that
+#   links back to it would loop. Outputs a person looks at go to build/ (artifacts, graph, tests).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-BUILD="$ROOT/build"
+BUILD="$ROOT/.build"
 STAMPS="$BUILD/stamps"
 mkdir -p "$STAMPS"
 # one setup at a time (parallel make targets, several shells)
@@ -24,7 +27,7 @@ if ((${#missing[@]})); then
   SUDO=""; [[ $(id -u) == 0 ]] || SUDO=sudo
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >"$BUILD/apt.log" 2>&1 \
-    || { tail -20 "$BUILD/apt.log"; echo "[setup] error: apt-get install failed (see build/apt.log)" >&2; exit 1; }
+    || { tail -20 "$BUILD/apt.log"; echo "[setup] error: apt-get install failed (see .build/apt.log)" >&2; exit 1; }
 fi
 
 # 2. The venv from Debian's python (rospy lives there), with the pinned requirements.
@@ -47,9 +50,9 @@ done
 export PATH="$VENV/bin:$PATH"
 src_sum=$( (cd "$ROOT" && cat package.xml CMakeLists.txt setup.py msgs/*/package.xml msgs/*/CMakeLists.txt msgs/*/*/*.msg msgs/*/*/*.srv msgs/*/*/*.cfg msgs/*/*/*.action cfg/*.cfg 2>/dev/null; ls scripts msgs) | sha256sum | cut -d' ' -f1)
 if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/setup.bash" ]]; then
-  say "catkin_make in build/ws"
+  say "catkin_make in .build/ws"
   (cd "$WS" && catkin_make -DPYTHON_EXECUTABLE="$VENV/bin/python3" -DCATKIN_ENABLE_TESTING=ON >"$BUILD/catkin_make.log" 2>&1) \
-    || { tail -30 "$BUILD/catkin_make.log"; echo "[setup] error: catkin_make failed (see build/catkin_make.log)" >&2; exit 1; }
+    || { tail -30 "$BUILD/catkin_make.log"; echo "[setup] error: catkin_make failed (see .build/catkin_make.log)" >&2; exit 1; }
   echo "$src_sum" >"$STAMPS/catkin"
 fi
 say "ready: source $ROOT/env.sh"

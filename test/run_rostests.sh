@@ -3,7 +3,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
-export ROS_HOME="$PWD/build/ros_home"
+export ROS_HOME="$PWD/.build/ros_home"
 results="$PWD/build/test_results"
 rm -rf "$results"; mkdir -p "$results"
 shopt -s nullglob
@@ -13,7 +13,7 @@ passed=0; failed=0; failed_names=()
 for t in "${tests[@]}"; do
   name=$(basename "$t" .test)
   echo "-- rostest $name"
-  if timeout 600 rostest --results-base-dir "$results" "$PWD/$t" >"$results/$name.log" 2>&1; then
+  if timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$(basename "$t")" >"$results/$name.log" 2>&1; then
     passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$results/$name.log" | tail -3
   else
     failed=$((failed+1)); failed_names+=("$name"); tail -40 "$results/$name.log"
