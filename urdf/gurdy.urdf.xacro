@@ -7,8 +7,14 @@
   <xacro:arg name="gazebo" default="true"/>
   <!-- meshes:=false is the course's first stage: a basic geometric model, no dae files -->
   <xacro:arg name="meshes" default="true"/>
+  <!-- variants (issue 5), combinable: an extra yaw joint per leg about the head's Z; a pan-tilt
+       arm with a camera on the head; prismatic feet that change the legs' length -->
+  <xacro:arg name="yaw_joints" default="false"/>
+  <xacro:arg name="camera_arm" default="false"/>
+  <xacro:arg name="prismatic_feet" default="false"/>
 
   <xacro:include filename="inc/gurdy.xacro"/>
 
-  <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)"/>
+  <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)" yaw_joints="$(arg yaw_joints)"
+               camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"/>
 </robot>

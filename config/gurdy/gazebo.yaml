@@ -24,6 +24,9 @@ material:
   upperleg: Gazebo/Grey
   lowerleg: Gazebo/DarkGrey
   foot: Gazebo/Red
+  yaw_link: Gazebo/Orange         # variants (issue 5), used only when their xacro arg is true
+  camera_arm: Gazebo/Grey
+  camera: Gazebo/Black
 # The course's IMU block on base_link (gaussianNoise appears twice in the course, kept so).
 imu:
   plugin_name: gazebo_ros_imu_controller
@@ -36,3 +39,35 @@ imu:
   rpy_offsets: [0, 0, 0]
   update_rate: 10.0
   always_on: true
+
+# camera_arm (issue 5): the Gazebo camera sensor on camera_link with the libgazebo_ros_camera.so
+# plugin. Topics: <robotNamespace>/<cameraName>/<imageTopicName> = /gurdy/camera/image_raw and
+# /gurdy/camera/camera_info. A small image at 10 Hz, for CPU rendering (pybullet's TinyRenderer).
+# horizontal_fov 80 deg (the Gazebo tutorial's 1.3962634); clip near 0.01 m is more than the camera
+# box's half depth (0.005), so the camera does not see its own box, far 100 m.
+# frame_id: upstream resolves frameName against the tf prefix (= robotNamespace when no tf_prefix
+# parameter): `camera_link_optical` would be published as gurdy/camera_link_optical, which no TF
+# publisher knows; a leading slash keeps it as is. The optical frame is the right frame_id for
+# image consumers (rviz Camera, image_geometry): z forward, x right, y down.
+camera:
+  link: camera_link
+  sensor_name: camera1
+  update_rate: 10.0
+  name: head
+  horizontal_fov: 1.3962634
+  width: 160
+  height: 120
+  format: R8G8B8
+  near: 0.01
+  far: 100.0
+  plugin_name: camera_controller
+  filename: libgazebo_ros_camera.so
+  robot_namespace: /gurdy
+  always_on: true
+  plugin_update_rate: 0.0     # 0: publish at every sensor update (update_rate)
+  camera_name: camera
+  image_topic_name: image_raw
+  camera_info_topic_name: camera_info
+  frame_name: /camera_link_optical
+  hack_baseline: 0.0
+  distortion: {k1: 0.0, k2: 0.0, k3: 0.0, t1: 0.0, t2: 0.0}

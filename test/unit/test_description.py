@@ -148,7 +148,9 @@ def _solid_inertia(geometry, mass):
 def test_inertia_positive_definite_and_shape_times_factor(model):
     with open(os.path.join(ROOT, 'config', 'gurdy', 'inertial.yaml')) as f:
         scale = yaml.safe_load(f)['inertia_scale']
-    assert scale == {'head_link': 1, 'upperleg': 10, 'lowerleg': 10, 'foot': 5}
+    base_roles = ('head_link', 'upperleg', 'lowerleg', 'foot')  # the variants add their own
+    assert {r: scale[r] for r in base_roles} == {'head_link': 1, 'upperleg': 10, 'lowerleg': 10,
+                                                 'foot': 5}
     for name, link in model.links.items():
         if link.inertial is None:
             continue

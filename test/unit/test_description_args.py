@@ -52,7 +52,12 @@ def test_combination_passes_check_urdf(mappings, base):
     assert set(base.links) <= set(model.links)
     assert set(base.joints) <= set(model.joints)
     for name, joint in base.joints.items():
-        assert (model.joints[name].parent, model.joints[name].child) == (joint.parent, joint.child)
+        # the base tree stays: a variant may only insert links of its own (the yaw hubs) between
+        assert model.joints[name].child == joint.child
+        link = model.joints[name].parent
+        while link != joint.parent:
+            assert link not in base.links, (name, link)
+            link = model.parent_joint(link).parent
     if mappings['gazebo'] == 'false':
         assert model.transmissions == () and model.gazebo == ()
     else:
@@ -61,8 +66,10 @@ def test_combination_passes_check_urdf(mappings, base):
         assert len(model.plugins('libgazebo_ros_imu.so')) == 1
     if mappings['meshes'] == 'false':
         for name, link in model.links.items():
-            assert [v.geometry for v in link.visuals] == [c.geometry for c in link.collisions], name
-            assert [v.origin for v in link.visuals] == [c.origin for c in link.collisions], name
+            # each collision shape is drawn as it is (further visual-only shapes may follow)
+            shown = [(v.geometry, v.origin) for v in link.visuals[:len(link.collisions)]]
+            assert shown == [(c.geometry, c.origin) for c in link.collisions], name
+            assert all(v.geometry.kind != 'mesh' for v in link.visuals), name
 
 
 def test_gazebo_false_keeps_links_joints_inertials(base):

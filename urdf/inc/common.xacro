@@ -66,8 +66,9 @@
   </xacro:macro>
 
   <!-- A link of kind `role` (a key of geometry.yaml): visual (mesh or shape), collision (shape),
-       inertial (when inertial.yaml gives it a mass). -->
-  <xacro:macro name="gurdy_link" params="name role meshes">
+       inertial (when inertial.yaml gives it a mass); `extra_visual` (a geometry.yaml key, or None)
+       adds a second, visual-only shape in the link's colour. -->
+  <xacro:macro name="gurdy_link" params="name role meshes extra_visual:=${None}">
     <xacro:property name="shape" value="${gurdy_geometry[role]}"/>
     <xacro:property name="use_mesh" value="${meshes and role in gurdy_visual.mesh}"/>
     <link name="${name}">
@@ -84,6 +85,14 @@
         </xacro:unless>
         <material name="${gurdy_visual.material[role].name}"/>
       </visual>
+      <xacro:if value="${extra_visual is not None}">
+        <xacro:property name="extra" value="${gurdy_geometry[extra_visual]}"/>
+        <visual>
+          <xacro:gurdy_origin xyz="${extra.origin}"/>
+          <xacro:gurdy_geometry shape="${extra}"/>
+          <material name="${gurdy_visual.material[role].name}"/>
+        </visual>
+      </xacro:if>
       <collision>
         <xacro:gurdy_origin xyz="${shape.origin}"/>
         <xacro:gurdy_geometry shape="${shape}"/>

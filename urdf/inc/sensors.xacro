@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
 <!-- The IMU exactly as the course gives it (values in gazebo.yaml: imu). Note: gaussianNoise
      appears twice, as in the course; upstream gazebo_ros_imu reads `rpyOffset` (singular) and
-     ignores `rpyOffsets` and `alwaysOn`. -->
+     ignores `rpyOffsets` and `alwaysOn`.
+     The camera_arm variant's camera (gazebo.yaml: camera): a Gazebo <sensor type="camera"> with the
+     libgazebo_ros_camera.so plugin, as the gazebo_ros tutorials write it. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:macro name="gurdy_imu">
     <xacro:property name="imu" value="${gurdy_sim.imu}"/>
@@ -17,6 +19,42 @@
         <alwaysOn>${str(imu.always_on).lower()}</alwaysOn>
         <gaussianNoise>${imu.gaussian_noise}</gaussianNoise>
       </plugin>
+    </gazebo>
+  </xacro:macro>
+
+  <xacro:macro name="gurdy_camera">
+    <xacro:property name="cam" value="${gurdy_sim.camera}"/>
+    <gazebo reference="${cam.link}">
+      <sensor type="camera" name="${cam.sensor_name}">
+        <update_rate>${cam.update_rate}</update_rate>
+        <camera name="${cam.name}">
+          <horizontal_fov>${cam.horizontal_fov}</horizontal_fov>
+          <image>
+            <width>${cam.width}</width>
+            <height>${cam.height}</height>
+            <format>${cam.format}</format>
+          </image>
+          <clip>
+            <near>${cam.near}</near>
+            <far>${cam.far}</far>
+          </clip>
+        </camera>
+        <plugin name="${cam.plugin_name}" filename="${cam.filename}">
+          <robotNamespace>${cam.robot_namespace}</robotNamespace>
+          <alwaysOn>${str(cam.always_on).lower()}</alwaysOn>
+          <updateRate>${cam.plugin_update_rate}</updateRate>
+          <cameraName>${cam.camera_name}</cameraName>
+          <imageTopicName>${cam.image_topic_name}</imageTopicName>
+          <cameraInfoTopicName>${cam.camera_info_topic_name}</cameraInfoTopicName>
+          <frameName>${cam.frame_name}</frameName>
+          <hackBaseline>${cam.hack_baseline}</hackBaseline>
+          <distortionK1>${cam.distortion.k1}</distortionK1>
+          <distortionK2>${cam.distortion.k2}</distortionK2>
+          <distortionK3>${cam.distortion.k3}</distortionK3>
+          <distortionT1>${cam.distortion.t1}</distortionT1>
+          <distortionT2>${cam.distortion.t2}</distortionT2>
+        </plugin>
+      </sensor>
     </gazebo>
   </xacro:macro>
 </robot>
