@@ -14,6 +14,7 @@ Per spawned model, its <gazebo> plugins get their own ROS interfaces (see gazebo
 Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
 the services answer. Services and the stepping loop share one lock, so a service sees a whole step.
 """
+import logging
 import threading
 import time
 
@@ -100,10 +101,11 @@ class GazeboServer:
                 return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s' % e)
             pos, q = sim_math.compose_pose(ref[0], ref[1], pos, q)
         try:
-            robot = self.world.spawn(name, req.model_xml, pose=(pos, q))
+            robot = self.world.spawn(name, req.model_xml, namespace=req.robot_namespace or None,
+                                     pose=(pos, q))
             self.sim.add_robot(robot)
-            self.plugins[name] = attach_plugins(self, robot, req.robot_namespace or None)
-        except GurdyError as e:
+            self.plugins[name] = attach_plugins(self, robot)
+        except (GurdyError, rospy.ServiceException) as e:
             if name in self.world.models:
                 self._remove(name)
             rospy.logerr('SpawnModel: Failure - %s', e)
@@ -286,8 +288,25 @@ def divmod_ns(steps, time_step):
     return divmod(ns, 1000000000)
 
 
+class RosLogHandler(logging.Handler):
+    """The library's `logging` records (warnings about unsupported tags, ...) as rosout."""
+    LEVELS = ((logging.ERROR, rospy.logerr), (logging.WARNING, rospy.logwarn),
+              (logging.INFO, rospy.loginfo))
+
+    def emit(self, record):
+        for level, log in self.LEVELS:
+            if record.levelno >= level:
+                log('%s', self.format(record))
+                return
+        rospy.logdebug('%s', self.format(record))
+
+
 def main():
     rospy.init_node('gazebo')
+    package_log = logging.getLogger('my_gurdy_description')
+    package_log.addHandler(RosLogHandler())
+    package_log.setLevel(logging.INFO)
+    package_log.propagate = False
     try:
         server = GazeboServer()
     except GurdyError as e:

@@ -1,0 +1,107 @@
+"""The model plugins a spawned URDF's <gazebo> blocks ask for, as ROS interfaces.
+
+  libgazebo_ros_control.so  -> RosControlPlugin: <ns>/controller_manager/* and the controllers,
+                               updated every controlPeriod in lockstep with physics
+  libgazebo_ros_imu.so      -> ImuPlugin: sensor_msgs/Imu on <ns>/<topicName> at updateRate and
+                               the std_srvs/Empty <ns>/<serviceName> ("always calibrated")
+
+Every plugin object has reset(time) (reset_simulation), joints_set(time, names)
+(set_model_configuration) and shutdown() (delete_model).
+"""
+import rospy
+from sensor_msgs.msg import Imu as ImuMsg
+from std_srvs.srv import Empty, EmptyResponse
+
+from ..control.ros_manager import RosControllerManager, sim_stamp
+from ..sensors.imu import Imu
+
+
+def ns_join(namespace, name):
+    """A plugin's topic: absolute names stay, relative ones go under the robot namespace."""
+    if name.startswith('/'):
+        return name
+    return '/' + '/'.join(part for part in (namespace.strip('/'), name) if part)
+
+
+class _Plugin:
+    def reset(self, time):
+        pass
+
+    def joints_set(self, time, names):
+        pass
+
+    def shutdown(self):
+        pass
+
+
+class RosControlPlugin(_Plugin):
+    """gazebo_ros_control: a controller manager for the robot's transmissions."""
+
+    def __init__(self, server, robot):
+        self.sim = server.sim
+        self.cm = RosControllerManager(robot.namespace, robot.hw)
+        self.hook = server.sim.add_control(robot, self.cm.update)
+        rospy.loginfo("model '%s': controller manager in %s (control period %.4f s)",
+                      robot.name, ns_join(robot.namespace, 'controller_manager'), self.hook.period)
+
+    def reset(self, time):
+        self.cm.reset(time)
+
+    def joints_set(self, time, names):
+        # gazebo_ros_pkgs #93 fixed: running controllers restart, holding the new positions.
+        self.cm.reset(time)
+
+    def shutdown(self):
+        self.sim.remove_hook(self.hook)
+        self.cm.shutdown()
+
+
+class ImuPlugin(_Plugin):
+    """GazeboRosIMU: publishes readings of sensors.imu.Imu; see the module docstring."""
+
+    def __init__(self, server, robot, spec):
+        world = server.world
+        self.sim = server.sim
+        self.imu = Imu.from_plugin(spec, world.time_step, gravity=world.gravity)
+        ns = spec.robot_namespace or robot.namespace
+        self.pub = rospy.Publisher(ns_join(ns, spec.topic_name), ImuMsg, queue_size=1)
+        self.srv = rospy.Service(ns_join(ns, spec.service_name), Empty, lambda _req: EmptyResponse())
+        self.msg = ImuMsg()
+        self.hook = server.sim.add_sensor(robot, self.imu, self.publish)
+
+    def publish(self, time, reading):
+        if self.pub.get_num_connections() == 0:
+            return
+        m = self.msg
+        m.header.stamp = sim_stamp(time)
+        m.header.frame_id = reading.frame_id
+        o = m.orientation
+        o.x, o.y, o.z, o.w = reading.orientation
+        w = m.angular_velocity
+        w.x, w.y, w.z = reading.angular_velocity
+        a = m.linear_acceleration
+        a.x, a.y, a.z = reading.linear_acceleration
+        m.orientation_covariance = reading.orientation_covariance
+        m.angular_velocity_covariance = reading.angular_velocity_covariance
+        m.linear_acceleration_covariance = reading.linear_acceleration_covariance
+        self.pub.publish(m)
+
+    def shutdown(self):
+        self.sim.remove_hook(self.hook)
+        self.pub.unregister()
+        self.srv.shutdown()
+
+
+def attach_plugins(server, robot):
+    """The plugin objects for a freshly spawned robot (its gazebo tags already parsed)."""
+    plugins = []
+    try:
+        if robot.gazebo.control is not None:
+            plugins.append(RosControlPlugin(server, robot))
+        for spec in robot.gazebo.imus:
+            plugins.append(ImuPlugin(server, robot, spec))
+    except Exception:
+        for plugin in plugins:
+            plugin.shutdown()
+        raise
+    return plugins
