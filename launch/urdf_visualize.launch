@@ -5,6 +5,9 @@
   <arg name="model" default="$(find my_gurdy_description)/urdf/gurdy.urdf.xacro"
        doc="robot model to show: a URDF file, or a xacro file (ends in .xacro)"/>
   <arg name="meshes" default="" doc="xacro model only: false = the course's basic geometric model (no dae files); empty = the xacro's default"/>
+  <arg name="yaw_joints" default="" doc="xacro model only: true = the variant with a yaw joint per leg"/>
+  <arg name="camera_arm" default="" doc="xacro model only: true = the variant with a pan-tilt camera arm"/>
+  <arg name="prismatic_feet" default="" doc="xacro model only: true = the variant with prismatic feet"/>
   <arg name="gui" default="true"
        doc="true: joint_state_publisher_gui sliders (patched for Debian 12); false: plain joint_state_publisher (zeros)"/>
   <arg name="rvizconfig" default="$(find my_gurdy_description)/config/urdf.rviz" doc="rviz configuration file"/>
@@ -12,6 +15,9 @@
   <include file="$(dirname)/inc/description.launch.xml">
     <arg name="model" value="$(arg model)"/>
     <arg name="meshes" value="$(arg meshes)"/>
+    <arg name="yaw_joints" value="$(arg yaw_joints)"/>
+    <arg name="camera_arm" value="$(arg camera_arm)"/>
+    <arg name="prismatic_feet" value="$(arg prismatic_feet)"/>
   </include>
 
   <node if="$(arg gui)" name="joint_state_publisher_gui" pkg="my_gurdy_description" type="joint_state_publisher_gui"/>

@@ -97,6 +97,20 @@ def test_description_from_xacro_is_the_same_robot():
     assert from_xacro.joints == from_file.joints
 
 
+@pytest.mark.parametrize('variant', ['yaw_joints', 'camera_arm', 'prismatic_feet'])
+def test_description_variants_reach_xacro(variant):
+    expected = parse_urdf(generate.run_xacro(XACRO, {variant: 'true'}))
+    loaded = parse_urdf(description('model:=' + XACRO, variant + ':=true'))
+    assert loaded.joints == expected.joints and loaded.links == expected.links
+    assert loaded.joints != load_urdf(URDF).joints, '%s:=true changes the robot' % variant
+
+
+def test_urdf_visualize_shows_a_variant():
+    config = load(VISUALIZE, 'model:=' + XACRO, 'camera_arm:=true')
+    expected = parse_urdf(generate.run_xacro(XACRO, {'camera_arm': 'true'}))
+    assert parse_urdf(config.params['/robot_description'].value).joints == expected.joints
+
+
 def test_description_variant_args_reach_xacro():
     geometric = parse_urdf(description('model:=' + XACRO, 'meshes:=false'))
     kinds = {v.geometry.kind for link in geometric.links.values() for v in link.visuals}

@@ -129,10 +129,9 @@ def test_rviz_colours_bad_config(tmp_path):
 
 
 def test_launch_command_is_the_course_command():
-    command = urdf_visualize.launch_command('/m/gurdy.urdf', gui=False)
-    assert command[0] == 'roslaunch'
-    assert command[1].endswith('launch/urdf_visualize.launch') and os.path.isfile(command[1])
-    assert command[2:] == ['model:=/m/gurdy.urdf', 'gui:=false']
+    command = urdf_visualize.launch_command('$(find my_gurdy_description)/urdf/gurdy.urdf')
+    assert command == ['roslaunch', 'my_gurdy_description', 'urdf_visualize.launch',
+                       'model:=$(find my_gurdy_description)/urdf/gurdy.urdf', 'gui:=true']
 
 
 def test_cli_bad_model_one_line_error(capsys):

@@ -3,7 +3,7 @@ check that the robot is really drawn in it.
 
     python3 -m my_gurdy_description.tools.urdf_visualize [--model PATH] [--out PNG] [--no-gui]
 
-runs ``roslaunch .../launch/urdf_visualize.launch model:=PATH`` on a private Xvfb
+runs ``roslaunch my_gurdy_description urdf_visualize.launch model:=PATH`` on a private Xvfb
 display (with a ROS master of its own on a free loopback port unless ROS_MASTER_URI answers),
 waits until rviz shows the robot, writes the screenshot (default build/artifacts/urdf_visualize.png)
 and exits non-zero with a one-line error if the robot never appears.
@@ -26,9 +26,8 @@ from my_gurdy_description.description.cli import run_cli
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.tools import image_check, ros_master, screenshot
 
-PACKAGE_ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
+PACKAGE_ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
 DEFAULT_CONFIG = os.path.join(PACKAGE_ROOT, 'config', 'urdf.rviz')
-LAUNCH_FILE = os.path.join(PACKAGE_ROOT, 'launch', 'urdf_visualize.launch')
 DEFAULT_MODEL = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
 DEFAULT_OUT = os.path.join(PACKAGE_ROOT, 'build', 'artifacts', 'urdf_visualize.png')
 RVIZ_WINDOW = r'RViz$'
@@ -135,13 +134,10 @@ def robot_check(colours, robot_rgb, seen):
     return accept
 
 
-def launch_command(model, gui=True, rvizconfig=None):
-    """The course's ``roslaunch my_gurdy_description urdf_visualize.launch model:=...``, with the
-    launch file named by path (the package-name lookup is checked by the launch-file tests)."""
-    command = ['roslaunch', LAUNCH_FILE, 'model:=%s' % model, 'gui:=%s' % str(bool(gui)).lower()]
-    if rvizconfig:
-        command.append('rvizconfig:=%s' % rvizconfig)
-    return command
+def launch_command(model, gui=True):
+    """The course's command: roslaunch my_gurdy_description urdf_visualize.launch model:=..."""
+    return ['roslaunch', 'my_gurdy_description', 'urdf_visualize.launch', 'model:=%s' % model,
+            'gui:=%s' % str(bool(gui)).lower()]
 
 
 def load_model(path):
@@ -151,14 +147,20 @@ def load_model(path):
     return urdf_model.load_urdf(path)
 
 
-def take(model, out, gui=True, timeout=120.0, log=None):
-    """Screenshot of urdf_visualize.launch on ``model`` into ``out``; returns the robot metrics."""
+def take(model, out, gui=True, timeout=120.0, log=None, model_arg=None, while_running=None):
+    """Screenshot of urdf_visualize.launch on ``model`` into ``out``; returns the robot metrics.
+
+    ``model_arg``: the launch's model:= value if not ``model`` itself (e.g. with ``$(find ...)``);
+    ``while_running()``: called after the screenshot, while everything still runs."""
     robot_rgb = link_colour(load_model(model))
     accept_seen = {}
     accept = robot_check(rviz_colours(), robot_rgb, accept_seen)
     with ros_master.ensure(), screenshot.VirtualDisplay() as display:
-        with screenshot.running(launch_command(model, gui), display, log=log) as proc:
+        command = launch_command(model_arg or model, gui)
+        with screenshot.running(command, display, log=log) as proc:
             screenshot.shoot(proc, out, RVIZ_WINDOW, display, accept=accept, timeout=timeout)
+            if while_running is not None:
+                while_running()
     return accept_seen
 
 
