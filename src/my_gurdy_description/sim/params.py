@@ -1,0 +1,28 @@
+"""The simulator's physics defaults, read once from config/sim.yaml (the one place for them)."""
+import copy
+import functools
+import os
+
+import yaml
+
+from ..errors import GurdyError
+
+SIM_YAML = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                         '..', '..', '..', 'config', 'sim.yaml'))
+
+
+@functools.lru_cache(maxsize=None)
+def _load(path):
+    try:
+        with open(path) as f:
+            data = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        raise GurdyError('cannot read simulator config %s: %s' % (path, e)) from None
+    if not isinstance(data, dict):
+        raise GurdyError('simulator config %s: expected a mapping' % path)
+    return data
+
+
+def sim_params(path=SIM_YAML):
+    """A fresh copy of config/sim.yaml as nested dicts (callers may modify it)."""
+    return copy.deepcopy(_load(path))

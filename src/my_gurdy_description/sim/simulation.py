@@ -1,0 +1,170 @@
+"""The lockstep loop: World + robots + their control and sensor hooks (no ROS, no wall clock).
+
+One `step()` is, for every registered robot (as gazebo_ros_control's Update + the physics):
+    if a control hook is due:  hw.read(); fn(time, period) for each due hook
+    hw.write()                 (every step: efforts apply for one physics step, as ODE forces)
+then one physics step, then every due sensor hook: fn(time, reading) with the state after the
+step, stamped with the new time.
+
+`time` given to a control hook is the sim time of the state it reads (steps * dt before the
+step); `period` is the hook's period. Periods must be whole multiples of the physics step
+(GurdyError otherwise); a control hook with period None uses the robot's gazebo_ros_control
+<controlPeriod>, else the physics step. Hooks run in the order they were added. The lead's ROS
+node paces this loop against the wall clock; here it runs as fast as it can.
+"""
+import logging
+import math
+
+from ..errors import GurdyError
+
+LOG = logging.getLogger(__name__)
+
+
+def steps_per_period(period, time_step, what):
+    """Whole number of physics steps in `period` (s); GurdyError unless it divides exactly."""
+    if period is None or period == 0:
+        return 1
+    if not (period > 0 and math.isfinite(period)):
+        raise GurdyError('%s period must be > 0, got %r' % (what, period))
+    n = round(period / time_step)
+    if n < 1 or abs(n * time_step - period) > 1e-9 * max(1.0, period):
+        raise GurdyError('%s period %g s is not a multiple of the physics step %g s'
+                         % (what, period, time_step))
+    return int(n)
+
+
+def steps_per_rate(rate, time_step, what):
+    """Physics steps per update at `rate` Hz (0 = every step); GurdyError unless the physics
+    rate is divisible by it."""
+    if rate == 0:
+        return 1
+    if not (rate > 0 and math.isfinite(rate)):
+        raise GurdyError('%s rate must be >= 0, got %r' % (what, rate))
+    return steps_per_period(1.0 / rate, time_step, '%s (%g Hz)' % (what, rate))
+
+
+class Hook:
+    """A due-by-steps callback: runs when steps >= next_step, then next_step += every."""
+    __slots__ = ('robot', 'fn', 'every', 'period', 'next_step', 'sensor')
+
+    def __init__(self, robot, fn, every, time_step, start_step, sensor=None):
+        self.robot = robot
+        self.fn = fn
+        self.every = every
+        self.period = every * time_step
+        self.next_step = start_step
+        self.sensor = sensor
+
+
+class _Entry:
+    """A registered robot with its control hooks."""
+    __slots__ = ('robot', 'hw', 'controls')
+
+    def __init__(self, robot):
+        self.robot = robot
+        self.hw = robot.hw
+        self.controls = []
+
+
+class Simulation:
+    """World + robots + hooks stepped in lockstep (see the module docstring)."""
+
+    def __init__(self, world):
+        self.world = world
+        self._entries = {}          # robot name -> _Entry (insertion order = stepping order)
+        self._entry_list = []
+        self._sensors = []
+        world.subscribe(self._on_world_event)
+
+    # ------------------------------------------------------------------------ registration
+    def add_robot(self, robot):
+        """Register a robot: its hw.write() runs every step (zero commands until a control
+        hook sets them). Idempotent."""
+        if robot.name not in self._entries:
+            if self.world.models.get(robot.name) is not robot:
+                raise GurdyError("model '%s' is not in this world" % robot.name)
+            self._entries[robot.name] = _Entry(robot)
+            self._entry_list = list(self._entries.values())
+        return self._entries[robot.name]
+
+    def remove_robot(self, robot):
+        """Forget a robot and all its hooks (World.delete does this too)."""
+        name = robot if isinstance(robot, str) else robot.name
+        self._entries.pop(name, None)
+        self._entry_list = list(self._entries.values())
+        self._sensors = [h for h in self._sensors if h.robot.name != name]
+
+    def add_control(self, robot, fn, period=None):
+        """Call fn(time, period) every `period` s (see the module docstring); returns the hook."""
+        entry = self.add_robot(robot)
+        if period is None and robot.gazebo.control is not None:
+            period = robot.gazebo.control.control_period
+        every = steps_per_period(period, self.world.time_step, "model '%s' control" % robot.name)
+        hook = Hook(robot, fn, every, self.world.time_step, self.world.steps)
+        entry.controls.append(hook)
+        return hook
+
+    def add_sensor(self, robot, sensor, fn=None):
+        """Update `sensor` (with `steps_per_update`, `body_name`, `start(time, state)` and
+        `update(time, state)` -> reading, e.g. sensors.imu.Imu) from robot.imu_body_state after
+        every due step; fn(time, reading) gets each reading. Returns the hook."""
+        self.add_robot(robot)
+        hook = Hook(robot, fn, sensor.steps_per_update, self.world.time_step,
+                    self.world.steps + sensor.steps_per_update, sensor)
+        sensor.start(self.world.time, robot.imu_body_state(sensor.body_name))
+        self._sensors.append(hook)
+        return hook
+
+    def remove_hook(self, hook):
+        """Remove a hook returned by add_control / add_sensor."""
+        entry = self._entries.get(hook.robot.name)
+        if entry is not None and hook in entry.controls:
+            entry.controls.remove(hook)
+        if hook in self._sensors:
+            self._sensors.remove(hook)
+
+    def _on_world_event(self, event, robot):
+        if event == 'delete':
+            self.remove_robot(robot)
+        elif event == 'reset_simulation':
+            for entry in self._entry_list:
+                for hook in entry.controls:
+                    hook.next_step = 0
+            for hook in self._sensors:
+                hook.next_step = hook.every
+                hook.sensor.start(0.0, hook.robot.imu_body_state(hook.sensor.body_name))
+
+    # ---------------------------------------------------------------------------- stepping
+    def step(self, n=1):
+        """Run n lockstep iterations (read -> control -> write -> physics -> sensors)."""
+        world = self.world
+        dt = world.time_step
+        for _ in range(n):
+            k = world.steps
+            t = k * dt
+            for entry in self._entry_list:
+                controls = entry.controls
+                if controls:
+                    read = False
+                    for hook in controls:
+                        if k >= hook.next_step:
+                            if not read:
+                                entry.hw.read()
+                                read = True
+                            hook.fn(t, hook.period)
+                            hook.next_step += hook.every
+                entry.hw.write()
+            world.step()
+            if self._sensors:
+                k += 1
+                for hook in self._sensors:
+                    if k >= hook.next_step:
+                        hook.next_step += hook.every
+                        reading = hook.sensor.update(
+                            k * dt, hook.robot.imu_body_state(hook.sensor.body_name))
+                        if hook.fn is not None:
+                            hook.fn(k * dt, reading)
+
+    def run(self, seconds):
+        """Step for `seconds` of sim time (rounded to whole steps)."""
+        self.step(int(round(seconds / self.world.time_step)))

@@ -1,0 +1,182 @@
+"""The pybullet world standing in for Gazebo's: one physics client, a ground plane, models.
+
+Deterministic by construction: fixed step, fixed solver iterations, no real-time simulation, no
+sub-stepping; `reset_simulation()` rebuilds the pybullet world from scratch (ground, then every
+model in spawn order, at its spawn state) so that the trajectory after a reset is bit-identical to
+the one after a fresh start (an in-place reset would keep bullet's warm-started contact cache).
+
+Events: `subscribe(fn)` registers `fn(event, robot)` called with 'spawn', 'delete' (robot given),
+'reset_simulation' and 'reset_world' (robot None), so `Simulation` keeps its schedules in step.
+"""
+import logging
+import math
+import os
+from collections import OrderedDict
+
+import pybullet as p
+
+from ..errors import GurdyError
+from .params import sim_params
+from .robot import Robot
+from .urdf_loader import parse_urdf
+
+LOG = logging.getLogger(__name__)
+
+
+def _ground_visual():
+    try:
+        import pybullet_data
+    except ImportError:
+        return None
+    path = os.path.join(pybullet_data.getDataPath(), 'plane100.obj')
+    return path if os.path.exists(path) else None
+
+
+class World:
+    """A Gazebo-like world over one pybullet client (DIRECT unless gui=True and a display exists).
+
+    time_step (s), gravity (m/s^2) and solver_iterations default to config/sim.yaml's physics
+    section. `models` is an ordered dict name -> Robot; `steps` counts physics steps and
+    `time` = steps * time_step.
+    """
+
+    def __init__(self, time_step=None, gravity=None, gui=False, solver_iterations=None,
+                 params=None):
+        self.params = params or sim_params()
+        phys = self.params['physics']
+        self.time_step = float(phys['time_step'] if time_step is None else time_step)
+        if not (self.time_step > 0 and math.isfinite(self.time_step)):
+            raise GurdyError('time_step must be > 0, got %r' % (time_step,))
+        self.gravity = tuple(float(g) for g in (phys['gravity'] if gravity is None else gravity))
+        if len(self.gravity) != 3:
+            raise GurdyError('gravity must have 3 components, got %r' % (gravity,))
+        self.solver_iterations = int(phys['solver_iterations'] if solver_iterations is None
+                                     else solver_iterations)
+        self.gui = bool(gui) and bool(os.environ.get('DISPLAY'))
+        if gui and not self.gui:
+            LOG.warning('gui requested but no DISPLAY: running headless (pybullet DIRECT)')
+        self.client = p.connect(p.GUI if self.gui else p.DIRECT)
+        if self.client < 0:
+            raise GurdyError('cannot connect to pybullet')
+        self.models = OrderedDict()
+        self.steps = 0
+        self._listeners = []
+        self._setup()
+
+    # ------------------------------------------------------------------------------- setup
+    def _setup(self):
+        cid, phys = self.client, self.params['physics']
+        p.setRealTimeSimulation(0, physicsClientId=cid)
+        p.setGravity(*self.gravity, physicsClientId=cid)
+        p.setPhysicsEngineParameter(
+            fixedTimeStep=self.time_step, numSubSteps=0,
+            numSolverIterations=self.solver_iterations,
+            deterministicOverlappingPairs=1, enableConeFriction=0,
+            erp=phys['erp'], contactERP=phys['contact_erp'], frictionERP=phys['friction_erp'],
+            physicsClientId=cid)
+        if self.gui:
+            p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=cid)
+        self.ground_id = self._make_ground()
+
+    def _make_ground(self):
+        """Gazebo's ground_plane: an infinite plane at z = 0 with friction 1 (so pybullet's
+        product of frictions equals each link's min(link mu, ground mu), see config/sim.yaml)
+        and the ground's kp/kd."""
+        cid, g = self.client, self.params['ground']
+        shape = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
+        visual, mesh = -1, _ground_visual()
+        if mesh:
+            visual = p.createVisualShape(p.GEOM_MESH, fileName=mesh, physicsClientId=cid)
+        body = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=shape,
+                                 baseVisualShapeIndex=visual, physicsClientId=cid)
+        p.changeDynamics(body, -1, lateralFriction=1.0, restitution=g['restitution'],
+                         contactStiffness=g['kp'], contactDamping=g['kd'], physicsClientId=cid)
+        return body
+
+    # ------------------------------------------------------------------------------ events
+    def subscribe(self, fn):
+        """Call fn(event, robot) on 'spawn', 'delete', 'reset_simulation', 'reset_world'."""
+        self._listeners.append(fn)
+
+    def unsubscribe(self, fn):
+        if fn in self._listeners:
+            self._listeners.remove(fn)
+
+    def _emit(self, event, robot=None):
+        for fn in list(self._listeners):
+            fn(event, robot)
+
+    # ------------------------------------------------------------------------------ models
+    @property
+    def time(self):
+        """Simulation time (s) = steps * time_step."""
+        return self.steps * self.time_step
+
+    def spawn(self, name, urdf_xml, namespace=None, pose=None, joint_positions=None) -> Robot:
+        """Load a URDF as model `name` at pose (xyz, rpy or quaternion xyzw) with initial joint
+        positions; `namespace` overrides every plugin's robotNamespace (spawn_model
+        -robot_namespace). GurdyError on a duplicate name or a bad URDF."""
+        if not name:
+            raise GurdyError('model name is empty')
+        if name in self.models:
+            raise GurdyError("model name '%s' already exists" % name)
+        parsed = parse_urdf(urdf_xml, model_name=name, robot_namespace=namespace)
+        robot = Robot(self, name, parsed, pose, dict(joint_positions or {}), namespace)
+        for message in robot.warnings:
+            LOG.warning("model '%s': %s", name, message)
+        self.models[name] = robot
+        self._emit('spawn', robot)
+        return robot
+
+    def model(self, name) -> Robot:
+        try:
+            return self.models[name]
+        except KeyError:
+            raise GurdyError("model '%s' does not exist" % name) from None
+
+    def delete(self, name):
+        """Remove model `name` (GurdyError when there is none)."""
+        robot = self.model(name)
+        robot.remove()
+        del self.models[name]
+        self._emit('delete', robot)
+
+    # -------------------------------------------------------------------------------- time
+    def step(self):
+        """One physics step."""
+        p.stepSimulation(physicsClientId=self.client)
+        self.steps += 1
+
+    def reset_simulation(self):
+        """Time back to 0, every model at its spawn pose and joint positions with zero velocity,
+        in a freshly built pybullet world (so runs after a reset repeat bit for bit). The caller
+        resets its controllers."""
+        p.resetSimulation(physicsClientId=self.client)
+        self._setup()
+        for robot in self.models.values():
+            robot.load()
+            robot.reset_to_spawn()
+        self.steps = 0
+        self._emit('reset_simulation')
+
+    def reset_world(self):
+        """Every model back to its spawn pose and joint positions (Gazebo's Model::Reset resets
+        each link's pose), velocities zero; time keeps running, controllers keep running."""
+        for robot in self.models.values():
+            robot.reset_to_spawn()
+        self._emit('reset_world')
+
+    def close(self):
+        """Disconnect the pybullet client (the World is unusable afterwards)."""
+        if self.client is not None and self.client >= 0:
+            try:
+                p.disconnect(physicsClientId=self.client)
+            except p.error:
+                pass
+            self.client = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
