@@ -1,13 +1,13 @@
 # source this file: a shell where roslaunch/rosrun/rostest/xacro/check_urdf find my_gurdy_description.
 # (made by `make setup`)
 _gurdy_root=$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")" && pwd)
-if [ ! -f "$_gurdy_root/.build/ws/devel/setup.bash" ]; then
+if [ ! -f "$_gurdy_root/build/.ws/devel/setup.bash" ]; then
   echo "env.sh: run 'make setup' first" >&2
 else
-  export PATH="$_gurdy_root/.build/venv/bin:$PATH"
-  export VIRTUAL_ENV="$_gurdy_root/.build/venv"
-  source "$_gurdy_root/.build/ws/devel/setup.bash"
-  export PATH="$_gurdy_root/.build/venv/bin:$PATH"
-  export ROS_HOME="${ROS_HOME:-$_gurdy_root/.build/ros_home}"
+  export PATH="$_gurdy_root/build/.venv/bin:$PATH"
+  export VIRTUAL_ENV="$_gurdy_root/build/.venv"
+  source "$_gurdy_root/build/.ws/devel/setup.bash"
+  export PATH="$_gurdy_root/build/.venv/bin:$PATH"
+  export ROS_HOME="${ROS_HOME:-$_gurdy_root/build/.ros_home}"
 fi
 unset _gurdy_root

@@ -3,9 +3,10 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
-export ROS_HOME="$PWD/.build/ros_home"
+export ROS_HOME="$PWD/build/.ros_home"
 results="$PWD/build/test_results"
-rm -rf "$results"; mkdir -p "$results"
+logs="$PWD/build/test_logs"
+rm -rf "$results" "$logs"; mkdir -p "$results" "$logs"
 shopt -s nullglob
 tests=(test/ros/*.test)
 [[ -n "${ROSTEST_ONLY:-}" ]] && tests=(test/ros/${ROSTEST_ONLY}.test)
@@ -13,10 +14,12 @@ passed=0; failed=0; failed_names=()
 for t in "${tests[@]}"; do
   name=$(basename "$t" .test)
   echo "-- rostest $name"
-  if timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$(basename "$t")" >"$results/$name.log" 2>&1; then
-    passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$results/$name.log" | tail -3
+  # rostest says SUCCESS with "TESTS: 0" when the test node never reported: count that as failed
+  if timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$(basename "$t")" >"$logs/$name.log" 2>&1 \
+      && ! grep -q 'TESTS: 0$' "$logs/$name.log"; then
+    passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
   else
-    failed=$((failed+1)); failed_names+=("$name"); tail -40 "$results/$name.log"
+    failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
   fi
 done
 echo "rostest: $passed passed, $failed failed"
