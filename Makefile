@@ -4,7 +4,7 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/env.sh &&
 ARGS ?=
 
-.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench clean
+.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench screenshot clean
 
 setup:
 	@bash setup/setup.sh
@@ -42,3 +42,7 @@ bench: setup
 
 clean:
 	rm -rf build
+
+## screenshot: rviz on the model under Xvfb -> build/artifacts/urdf_visualize.png
+screenshot: setup
+	@$(ENV) python3 -m my_gurdy_description.tools.urdf_visualize

@@ -22,10 +22,12 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>dynamic_reconfigure</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>joint_state_publisher</exec_depend>
   <exec_depend>joint_state_publisher_gui</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>gazebo_msgs</exec_depend>
   <exec_depend>controller_manager_msgs</exec_depend>
   <exec_depend>control_msgs</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_ros</test_depend>
 </package>
