@@ -33,6 +33,9 @@ LOWER = ('upperlegM1_lowerlegM1_joint', 'upperlegM2_lowerlegM2_joint',
 # (upper leg 0.06 + lower leg 0.06 + foot radius 0.008 below the hips at z - 0.008), plus 1 mm.
 DEFAULT_SPAWN_Z = 0.137
 HOP_PATTERNS = ('course', 'issue')
+# N m: joint (servo) friction measured to keep the course's hop upright (see README / report);
+# only applied when asked (with_joint_friction), the URDF's own <dynamics> otherwise.
+SERVO_FRICTION = 0.05
 # s: the course's joint mover checks arrival at 5 Hz (rate.sleep of check_rate 5.0): the next move
 # is commanded at the first check where every joint is within tolerance.
 CHECK_EVERY = 0.2
@@ -43,6 +46,17 @@ def gurdy_urdf_text():
     path = GURDY_URDF if os.path.exists(GURDY_URDF) else COURSE_FIXTURE
     with open(path) as f:
         return f.read()
+
+
+def with_joint_friction(urdf_xml, friction=SERVO_FRICTION):
+    """The URDF with `<dynamics friction=...>` on every revolute/continuous joint that has no
+    <dynamics> (what a URDF author would add for servo friction; Gazebo honours it too)."""
+    from lxml import etree
+    robot = etree.fromstring(urdf_xml.encode() if isinstance(urdf_xml, str) else urdf_xml)
+    for joint in robot.findall('joint'):
+        if joint.get('type') in ('revolute', 'continuous') and joint.find('dynamics') is None:
+            etree.SubElement(joint, 'dynamics', damping='0', friction=repr(float(friction)))
+    return etree.tostring(robot, encoding='unicode')
 
 
 class Move(NamedTuple):
@@ -58,7 +72,8 @@ class GurdyRig:
     """World + Simulation + Gurdy + six course position controllers (+ optional samplers)."""
 
     def __init__(self, urdf_xml=None, z=DEFAULT_SPAWN_Z, pid=None, world=None, name='gurdy',
-                 joint_positions=None, control_period=None):
+                 joint_positions=None, control_period=None, check_every=CHECK_EVERY):
+        self.check_every = check_every
         self.world = world or World()
         self.sim = Simulation(self.world)
         self.robot = self.world.spawn(name, urdf_xml or gurdy_urdf_text(),
@@ -117,7 +132,7 @@ class GurdyRig:
         check cadence."""
         self.command(targets)
         start, dt = self.world.time, self.world.time_step
-        check = max(1, int(round((check_every or CHECK_EVERY) / dt)))
+        check = max(1, int(round((check_every or self.check_every) / dt)))
         tilt_every = max(1, int(round(0.01 / dt)))
         limit = int(round(timeout / dt))
         arrived_at, n = None, 0
@@ -238,18 +253,31 @@ def main(argv=None):
     parser.add_argument('--changes', type=float, nargs='*', default=[0.2, 0.45, 0.7])
     parser.add_argument('--patterns', nargs='*', default=list(HOP_PATTERNS),
                         choices=HOP_PATTERNS)
+    parser.add_argument('--friction', type=float, default=None,
+                        help='add <dynamics friction> (N m) to joints without <dynamics>')
+    parser.add_argument('--check-every', type=float, default=CHECK_EVERY,
+                        help='s between arrival checks of the mover (course: 0.2)')
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
-    h, v, tilt = standing_drift(args.drift_seconds)
+    xml = gurdy_urdf_text()
+    if args.friction is not None:
+        xml = with_joint_friction(xml, args.friction)
+    print('model: %s%s, arrival checks every %.3f s' % (
+        os.path.relpath(GURDY_URDF if os.path.exists(GURDY_URDF) else COURSE_FIXTURE,
+                        PACKAGE_ROOT),
+        '' if args.friction is None else ' + joint friction %g N m' % args.friction,
+        args.check_every))
+    kw = dict(urdf_xml=xml, check_every=args.check_every)
+    h, v, tilt = standing_drift(args.drift_seconds, **kw)
     print('standing %.0f s: horizontal drift %.3f mm, vertical %.3f mm, tilt %.2f deg'
           % (args.drift_seconds, h, v, tilt))
-    for label, m in step_responses().items():
+    for label, m in step_responses(**kw).items():
         print('step %-22s arrived=%s in %.3f s (worst %s %.3f rad)'
               % (label, m.arrived, m.duration, m.worst_joint, m.worst_error))
     for pattern in args.patterns:
         for c in args.changes:
             init, hops, upright, flipped, dist = hop_session(args.hops, change=c,
-                                                             pattern=pattern)
+                                                             pattern=pattern, **kw)
             moves = init + hops
             print('hop %s c=%.2f: %d/%d moves arrived, max %.3f s, mean %.3f s, upright %.1f '
                   '%%, upside down at end: %s, travelled %.3f m'

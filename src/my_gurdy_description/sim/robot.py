@@ -107,6 +107,8 @@ class PybulletHW(RobotHW):
     def read(self):
         """Every non-fixed joint's position (unwrapped: pybullet's raw joint coordinate) and
         velocity, with one getJointStates call."""
+        if not self._all_idx:
+            return
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)
         for j, s in zip(self._all, states):
             j.position = s[0]
@@ -250,8 +252,7 @@ class Robot:
         self._configure_joints()
         self._configure_surfaces(params)
         self._configure_self_collision(self_collide)
-        check_total_mass(self.parsed, self.total_mass - len(self.parsed.massless_links)
-                         * params['massless_link']['mass'])
+        check_total_mass(self.parsed, self.total_mass)     # tiny masses included: < 0.1 %
         if hasattr(self, 'hw'):
             self.hw.bind()
 
@@ -403,6 +404,8 @@ class Robot:
     def joint_positions(self):
         """name -> position of every non-fixed joint (read now)."""
         idx = [self.joint_index[j] for j in self.moving_joints]
+        if not idx:
+            return {}
         states = p.getJointStates(self.body_id, idx, physicsClientId=self.client)
         return {j: s[0] for j, s in zip(self.moving_joints, states)}
 

@@ -285,8 +285,8 @@ def written(parsed: ParsedUrdf):
 
 
 def check_total_mass(parsed: ParsedUrdf, loaded_mass: float):
-    """GurdyError unless the loaded model's mass equals the URDF's sum (+ the tiny masses)
-    within config/sim.yaml's massless_link.total_mass_tolerance."""
+    """GurdyError unless the loaded model's mass (tiny masses of inertial-less links included)
+    equals the URDF's sum within config/sim.yaml's massless_link.total_mass_tolerance."""
     tol = sim_params()['massless_link']['total_mass_tolerance']
     expected = parsed.urdf_mass
     if expected <= 0:

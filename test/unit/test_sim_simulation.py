@@ -1,0 +1,111 @@
+"""Simulation: the lockstep loop's order, control and sensor cadences, rate checks, deletes and
+resets."""
+import os
+
+import pytest
+
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.sensors.imu import Imu
+from my_gurdy_description.sim.rig import COURSE_FIXTURE, PACKAGE_ROOT
+from my_gurdy_description.sim.simulation import Simulation, steps_per_period, steps_per_rate
+from my_gurdy_description.sim.world import World
+
+with open(COURSE_FIXTURE) as f:
+    GURDY = f.read()
+
+
+@pytest.fixture
+def sim():
+    world = World()
+    yield Simulation(world)
+    world.close()
+
+
+def test_rate_checks():
+    assert steps_per_period(0.001, 0.001, 'x') == 1
+    assert steps_per_period(0.01, 0.001, 'x') == 10
+    assert steps_per_period(None, 0.001, 'x') == 1
+    assert steps_per_rate(50.0, 0.001, 'x') == 20
+    with pytest.raises(GurdyError, match=r'^x period 0.0015 s is not a multiple of the physics'):
+        steps_per_period(0.0015, 0.001, 'x')
+    with pytest.raises(GurdyError, match='not a multiple'):
+        steps_per_rate(300.0, 0.001, 'x')
+    with pytest.raises(GurdyError, match='must be > 0'):
+        steps_per_period(-1, 0.001, 'x')
+
+
+def test_control_cadence_order_and_time(sim):
+    robot = sim.world.spawn('g', GURDY, pose=((0, 0, 0.2), (0, 0, 0)))
+    calls = []
+    fast = sim.add_control(robot, lambda t, period: calls.append(('fast', t, period)))
+    sim.add_control(robot, lambda t, period: calls.append(('slow', t, period)), period=0.005)
+    assert fast.period == 0.001
+    sim.step(10)
+    assert [c for c in calls if c[0] == 'slow'] == [('slow', 0.0, 0.005), ('slow', 0.005, 0.005)]
+    fast_times = [c[1] for c in calls if c[0] == 'fast']
+    assert fast_times == pytest.approx([k * 0.001 for k in range(10)])
+    assert calls[0][0] == 'fast' and calls[1][0] == 'slow'      # added order within a step
+
+
+def test_control_reads_before_and_writes_after(sim):
+    robot = sim.world.spawn('g', GURDY, pose=((0, 0, 0.3), (0, 0, 0)))
+    joint = robot.joints['head_upperlegM1_joint']
+    seen = []
+
+    def control(t, period):
+        seen.append((t, joint.position))
+        joint.command = -1.0
+    sim.add_control(robot, control)
+    sim.step(1)
+    assert seen == [(0.0, 0.0)] and joint.effort == -1.0     # saturated, reported as applied
+    sim.step(49)
+    assert seen[-1][1] < -0.01                     # the command moved the joint
+    assert joint.velocity < -0.005 and joint.effort == 0.0  # gated while faster than 0.005
+
+
+def test_control_period_from_the_urdf(sim):
+    xml = GURDY.replace('<robotNamespace>/gurdy</robotNamespace></plugin>',
+                        '<robotNamespace>/gurdy</robotNamespace><controlPeriod>0.002'
+                        '</controlPeriod></plugin>')
+    robot = sim.world.spawn('g', xml)
+    assert sim.add_control(robot, lambda t, p: None).period == 0.002
+    bad = xml.replace('0.002</controlPeriod>', '0.0025</controlPeriod>').replace('"gurdy"', '"h"')
+    other = sim.world.spawn('h', bad)
+    with pytest.raises(GurdyError, match="model 'h' control period 0.0025 s is not a multiple"):
+        sim.add_control(other, lambda t, p: None)
+
+
+def test_sensor_cadence_and_stamp(sim):
+    robot = sim.world.spawn('g', GURDY)
+    imu = Imu.from_plugin(robot.gazebo.imus[0], sim.world.time_step)
+    stamps = []
+    sim.add_sensor(robot, imu, lambda t, r: stamps.append((t, r.stamp)))
+    sim.step(350)
+    assert stamps == [(pytest.approx(0.1 * k), pytest.approx(0.1 * k)) for k in (1, 2, 3)]
+
+
+def test_delete_drops_the_hooks(sim):
+    robot = sim.world.spawn('g', GURDY)
+    calls = []
+    sim.add_control(robot, lambda t, p: calls.append(t))
+    sim.add_sensor(robot, Imu('base_link', 0.001), lambda t, r: calls.append(t))
+    sim.step(2)
+    sim.world.delete('g')
+    sim.step(5)
+    assert len(calls) == 4
+    with pytest.raises(GurdyError, match="model 'g' is not in this world"):
+        sim.add_robot(robot)
+
+
+def test_reset_simulation_restarts_the_schedules(sim):
+    robot = sim.world.spawn('g', GURDY)
+    calls, readings = [], []
+    sim.add_control(robot, lambda t, p: calls.append(t), period=0.01)
+    sim.add_sensor(robot, Imu('base_link', 0.001, update_rate=100), lambda t, r: readings.append(t))
+    sim.step(25)
+    sim.world.reset_simulation()
+    calls.clear()
+    readings.clear()
+    sim.step(25)
+    assert calls == pytest.approx([0.0, 0.01, 0.02])
+    assert readings == pytest.approx([0.01, 0.02])
