@@ -15,6 +15,10 @@
   <arg name="z" default="0.18" doc="spawn height (m): Gurdy drops onto its three feet"/>
   <arg name="yaw" default="0.0" doc="spawn heading (rad)"/>
   <arg name="control_config" default="$(find my_gurdy_description)/config/gurdy_control.yaml" doc="controller configuration"/>
+  <arg name="meshes" default="true" doc="xacro model: false = the course's basic geometric model (no dae files)"/>
+  <arg name="yaw_joints" default="false" doc="variant: a yaw joint per leg (xacro arg and its controllers)"/>
+  <arg name="camera_arm" default="false" doc="variant: a pan-tilt camera arm with a camera (xacro arg and its controllers)"/>
+  <arg name="prismatic_feet" default="false" doc="variant: prismatic feet (xacro arg and its controllers)"/>
 
   <include file="$(find my_gurdy_description)/launch/empty_world.launch" if="$(arg start_world)">
     <arg name="paused" value="$(arg paused)"/>
@@ -25,6 +29,10 @@
 
   <include file="$(find my_gurdy_description)/launch/inc/description.launch.xml">
     <arg name="model" value="$(arg model)"/>
+    <arg name="meshes" value="$(arg meshes)"/>
+    <arg name="yaw_joints" value="$(arg yaw_joints)"/>
+    <arg name="camera_arm" value="$(arg camera_arm)"/>
+    <arg name="prismatic_feet" value="$(arg prismatic_feet)"/>
   </include>
 
   <!-- first: spawn the robot -->
@@ -36,5 +44,8 @@
   <include file="$(find my_gurdy_description)/launch/gurdy_control.launch">
     <arg name="namespace" value="$(arg namespace)"/>
     <arg name="control_config" value="$(arg control_config)"/>
+    <arg name="yaw_joints" value="$(arg yaw_joints)"/>
+    <arg name="camera_arm" value="$(arg camera_arm)"/>
+    <arg name="prismatic_feet" value="$(arg prismatic_feet)"/>
   </include>
 </launch>

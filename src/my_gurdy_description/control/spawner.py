@@ -9,8 +9,8 @@ interface." and, unlike upstream, exit code 1), then for /clock when /use_sim_ti
 time is still 0, then for True on --wait-for; loads every controller (a controller argument that
 is a YAML file is loaded onto the parameter server and its top-level keys are spawned, as
 upstream), starts them (STRICT) unless --stopped, and on shutdown stops and unloads them.
---config YAML (this package's addition) names the controllers when none are given: every entry
-with a `type` in the file's section for the controller manager's namespace.
+--config YAML (this package's addition, repeatable) names the controllers when none are given:
+every entry with a `type` in each file's section for the controller manager's namespace.
 --shutdown-timeout is accepted and ignored, as upstream noetic.
 """
 import argparse
@@ -46,8 +46,9 @@ def parse_args(argv):
                         help='wait for controller_manager services indefinitely (same as '
                         '`--timeout 0`)')
     parser.add_argument('--shutdown-timeout', help='DEPRECATED: this argument has no effect.')
-    parser.add_argument('--config', metavar='yaml', help='controller configuration: spawn all '
-                        'of its controllers when no controller is named')
+    parser.add_argument('--config', metavar='yaml', action='append', default=[],
+                        help='controller configuration (repeatable): spawn all of its '
+                        'controllers when no controller is named')
     parser.add_argument('controllers', metavar='controller', nargs='*', help='controllers to load')
     args = parser.parse_args(argv)
     if not args.controllers and not args.config:
@@ -135,7 +136,8 @@ class Spawner:
                 names.append(name)
         if not names:
             manager_ns = rospy.resolve_name(self.prefix).rstrip('/').rsplit('/', 1)[0]
-            names = controllers_in_config(self.args.config, manager_ns)
+            for path in self.args.config:
+                names += [n for n in controllers_in_config(path, manager_ns) if n not in names]
         return names
 
     def wait_for_clock(self):

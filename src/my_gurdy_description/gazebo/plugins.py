@@ -4,15 +4,20 @@
                                updated every controlPeriod in lockstep with physics
   libgazebo_ros_imu.so      -> ImuPlugin: sensor_msgs/Imu on <ns>/<topicName> at updateRate and
                                the std_srvs/Empty <ns>/<serviceName> ("always calibrated")
+  libgazebo_ros_camera.so   -> CameraPlugin: sensor_msgs/Image <ns>/<cameraName>/<imageTopicName>
+  (in <sensor type="camera">)  and sensor_msgs/CameraInfo .../<cameraInfoTopicName> at the
+                               sensor's rate, rendered (CPU) only while someone subscribes
 
 Every plugin object has reset(time) (reset_simulation), joints_set(time, names)
 (set_model_configuration) and shutdown() (delete_model).
 """
 import rospy
-from sensor_msgs.msg import Imu as ImuMsg
+from sensor_msgs.msg import CameraInfo, Image, Imu as ImuMsg
 from std_srvs.srv import Empty, EmptyResponse
 
+from ..errors import GurdyError
 from ..control.ros_manager import RosControllerManager, sim_stamp
+from ..sensors.camera import CameraModel
 from ..sensors.imu import Imu
 
 
@@ -92,6 +97,51 @@ class ImuPlugin(_Plugin):
         self.srv.shutdown()
 
 
+class CameraPlugin(_Plugin):
+    """gazebo_ros_camera: renders the world from a link with sensors.camera.CameraModel."""
+
+    def __init__(self, server, robot, spec):
+        self.sim, self.world, self.robot = server.sim, server.world, robot
+        self.camera = CameraModel.from_record(spec).with_namespace(
+            spec.robot_namespace or robot.namespace)
+        if spec.link not in robot.link_index:
+            raise GurdyError("camera %s: no link '%s'" % (spec.name, spec.link))
+        self.link = spec.link
+        self.image_pub = rospy.Publisher(self.camera.image_topic, Image, queue_size=1)
+        self.info_pub = rospy.Publisher(self.camera.camera_info_topic, CameraInfo, queue_size=1)
+        self.frame_id = self.camera.frame_id()
+        self.info = self._camera_info()
+        period = self.camera.steps_per_update(self.world.time_step) * self.world.time_step
+        self.hook = server.sim.add_control(robot, self.update, period)
+
+    def _camera_info(self):
+        k = self.camera.intrinsics()
+        info = CameraInfo(width=k.width, height=k.height, distortion_model=k.distortion_model)
+        info.D, info.K, info.R, info.P = list(k.D), list(k.K), list(k.R), list(k.P)
+        info.header.frame_id = self.frame_id
+        return info
+
+    def update(self, time, period):
+        stamp = None
+        if self.image_pub.get_num_connections():
+            pixels = self.camera.render_link(self.world.client, self.robot.body_id,
+                                             self.robot.link_index[self.link])
+            stamp = sim_stamp(time)
+            img = Image(height=self.camera.height, width=self.camera.width,
+                        encoding=self.camera.encoding, step=self.camera.step,
+                        data=pixels.tobytes())
+            img.header.stamp, img.header.frame_id = stamp, self.frame_id
+            self.image_pub.publish(img)
+        if self.info_pub.get_num_connections():
+            self.info.header.stamp = stamp or sim_stamp(time)
+            self.info_pub.publish(self.info)
+
+    def shutdown(self):
+        self.sim.remove_hook(self.hook)
+        self.image_pub.unregister()
+        self.info_pub.unregister()
+
+
 def attach_plugins(server, robot):
     """The plugin objects for a freshly spawned robot (its gazebo tags already parsed)."""
     plugins = []
@@ -100,6 +150,8 @@ def attach_plugins(server, robot):
             plugins.append(RosControlPlugin(server, robot))
         for spec in robot.gazebo.imus:
             plugins.append(ImuPlugin(server, robot, spec))
+        for spec in robot.gazebo.cameras:
+            plugins.append(CameraPlugin(server, robot, spec))
     except Exception:
         for plugin in plugins:
             plugin.shutdown()
