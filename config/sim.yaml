@@ -1,6 +1,10 @@
 # Physics defaults of the pybullet stand-in for Gazebo classic (ODE). One place for the simulator's
-# numbers; read by my_gurdy_description.sim.params. Values marked "Gazebo" are Gazebo's defaults;
-# values marked "tuned" were changed from the faithful value after a measurement (see comments).
+# numbers; read by my_gurdy_description.sim.params. Every value here is the faithful one (Gazebo's
+# default, or the pybullet setting that reproduces it); the tuning knobs tried for the course's hop
+# are listed at the end with what each did, none was adopted (see "tuning" below).
+#
+# Figures: python3 -m my_gurdy_description.sim.rig          (drift, step responses, hop sessions)
+#          python3 -m my_gurdy_description.tools.bench_sim  (raw stepping vs the loop)
 
 physics:
   time_step: 0.001            # s (Gazebo: max_step_size 0.001)
@@ -15,10 +19,15 @@ ground:
   # Gazebo's ground_plane surface: ODE mu 100, mu2 50. ODE combines two surfaces' friction with
   # min(); pybullet multiplies them (and caps the product at 10). So the plane gets friction 1 and
   # every link gets min(link mu, ground mu): the product is then exactly ODE's min().
+  # (Robot-robot contacts multiply: 10 x 10 -> capped 10 = ODE's min(10, 10); 10 x 1 -> 10, ODE 1.)
   mu: 100.0
   mu2: 50.0
-  # Gazebo's plane surface has kp 1e12, kd 1 (the ODE defaults): combined with a link's kp/kd as
-  # ODE does (series stiffness, summed damping), which is also what bullet does.
+  # Gazebo's plane surface has kp 1e12, kd 1 (the ODE defaults). Two surfaces combine as in ODE:
+  # series stiffness, summed damping (bullet does the same), and the contact's ERP/CFM follow
+  # ODE's mapping erp = dt kp / (dt kp + kd), cfm = 1 / (dt kp + kd) (bullet: same formulas).
+  # Measured with Gurdy's feet (kp 1000, kd 1000): a spring-damper, as in ODE: at rest each foot
+  # carries 0.327 N and sinks 0.33 mm (= F / kp, checked for kp 100 .. 1e4), approached with a
+  # time constant of ~kd / kp = 1 s (test_sim_physics).
   kp: 1.0e+12
   kd: 1.0
   restitution: 0.0            # Gazebo: restitution_coefficient 0
@@ -31,7 +40,8 @@ link_defaults:
   kd: 1.0
   restitution: 0.0
   # false: links without kp/kd keep bullet's own contact solver settings (contact_erp); true: they
-  # get the ODE default kp 1e12 / kd 1 above, i.e. ERP ~1, CFM ~1e-9.
+  # get the ODE default kp 1e12 / kd 1 above, i.e. ERP ~1, CFM ~1e-9. (No measurable difference for
+  # Gurdy, see tuning.)
   apply_kp_kd: false
 
 contact:
@@ -49,3 +59,19 @@ limits:
   friction_cap: 10.0          # pybullet caps the combined friction at 10 (btManifoldResult)
   # pybullet clamps joint speeds at 100 rad/s by default; Gazebo does not clamp.
   max_joint_velocity: 1000.0  # rad/s
+
+# tuning: the course's hop (init, then 15 hops) with the course's controllers, 22 sessions
+# (c = 0.2 .. 0.7 in 11 steps x the two hop patterns), arrival checks every 0.2 s as the course's
+# mover. Share of sessions with tilt < 30 deg >= 95 % of the time / slowest move:
+#   faithful (this file)                        18/22   0.58 .. 0.65 s (lower legs lifting the body)
+#   solver_iterations 10 / 20 / 100 / 200       ~16/22 (within the chaos), no better
+#   contactSlop 0.001 (ODE's surface layer)     17/22
+#   friction_anchor true                        17/22
+#   apply_kp_kd true (ODE kp/kd on every link)  16/22
+#   ground kp 1e5 / 1e4 / 3e3, ground kd 10/100 no better (and foot kp/kd are the URDF's)
+#   time_step 0.0005                            worse (min upright 52 %), moves up to 1.1 s
+#   max_joint_velocity 20 / 10 / 6             much worse (it also clamps the floating base)
+#   arrival checks every 0.02 s instead of 0.2  14/22: hopping faster is less stable
+# What does help is joint friction, which only the URDF can give (<dynamics friction>, honoured
+# here as in Gazebo: a zero-velocity motor with that max force): 0.05 N m -> 39/42 sessions
+# (21 c values), every move <= 0.47 s; 0.1 N m -> 42/42 but a 0.65 s move. Not applied here.

@@ -32,7 +32,7 @@ def test_gui_without_display_runs_headless(monkeypatch):
     w = World(gui=True)
     try:
         assert not w.gui
-        assert p.getConnectionInfo(w.client)['connectionMethod'] == p.DIRECT
+        assert p.getConnectionInfo(physicsClientId=w.client)['connectionMethod'] == p.DIRECT
     finally:
         w.close()
 
