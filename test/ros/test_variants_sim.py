@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""The variants' joints and camera in the simulation (issue 5)."""
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from gazebo_msgs import msg as gmsg, srv as gsrv
+from sensor_msgs.msg import CameraInfo, Image, JointState
+
+import sim_testing as st
+
+YAW = ['head_upperlegM%d_yaw_joint' % n for n in (1, 2, 3)]
+FEET = ['lowerlegM%d_footM%d_joint' % (n, n) for n in (1, 2, 3)]
+PAN, TILT = 'head_camera_arm_joint', 'camera_arm_tilt_joint'
+
+
+def image():
+    m = rospy.wait_for_message('/gurdy/camera/image_raw', Image, timeout=60)
+    return np.frombuffer(m.data, np.uint8).reshape(m.height, m.width, 3), m
+
+
+class Variants(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_variants_sim')
+        st.Recorder('/gurdy/joint_states', JointState).wait(5)
+        cls.pubs = st.command_publishers(YAW + FEET + [PAN, TILT])
+
+    def hold(self, targets, tolerance, sim_timeout=0.5):
+        for joint, value in targets.items():
+            self.pubs[joint].publish(value)
+        st.wait_joints_at(targets, tolerance=tolerance, sim_timeout=sim_timeout)
+        st.wait_sim(1.0)
+        pos, _ = st.joint_positions()
+        for joint, value in targets.items():
+            self.assertAlmostEqual(pos[joint], value, delta=tolerance, msg=joint)
+
+    def test_1_joint_states_has_every_joint(self):
+        pos, msg = st.joint_positions()
+        self.assertEqual(list(msg.name), sorted(msg.name))
+        for joint in YAW + FEET + [PAN, TILT]:
+            self.assertIn(joint, pos)
+
+    def test_2_yaw_joints_move_and_hold(self):
+        self.hold({j: 0.5 for j in YAW}, 0.1)
+        self.hold({j: -0.3 for j in YAW}, 0.1)
+
+    def test_3_prismatic_feet_move_and_hold(self):
+        self.hold({j: 0.015 for j in FEET}, 0.003)
+        self.hold({j: 0.0 for j in FEET}, 0.003)
+
+    def test_4_camera_arm_moves_and_holds(self):
+        self.hold({PAN: 1.0, TILT: 0.6}, 0.05)
+
+    def test_5_camera_sees_ground_and_follows_arm_and_robot(self):
+        self.hold({PAN: 0.0, TILT: 0.5}, 0.05)
+        first, msg = image()
+        self.assertEqual((msg.width, msg.height, msg.encoding), (160, 120, 'rgb8'))
+        info = rospy.wait_for_message('/gurdy/camera/camera_info', CameraInfo, timeout=30)
+        self.assertAlmostEqual(info.K[0], 160 / (2 * np.tan(1.3962634 / 2)), places=3)
+        # not blank; the lower half (tilted down) is ground, unlike the empty background
+        self.assertGreater(first.std(), 10)
+        lower = first[first.shape[0] // 2:]
+        self.assertGreater(np.mean(np.any(lower != 255, axis=2)), 0.5)
+        self.hold({PAN: 1.5}, 0.05)
+        panned, _ = image()
+        self.assertGreater(np.mean(np.abs(panned.astype(int) - first.astype(int))), 2.0)
+        st.gazebo('pause_physics')()
+        s = st.model_state()
+        ms = gmsg.ModelState(model_name='gurdy', pose=s.pose)
+        ms.pose.position.x += 0.3
+        ms.pose.position.y += 0.2
+        self.assertTrue(st.gazebo('set_model_state', gsrv.SetModelState)(ms).success)
+        st.gazebo('unpause_physics')()
+        st.wait_sim(0.3)
+        moved, _ = image()
+        self.assertGreater(np.mean(np.abs(moved.astype(int) - panned.astype(int))), 2.0)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('my_gurdy_description', 'variants_sim', Variants)
