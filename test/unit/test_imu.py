@@ -7,9 +7,7 @@ import pytest
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors.imu import Imu
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, DEFAULT_SPAWN_Z, GurdyRig
-from my_gurdy_description.sim.simulation import Simulation
-from my_gurdy_description.sim.world import World
+from my_gurdy_description.sim.rig import COURSE_FIXTURE, GurdyRig
 
 Q0 = (0.0, 0.0, 0.0, 1.0)
 YAW90 = sim_math.quaternion_from_rpy(0, 0, math.pi / 2)
@@ -64,7 +62,8 @@ def test_rpy_offset_is_applied_before_the_body_rotation():
 
 def test_noise_is_seeded_and_separate_from_the_clean_value():
     state = (Q0, (0.1, 0.2, 0.3), (0, 0, 0))
-    a, b = Imu('b', 0.001, gaussian_noise=0.05, seed=7), Imu('b', 0.001, gaussian_noise=0.05, seed=7)
+    a = Imu('b', 0.001, gaussian_noise=0.05, seed=7)
+    b = Imu('b', 0.001, gaussian_noise=0.05, seed=7)
     ra = [a.update(k * 0.001, state) for k in range(1, 200)]
     rb = [b.update(k * 0.001, state) for k in range(1, 200)]
     assert ra == rb
@@ -73,7 +72,8 @@ def test_noise_is_seeded_and_separate_from_the_clean_value():
     errors = [r.angular_velocity[0] - 0.1 for r in ra]
     sigma = math.sqrt(sum(e * e for e in errors) / len(errors))
     assert 0.035 < sigma < 0.065 and ra[0].orientation == Q0            # no noise on orientation
-    assert ra[0].angular_velocity_covariance == pytest.approx((0.0025, 0, 0, 0, 0.0025, 0, 0, 0, 0.0025))
+    assert ra[0].angular_velocity_covariance == pytest.approx(
+        (0.0025, 0, 0, 0, 0.0025, 0, 0, 0, 0.0025))
     assert ra[0].orientation_covariance[4] == pytest.approx(0.05 ** 2)
 
 

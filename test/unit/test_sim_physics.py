@@ -1,13 +1,11 @@
 """Gurdy's physical behaviour in the simulator, with the course's controllers (effort
 JointPositionController, pid p 3 i 1 d 0) on urdf/gurdy.urdf (or the course fixture):
 standing drift, step responses, the course's hop, determinism."""
-import math
-
+import pybullet as p
 import pytest
 
 from my_gurdy_description.sim.rig import (LOWER, UPPER, GurdyRig, gurdy_urdf_text,
                                           hop_session, standing_drift, with_joint_friction)
-from my_gurdy_description.sim.world import World
 
 URDF = gurdy_urdf_text()
 
@@ -21,7 +19,6 @@ def test_default_spawn_height_lands_on_the_feet():
     rig = GurdyRig()
     try:
         rig.run(1.0)
-        import pybullet as p
         contacts = p.getContactPoints(rig.robot.body_id, rig.world.ground_id,
                                       physicsClientId=rig.world.client)
         names = {v: k for k, v in rig.robot.link_index.items()}

@@ -1,12 +1,10 @@
 """Simulation: the lockstep loop's order, control and sensor cadences, rate checks, deletes and
 resets."""
-import os
-
 import pytest
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors.imu import Imu
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, PACKAGE_ROOT
+from my_gurdy_description.sim.rig import COURSE_FIXTURE
 from my_gurdy_description.sim.simulation import Simulation, steps_per_period, steps_per_rate
 from my_gurdy_description.sim.world import World
 

@@ -1,12 +1,11 @@
 """World: spawn / delete errors, time = steps * dt, resets, several robots, frames."""
 import math
-import os
 
 import pybullet as p
 import pytest
 
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, DEFAULT_SPAWN_Z, PACKAGE_ROOT
+from my_gurdy_description.sim.rig import COURSE_FIXTURE, DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.world import World
 from my_gurdy_description import sim_math
 

@@ -12,12 +12,9 @@ step); `period` is the hook's period. Periods must be whole multiples of the phy
 <controlPeriod>, else the physics step. Hooks run in the order they were added. The lead's ROS
 node paces this loop against the wall clock; here it runs as fast as it can.
 """
-import logging
 import math
 
 from ..errors import GurdyError
-
-LOG = logging.getLogger(__name__)
 
 
 def steps_per_period(period, time_step, what):
