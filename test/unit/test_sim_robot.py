@@ -16,9 +16,17 @@ with open(COURSE_FIXTURE) as f:
     GURDY = f.read()
 
 
+def frictionless():
+    """The faithful model: no joints.default_friction (these tests check gazebo_ros_control's
+    effort gating and pybullet's own joint behaviour, undisturbed)."""
+    params = sim_params()
+    params['joints']['default_friction'] = 0.0
+    return params
+
+
 @pytest.fixture
 def rig():
-    world = World(gravity=(0, 0, 0))
+    world = World(gravity=(0, 0, 0), params=frictionless())
     robot = world.spawn('j', JOINTS, pose=((0, 0, 3), (0, 0, 0)))
     yield world, robot
     world.close()
@@ -123,6 +131,33 @@ def test_velocity_interface(rig):
         world.step()
     robot.hw.read()
     assert j.velocity == pytest.approx(3.0, rel=1e-3)         # clamped at velocity_limit
+
+
+def test_default_joint_friction_only_where_the_urdf_has_no_dynamics():
+    world = World(gravity=(0, 0, 0))
+    try:
+        robot = world.spawn('j', JOINTS, pose=((0, 0, 3), (0, 0, 0)))
+        default = sim_params()['joints']['default_friction']
+        assert default > 0
+        checked = 0
+        for name, index in robot.joint_index.items():
+            j = robot.joints.get(name)
+            if j is None or j.interface != 'effort' or name in robot.parsed.joint_dynamics:
+                continue
+            # the zero-velocity motor's max force: a push below it does not move the joint
+            want = default
+            checked += 1
+            p.resetJointState(robot.body_id, index, 0.0, 0.0, physicsClientId=world.client)
+            for _ in range(50):
+                robot.hw.read()
+                j.command = 0.5 * want
+                robot.hw.write()
+                world.step()
+            robot.hw.read()
+            assert abs(j.velocity) < 1e-6, name
+        assert checked >= 1
+    finally:
+        world.close()
 
 
 def test_passive_joint_has_urdf_friction(rig):

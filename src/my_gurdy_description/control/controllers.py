@@ -165,7 +165,7 @@ class EffortJointPositionController(Controller):
         return self._command[0]
 
     def starting(self, time):
-        self._command = (self.enforce_joint_limits(self.joint.position), 0.0, False)
+        self._command = (self.enforce_joint_limits(self.joint.take_hold_position()), 0.0, False)
         self.pid.reset()
 
     def update(self, time, period):
@@ -229,7 +229,7 @@ class PositionJointPositionController(ForwardCommandController):
     INTERFACE = INTERFACE_NAMES['position']
 
     def starting(self, time):
-        self.command = self.joint.position
+        self.command = self.joint.take_hold_position()
 
 
 class JointStateController(Controller):

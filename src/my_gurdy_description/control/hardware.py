@@ -41,6 +41,14 @@ class JointData:
     velocity: float = 0.0
     effort: float = 0.0            # the applied (saturated/gated) command, as gazebo_ros_control reports
     command: float = 0.0
+    hold_position: Optional[float] = None  # set_model_configuration's value, until a start
+
+    def take_hold_position(self):
+        """Where a position controller starting now holds the joint: the value the joint was
+        last set to by set_model_configuration (spawn_model -J), once, else its position. This
+        is the fix of gazebo_ros_pkgs #93 (-J positions undone when the controllers start)."""
+        held, self.hold_position = self.hold_position, None
+        return self.position if held is None else held
 
     @property
     def has_position_limits(self):

@@ -207,6 +207,15 @@ class ControllerManager:
         """Restart every running controller (stopping + starting) at the next update()."""
         self._reset_requested = True
 
+    def restart_now(self, time):
+        """Restart every running controller at once (the caller holds the loop still and has
+        read the hardware): they hold the current positions, PIDs zeroed. A command that
+        arrives afterwards, before the next update(), is kept."""
+        self._reset_requested = False
+        for c in self._active:
+            c.stopping(time)
+            c.starting(time)
+
     def reload_libraries(self, force_kill, timeout=0.0):
         """reload_controller_libraries: refuses while controllers are loaded unless force_kill."""
         with self._lock:

@@ -43,18 +43,24 @@ class RosControlPlugin(_Plugin):
     """gazebo_ros_control: a controller manager for the robot's transmissions."""
 
     def __init__(self, server, robot):
-        self.sim = server.sim
+        self.sim, self.robot = server.sim, robot
         self.cm = RosControllerManager(robot.namespace, robot.hw)
         self.hook = server.sim.add_control(robot, self.cm.update)
         rospy.loginfo("model '%s': controller manager in %s (control period %.4f s)",
                       robot.name, ns_join(robot.namespace, 'controller_manager'), self.hook.period)
 
     def reset(self, time):
-        self.cm.reset(time)
+        self._restart(time)
 
     def joints_set(self, time, names):
         # gazebo_ros_pkgs #93 fixed: running controllers restart, holding the new positions.
-        self.cm.reset(time)
+        self._restart(time)
+
+    def _restart(self, time):
+        # Called under the server's lock (the loop is not stepping): restart at once, so that a
+        # command sent after the service returns is not overwritten by the restart.
+        self.robot.hw.read()
+        self.cm.manager.restart_now(time)
 
     def shutdown(self):
         self.sim.remove_hook(self.hook)

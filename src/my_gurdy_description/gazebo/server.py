@@ -196,6 +196,9 @@ class GazeboServer:
             robot.set_joint_positions(dict(zip(req.joint_names, req.joint_positions)))
         except GurdyError as e:
             return gsrv.SetModelConfigurationResponse(False, 'SetModelConfiguration: %s' % e)
+        for name, value in zip(req.joint_names, req.joint_positions):
+            if name in robot.hw.joints:
+                robot.hw.joints[name].hold_position = value
         # gazebo_ros_pkgs #93 fixed: controllers on these joints now hold the new positions.
         for plugin in self.plugins.get(req.model_name, []):
             plugin.joints_set(self.world.time, req.joint_names)
@@ -211,6 +214,9 @@ class GazeboServer:
 
     def reset_simulation(self, req):
         self.world.reset_simulation()
+        for robot in self.world.models.values():
+            for joint in robot.hw.joints.values():
+                joint.hold_position = None
         for plugins in self.plugins.values():
             for plugin in plugins:
                 plugin.reset(self.world.time)

@@ -259,7 +259,8 @@ class Robot:
     def _configure_joints(self):
         cid, body = self.client, self.body_id
         idx = [self.joint_index[j] for j in self.moving_joints]
-        friction = [self.parsed.joint_dynamics.get(j, (0.0, 0.0))[1] for j in self.moving_joints]
+        default = (0.0, float(self.world.params.get('joints', {}).get('default_friction', 0.0)))
+        friction = [self.parsed.joint_dynamics.get(j, default)[1] for j in self.moving_joints]
         if idx:
             p.setJointMotorControlArray(body, idx, p.VELOCITY_CONTROL,
                                         targetVelocities=[0.0] * len(idx), forces=friction,

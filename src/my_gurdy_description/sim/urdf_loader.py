@@ -45,7 +45,7 @@ class ParsedUrdf:
     root_link: str
     parents: Dict[str, str]                     # child link -> parent link
     joint_children: Dict[str, str]              # joint -> child link
-    joint_dynamics: Dict[str, Tuple[float, float]]  # joint -> (damping, friction)
+    joint_dynamics: Dict[str, Tuple[float, float]]  # joint -> (damping, friction), if given
     urdf_mass: float                            # sum of the URDF's <mass> values
     massless_links: List[str]                   # links given massless_link's tiny mass
     warnings: List[str] = field(default_factory=list)
@@ -236,6 +236,8 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             continue
         joints.append(_joint_data(joint, jtype, interfaces.get(jname)))
         dyn = joint.find('dynamics')
+        if dyn is None:
+            continue   # the simulator's joints.default_friction applies (config/sim.yaml)
         dynamics[jname] = (_num(dyn, 'damping', 0.0, "joint '%s' <dynamics>" % jname),
                            _num(dyn, 'friction', 0.0, "joint '%s' <dynamics>" % jname))
 

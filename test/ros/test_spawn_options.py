@@ -1,0 +1,120 @@
+#!/usr/bin/env python3
+"""spawn_model's command line against the world: -J sticks, duplicates fail, two robots,
+and the same command script gives the same joint_states twice."""
+import os
+import subprocess
+import time
+import unittest
+
+import rosparam
+import rospkg
+import rospy
+import rostest
+from sensor_msgs.msg import JointState
+
+import sim_testing as st
+
+PKG = rospkg.RosPack().get_path('my_gurdy_description')
+CONFIG = rosparam.load_file(os.path.join(PKG, 'config', 'gurdy_control.yaml'))[0][0]['gurdy']
+
+
+def spawn_model(*args):
+    return subprocess.run(['rosrun', 'my_gurdy_description', 'spawn_model', '-urdf', '-param',
+                           'robot_description'] + list(args), capture_output=True, text=True,
+                          timeout=120)
+
+
+def start_controllers(ns):
+    rospy.set_param('/' + ns, CONFIG)
+    return subprocess.Popen(['rosrun', 'my_gurdy_description', 'spawner', '--namespace', '/' + ns,
+                             '--timeout', '60'] + list(CONFIG), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+
+
+class SpawnOptions(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_spawn_options')
+        cls.spawners = []
+
+    @classmethod
+    def tearDownClass(cls):
+        for p in cls.spawners:
+            p.terminate()
+            p.wait(30)
+
+    def test_1_initial_joints_stick(self):
+        out = spawn_model('-model', 'g1', '-robot_namespace', '/g1', '-z', '0.2',
+                          '-J', 'head_upperlegM1_joint', '-0.8', '-J', 'upperlegM1_lowerlegM1_joint', '0.5')
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.spawners.append(start_controllers('g1'))
+        st.Recorder('/g1/joint_states', JointState).wait(5)
+        st.wait_sim(2.0)
+        pos, _ = st.joint_positions('/g1')
+        self.assertAlmostEqual(pos['head_upperlegM1_joint'], -0.8, delta=0.1)
+        self.assertAlmostEqual(pos['upperlegM1_lowerlegM1_joint'], 0.5, delta=0.1)
+
+    def test_2_duplicate_and_bad_input_exit_1(self):
+        out = spawn_model('-model', 'g1', '-robot_namespace', '/g1')
+        self.assertEqual(out.returncode, 1)
+        self.assertIn('already exists', out.stderr)
+        self.assertNotIn('Traceback', out.stderr)
+        out = spawn_model('-model', 'g9', '-J', 'no_such_joint', '1.0')
+        self.assertEqual(out.returncode, 1)
+        self.assertNotIn('Traceback', out.stderr)
+        out = subprocess.run(['rosrun', 'my_gurdy_description', 'spawn_model', '-urdf', '-file',
+                              '/nonexistent.urdf', '-model', 'g8'], capture_output=True, text=True, timeout=60)
+        self.assertEqual(out.returncode, 1)
+        self.assertIn('/nonexistent.urdf', out.stderr)
+
+    def test_3_two_robots_in_one_world(self):
+        out = spawn_model('-model', 'g2', '-robot_namespace', '/g2', '-x', '0.5', '-z', '0.2')
+        self.assertEqual(out.returncode, 0, out.stderr)
+        self.spawners.append(start_controllers('g2'))
+        st.Recorder('/g2/joint_states', JointState).wait(5)
+        g1_before, _ = st.joint_positions('/g1')
+        pubs = st.command_publishers(['head_upperlegM2_joint'], ns='/g2')
+        pubs['head_upperlegM2_joint'].publish(-1.0)
+        st.wait_joints_at({'head_upperlegM2_joint': -1.0}, ns='/g2')
+        g1_after, _ = st.joint_positions('/g1')
+        self.assertAlmostEqual(g1_after['head_upperlegM2_joint'], g1_before['head_upperlegM2_joint'], delta=0.05)
+        self.assertGreater(st.model_state('g2').pose.position.x, 0.4)
+
+    def run_script(self, ns):
+        """Paused: reset, send commands; then run 1.5 s of sim and record joint_states."""
+        pause, unpause = st.gazebo('pause_physics'), st.gazebo('unpause_physics')
+        pause()
+        st.gazebo('reset_simulation')()
+        pubs = st.command_publishers(['head_upperlegM1_joint', 'upperlegM1_lowerlegM1_joint'], ns=ns)
+        pubs['head_upperlegM1_joint'].publish(-1.2)
+        pubs['upperlegM1_lowerlegM1_joint'].publish(-1.0)
+        time.sleep(0.5)   # delivered while paused
+        rec = st.Recorder(ns + '/joint_states', JointState)
+        unpause()
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            msgs = list(rec.msgs)
+            if msgs and msgs[-1].header.stamp.to_sec() >= 1.5:
+                break
+            time.sleep(0.01)
+        pause()
+        rec.unregister()
+        for p in pubs.values():
+            p.unregister()
+        return {m.header.stamp.to_nsec(): tuple(m.position) for m in rec.msgs
+                if m.header.stamp.to_sec() <= 1.5}
+
+    def test_4_same_script_same_joint_states(self):
+        a = self.run_script('/g1')
+        b = self.run_script('/g1')
+        common = sorted(set(a) & set(b))
+        self.assertGreater(len(common), 60)   # 50 Hz over 1.5 s, both runs
+        self.assertGreater(abs(a[common[-1]][0] - a[common[0]][0]), 0.5)  # it really moved
+        for stamp in common:
+            self.assertEqual(a[stamp], b[stamp], 'differs at t=%.3f' % (stamp * 1e-9))
+        st.gazebo('unpause_physics')()
+
+
+if __name__ == '__main__':
+    rostest.rosrun('my_gurdy_description', 'spawn_options', SpawnOptions)
