@@ -21,7 +21,7 @@ rostest: setup
 
 ## demo: the main job
 demo: setup
-	@$(ENV) bash scripts/demo.sh $(ARGS)
+	@$(ENV) python3 -m my_gurdy_description.tools.demo $(ARGS)
 
 ## urdf: regenerate urdf/gurdy.urdf from urdf/gurdy.urdf.xacro (fails clearly on a broken xacro)
 urdf: setup

@@ -1,0 +1,226 @@
+"""Pictures of a Recording, rendered headless: the run replayed into a pybullet DIRECT client.
+
+`Replay(urdf_path)` loads the URDF (package:// meshes resolved as the simulator does, link colours
+set from the URDF materials, since TinyRenderer ignores a .dae's own colours) on a checkered
+ground; `pose(base_pos, base_quat, joints)` puts it in a recorded state; `render(target, ...)`
+draws it with ER_TINY_RENDERER. `write_gif` replays a Recording with a camera following the
+base; `write_still` draws one pose larger. Every pybullet call names its physicsClientId.
+"""
+import math
+import os
+import tempfile
+
+import numpy as np
+import pybullet as p
+from PIL import Image, ImageDraw
+
+from my_gurdy_description.description.urdf_model import load_urdf
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.sim import urdf_loader
+from my_gurdy_description.sim_math import tilt_from_quaternion
+
+BACKGROUND = (0.93, 0.95, 0.98)           # sky colour behind the ground
+GROUND = ((222, 226, 232), (196, 203, 214))   # the two checker colours
+CHECKER = 0.05                            # m, a checker square (Gurdy is ~0.15 m across)
+FOLLOW_SMOOTHING = 0.4                    # s, time constant of the camera following the base
+
+
+class Replay:
+    """A pybullet DIRECT client holding the robot of `urdf_path` on a checkered ground."""
+
+    def __init__(self, urdf_path):
+        self.model = load_urdf(urdf_path)
+        with open(urdf_path, encoding='utf-8') as f:
+            parsed = urdf_loader.parse_urdf(f.read())
+        self.cid = p.connect(p.DIRECT)
+        if self.cid < 0:
+            raise GurdyError('cannot connect to pybullet')
+        try:
+            with urdf_loader.written(parsed) as path:
+                self.body = p.loadURDF(path, useFixedBase=False, physicsClientId=self.cid)
+            self._ground()
+        except p.error as exc:
+            self.close()
+            raise GurdyError('cannot load %s into pybullet: %s' % (urdf_path, exc)) from None
+        self.joint_index, self.link_index = {}, {self.model.root_link: -1}
+        for i in range(p.getNumJoints(self.body, physicsClientId=self.cid)):
+            info = p.getJointInfo(self.body, i, physicsClientId=self.cid)
+            self.joint_index[info[1].decode()] = i
+            self.link_index[info[12].decode()] = i
+        self._colour_links()
+        dyn = p.getDynamicsInfo(self.body, -1, physicsClientId=self.cid)
+        self._inertial = (dyn[3], dyn[4])          # base inertial frame in the link frame
+
+    def _ground(self):
+        cid = self.cid
+        half = 5.0
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[half, half, 0.001],
+                                     visualFramePosition=[0, 0, -0.001], physicsClientId=cid)
+        self.ground = p.createMultiBody(baseMass=0, baseVisualShapeIndex=visual, physicsClientId=cid)
+        squares = int(round(2 * half / CHECKER))
+        cells = (np.add.outer(np.arange(squares), np.arange(squares)) % 2).astype(bool)
+        tex = np.where(cells[..., None], GROUND[1], GROUND[0]).astype(np.uint8)
+        fd, path = tempfile.mkstemp(prefix='gurdy_ground_', suffix='.png')
+        os.close(fd)
+        try:
+            Image.fromarray(tex).resize((squares * 4, squares * 4), Image.NEAREST).save(path)
+            texture = p.loadTexture(path, physicsClientId=cid)
+        finally:
+            os.remove(path)
+        p.changeVisualShape(self.ground, -1, textureUniqueId=texture, rgbaColor=[1, 1, 1, 1],
+                            physicsClientId=cid)
+
+    def _colour_links(self):
+        for link in self.model.links.values():
+            index = self.link_index.get(link.name)
+            for visual in link.visuals[:1]:
+                rgba = self.model.materials.get(visual.material) if visual.material else None
+                if rgba and index is not None:
+                    p.changeVisualShape(self.body, index, rgbaColor=list(rgba), physicsClientId=self.cid)
+
+    def pose(self, base_pos, base_quat, joints):
+        """Put the robot's root link frame at (base_pos, base_quat) and the joints at {name: rad}."""
+        pos, orn = p.multiplyTransforms(base_pos, base_quat, *self._inertial, physicsClientId=self.cid)
+        p.resetBasePositionAndOrientation(self.body, pos, orn, physicsClientId=self.cid)
+        for name, value in joints.items():
+            if name in self.joint_index and math.isfinite(value):
+                p.resetJointState(self.body, self.joint_index[name], value, physicsClientId=self.cid)
+
+    def render(self, target, size=(320, 240), distance=0.45, yaw=35.0, pitch=-25.0, fov=50.0):
+        """RGB image (H, W, 3) uint8 of the scene seen looking at `target` (x, y, z)."""
+        width, height = size
+        view = p.computeViewMatrixFromYawPitchRoll(list(target), distance, yaw, pitch, 0, 2,
+                                                   physicsClientId=self.cid)
+        proj = p.computeProjectionMatrixFOV(fov, width / height, 0.01, 20.0, physicsClientId=self.cid)
+        _, _, rgba, _, _ = p.getCameraImage(
+            width, height, viewMatrix=view, projectionMatrix=proj, renderer=p.ER_TINY_RENDERER,
+            shadow=1, lightDirection=[0.4, 0.3, 1.0], lightAmbientCoeff=0.55,
+            lightDiffuseCoeff=0.45, lightSpecularCoeff=0.05, flags=p.ER_NO_SEGMENTATION_MASK,
+            physicsClientId=self.cid)
+        rgb = np.asarray(rgba, np.uint8).reshape(height, width, 4)[:, :, :3]
+        return _sky(rgb, np.asarray(rgba, np.uint8).reshape(height, width, 4)[:, :, 3])
+
+    def close(self):
+        if self.cid >= 0:
+            p.disconnect(physicsClientId=self.cid)
+            self.cid = -1
+
+
+def _sky(rgb, alpha):
+    """Pixels nothing was drawn on (TinyRenderer leaves its clear colour) get the sky colour."""
+    out = rgb.copy()
+    out[alpha == 0] = (np.asarray(BACKGROUND) * 255).astype(np.uint8)
+    return out
+
+
+# ----------------------------------------------------------------------------------- sampling
+def interpolate(t_samples, values, t):
+    """values (N, k) linearly interpolated at times t (M,) -> (M, k); held beyond the ends."""
+    values = np.asarray(values, float)
+    return np.stack([np.interp(t, t_samples, values[:, j]) for j in range(values.shape[1])], axis=1)
+
+
+def interpolate_quats(t_samples, quats, t):
+    """Quaternions (N, 4) at times t: nearest-neighbour blend, normalised (samples are dense)."""
+    q = np.asarray(quats, float).copy()
+    for i in range(1, len(q)):                 # keep consecutive samples in the same hemisphere
+        if np.dot(q[i], q[i - 1]) < 0:
+            q[i] = -q[i]
+    out = interpolate(t_samples, q, t)
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def follow(t, xy, tau=FOLLOW_SMOOTHING):
+    """A camera target that follows the points xy (M, 2) at times t smoothly (first-order lag)."""
+    out = np.empty_like(xy)
+    out[0] = xy[0]
+    for i in range(1, len(t)):
+        a = 1.0 - math.exp(-(t[i] - t[i - 1]) / tau)
+        out[i] = out[i - 1] + a * (xy[i] - out[i - 1])
+    return out
+
+
+def frame_times(start, end, fps, speed):
+    """Sim times of the frames: `fps` frames per second of GIF, `speed` sim s per GIF s."""
+    if not (fps > 0 and speed > 0):
+        raise GurdyError('fps and speed must be > 0')
+    if end <= start:
+        raise GurdyError('nothing recorded to render (sim %.3f .. %.3f s)' % (start, end))
+    return np.arange(start, end, speed / fps)
+
+
+def states_at(recording, times):
+    """(base_pos (M, 3), base_quat (M, 4), [{joint: rad}] * M) of a Recording at sim times."""
+    bt, bpos, bquat = recording.base_arrays()
+    jt, jq = recording.joints_array()
+    if len(bt) < 2 or len(jt) < 2:
+        raise GurdyError('the recording has too few samples to replay (%d poses, %d joint states)'
+                         % (len(bt), len(jt)))
+    pos, quat = interpolate(bt, bpos, times), interpolate_quats(bt, bquat, times)
+    q = interpolate(jt, np.nan_to_num(jq), times)
+    joints = [dict(zip(recording.joint_names, row)) for row in q]
+    return pos, quat, joints
+
+
+# ----------------------------------------------------------------------------------- pictures
+def _label(image, lines):
+    img = Image.fromarray(image)
+    draw = ImageDraw.Draw(img)
+    y = 3
+    for text in lines:
+        draw.text((5, y), text, fill=(30, 34, 40))
+        y += 12
+    return np.asarray(img)
+
+
+def _caption(recording, t, t0, speed, quat):
+    move = recording.move_at(t)
+    tilt = math.degrees(tilt_from_quaternion(quat))
+    first = 't = %5.2f s (sim)   x%g speed' % (t - t0, speed)
+    return [first, '%s   tilt %2.0f deg' % (move.name if move else 'settling', tilt)]
+
+
+def render_frames(recording, urdf_path, fps=20.0, speed=0.5, size=(320, 240), lead=0.3, tail=0.5):
+    """The run (its session, from `lead` s before to `tail` s after) as a list of RGB frames."""
+    start, end = recording.session or (recording.base_t[0], recording.base_t[-1])
+    t_last = min(end + tail, recording.base_t[-1], recording.joint_t[-1])
+    times = frame_times(max(start - lead, recording.base_t[0], recording.joint_t[0]), t_last, fps, speed)
+    pos, quat, joints = states_at(recording, times)
+    target = follow(times, pos[:, :2])
+    replay = Replay(urdf_path)
+    try:
+        frames = []
+        for i, t in enumerate(times):
+            replay.pose(pos[i], quat[i], joints[i])
+            image = replay.render((target[i, 0], target[i, 1], 0.04), size=size)
+            frames.append(_label(image, _caption(recording, t, start, speed, quat[i])))
+        return frames
+    finally:
+        replay.close()
+
+
+def write_gif(frames, path, fps=20.0):
+    """An endlessly looping GIF of RGB frames; one shared palette keeps the colours steady."""
+    images = [Image.fromarray(f) for f in frames]
+    palette = images[len(images) // 2].quantize(colors=255, method=Image.Quantize.MEDIANCUT)
+    quantized = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
+    quantized[0].save(path, save_all=True, append_images=quantized[1:], loop=0,
+                      duration=int(round(1000.0 / fps)), optimize=False, disposal=1)
+    return path
+
+
+def write_still(recording, urdf_path, path, t=None, size=(640, 480)):
+    """A PNG of the robot at sim time t (default: the end of the init sequence, standing)."""
+    if t is None:
+        init = [m for m in recording.moves if m.name.startswith('init')]
+        t = init[-1].start + init[-1].duration if init else recording.joint_t[-1]
+    pos, quat, joints = states_at(recording, np.array([t]))
+    replay = Replay(urdf_path)
+    try:
+        replay.pose(pos[0], quat[0], joints[0])
+        image = replay.render((pos[0, 0], pos[0, 1], pos[0, 2] * 0.6), size=size, distance=0.32,
+                              yaw=30.0, pitch=-22.0, fov=45.0)
+    finally:
+        replay.close()
+    Image.fromarray(image).save(path)
+    return path

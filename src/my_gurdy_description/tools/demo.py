@@ -1,0 +1,259 @@
+"""`make demo`: Gurdy hops in the simulation, headless; numbers and pictures at the end.
+
+    python3 -m my_gurdy_description.tools.demo [--fast | --real-time] [--out DIR] [--fps F]
+        [--speed S] [--no-pictures] [--from-recording JSON] [gurdy_joint_mover options]
+
+A private ROS master, spawn_gurdy.launch (real_time_factor 0 with --fast, the default; 1 with
+--real-time; its output in OUT/demo_sim.log), then the joint mover in this process (any
+gurdy_joint_mover option: --mode, --hops, --angle-change, --seed, ...; default init + 15 hops),
+recording joint_states, the base pose (get_model_state at 50 Hz sim) and every command. It prints a
+line per move (wall clock, sim time), then the summary (moves, time per move, upright share, end
+tilt, distance, real-time factor) and writes to OUT (build/artifacts): demo_hop.gif (the run
+replayed in pybullet from a camera following the robot), demo_still.png, demo_joints.png
+(commanded vs measured joint angles) and demo_recording.json (--from-recording redraws from it).
+Exit 1 when a move did not arrive, Gurdy ended upside down, or anything failed.
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.record.recording import MoveRecord, Recording
+from my_gurdy_description.record.stats import run_stats
+
+PACKAGE_ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
+DEFAULT_OUT = os.path.join(PACKAGE_ROOT, 'build', 'artifacts')
+DEFAULT_URDF = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
+LOG_FORMAT = '[${severity}] [${walltime:%H:%M:%S}${time:}] ${message}'   # [INFO] [wall, sim]
+READY_TIMEOUT = 120.0       # wall s for the simulation to publish joint_states
+TAIL = 0.5                  # sim s recorded after the last move (the robot settles)
+FILES = {'gif': 'demo_hop.gif', 'still': 'demo_still.png', 'plot': 'demo_joints.png',
+         'recording': 'demo_recording.json', 'sim_log': 'demo_sim.log'}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise GurdyError(message)
+
+
+def build_parser():
+    p = _Parser(prog='make demo ARGS=...', description=__doc__.split('\n\n')[0],
+                epilog='Other options go to gurdy_joint_mover (rosrun my_gurdy_description '
+                       'gurdy_joint_mover --help), e.g. --mode hop --hops 15 --angle-change 0.4 --seed 3.')
+    speed = p.add_mutually_exclusive_group()
+    speed.add_argument('--fast', dest='real_time', action='store_false',
+                       help='simulate as fast as possible (real_time_factor 0; the default)')
+    speed.add_argument('--real-time', dest='real_time', action='store_true',
+                       help='simulate at real time (real_time_factor 1)')
+    p.set_defaults(real_time=False)
+    p.add_argument('--out', default=DEFAULT_OUT, metavar='DIR', help='where the files go (%(default)s)')
+    p.add_argument('--urdf', default=DEFAULT_URDF, metavar='URDF', help='model for the pictures')
+    p.add_argument('--fps', type=float, default=20.0, help='GIF frames per second (20)')
+    p.add_argument('--speed', type=float, default=0.5,
+                   help='GIF playback speed, sim s per GIF s (0.5: slow motion, the hops are quick)')
+    p.add_argument('--size', default='320x240', metavar='WxH', help='GIF frame size (320x240)')
+    p.add_argument('--no-pictures', action='store_true', help='numbers only')
+    p.add_argument('--from-recording', metavar='JSON',
+                   help='no simulation: summary and pictures from a saved demo_recording.json')
+    return p
+
+
+def parse_args(argv):
+    args, mover_argv = build_parser().parse_known_args(argv)
+    try:
+        width, height = (int(v) for v in args.size.lower().split('x'))
+    except ValueError:
+        raise GurdyError('--size must be WxH, e.g. 320x240, got %r' % args.size) from None
+    if width < 16 or height < 16 or not (args.fps > 0 and args.speed > 0):
+        raise GurdyError('--size must be at least 16x16, --fps and --speed > 0')
+    args.size = (width, height)
+    if '--loop' in mover_argv:
+        raise GurdyError('--loop never ends; the demo needs a session that does')
+    if not any(a.startswith('--wait-timeout') for a in mover_argv):
+        mover_argv += ['--wait-timeout', '60']
+    return args, mover_argv
+
+
+def say(text):
+    print('demo: %s' % text, flush=True)
+
+
+# ----------------------------------------------------------------------------------- simulation
+def start_simulation(real_time, log_path):
+    command = ['roslaunch', 'my_gurdy_description', 'spawn_gurdy.launch', 'gui:=false',
+               'real_time_factor:=%s' % ('1.0' if real_time else '0')]
+    say('starting the simulation: %s (output in %s)' % (' '.join(command), log_path))
+    log = open(log_path, 'w')
+    try:
+        return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    finally:
+        log.close()
+
+
+def wait_sim_time_param(proc, log_path, timeout=READY_TIMEOUT):
+    """Wait until the launch has set /use_sim_time (a node started before it runs on wall time)."""
+    import rosgraph
+    master, started = rosgraph.Master('/gurdy_demo'), time.monotonic()
+    while not master.hasParam('/use_sim_time'):
+        if proc.poll() is not None:
+            raise GurdyError('the simulation exited with code %d; see %s' % (proc.returncode, log_path))
+        if time.monotonic() - started > timeout:
+            raise GurdyError('/use_sim_time not set within %.0f s; see %s' % (timeout, log_path))
+        time.sleep(0.1)
+
+
+def wait_ready(proc, log_path, timeout=READY_TIMEOUT):
+    """Wait until /gurdy/joint_states comes (the robot is spawned, its controllers run)."""
+    import rospy
+    from sensor_msgs.msg import JointState
+    started = time.monotonic()
+    while time.monotonic() - started < timeout:
+        if proc.poll() is not None:
+            raise GurdyError('the simulation exited with code %d; see %s' % (proc.returncode, log_path))
+        try:
+            rospy.wait_for_message('/gurdy/joint_states', JointState, timeout=1.0)
+            say('Gurdy is spawned and its controllers run (%.1f s wall)' % (time.monotonic() - started))
+            return
+        except rospy.ROSException:
+            continue
+    raise GurdyError('no /gurdy/joint_states within %.0f s; see %s' % (timeout, log_path))
+
+
+# ----------------------------------------------------------------------------------- session
+def recording_mover(mover_args):
+    """A JointMoverNode whose every send is also recorded (with the sim time)."""
+    import rospy
+    from my_gurdy_description.gait.ros_mover import JointMoverNode
+    from my_gurdy_description.record.ros_recorder import RosRecorder
+
+    class RecordingMover(JointMoverNode):
+        def __init__(self, args):
+            super().__init__(args)
+            self.recorder = RosRecorder(self.table.names, {j.name: (j.lower, j.upper)
+                                                           for j in self.table.joints},
+                                        namespace=self.ns)
+            self.first_send = None           # (sim, wall) of the first command
+
+        def send(self, targets):
+            now = rospy.get_time()
+            if self.first_send is None:
+                self.first_send = (now, time.time())
+            self.recorder.command(now, targets)
+            super().send(targets)
+
+    return RecordingMover(mover_args)
+
+
+def attach_moves(recording, results):
+    """MoveRecords from the mover's results, started where the sent targets changed."""
+    starts = recording.move_starts()
+    if len(starts) != len(results):          # two moves in a row with the same targets
+        starts, t = [], recording.commands[0][0] if recording.commands else 0.0
+        for r in results:
+            starts.append(t)
+            t += r.duration
+    recording.moves = [MoveRecord(r.name, s, r.duration, r.arrived) 
+                       for r, s in zip(results, starts)]
+
+
+def run_session(mover_argv, real_time, log_path):
+    """Simulation up, mover session recorded, simulation down; returns (Recording, error or None)."""
+    import rospy
+    from my_gurdy_description.gait import ros_mover
+    from my_gurdy_description.tools import ros_master, screenshot
+
+    mover_args = ros_mover.parse_args(mover_argv)
+    os.environ.pop('ROS_MASTER_URI', None)                 # always a private master
+    os.environ.setdefault('ROSCONSOLE_FORMAT', LOG_FORMAT)
+    with ros_master.ensure() as uri:
+        say('private ROS master at %s' % uri)
+        sim = start_simulation(real_time, log_path)
+        try:
+            wait_sim_time_param(sim, log_path)
+            rospy.init_node('gurdy_demo', disable_signals=True)     # now on sim time
+            wait_ready(sim, log_path)
+            mover = recording_mover(mover_args)
+            mover.recorder.start()
+            say('moving (log lines: [level] [wall clock, sim time s])')
+            error = None
+            try:
+                summary = mover.run_session()
+            except GurdyError as exc:
+                error, summary = str(exc), None
+            end = (rospy.get_time(), time.time())
+            _let_sim_run(TAIL)
+            recording = mover.recorder.stop()
+            if mover.first_send:
+                recording.session = (mover.first_send[0], end[0])
+                recording.wall = (mover.first_send[1], end[1])
+            attach_moves(recording, summary.results if summary else [])
+            recording.info = {'mover_args': mover_argv, 'real_time': real_time,
+                              'seed': mover.seed, 'error': error or mover.recorder.error}
+            return recording, error
+        finally:
+            rospy.signal_shutdown('demo done')
+            screenshot.stop_process_group(sim)
+
+
+def _let_sim_run(seconds, wall_cap=10.0):
+    import rospy
+    start, wall = rospy.get_time(), time.monotonic()
+    while rospy.get_time() < start + seconds and time.monotonic() - wall < wall_cap:
+        time.sleep(0.01)
+
+
+# ----------------------------------------------------------------------------------- output
+def make_pictures(recording, args):
+    from my_gurdy_description.record import plot, render
+    paths = {k: os.path.join(args.out, v) for k, v in FILES.items()}
+    started = time.monotonic()
+    frames = render.render_frames(recording, args.urdf, fps=args.fps, speed=args.speed,
+                                  size=args.size)
+    render.write_gif(frames, paths['gif'], fps=args.fps)
+    say('wrote %s (%d frames, %dx%d, %g fps, x%g speed) in %.1f s'
+        % (paths['gif'], len(frames), args.size[0], args.size[1], args.fps, args.speed,
+           time.monotonic() - started))
+    say('wrote %s' % render.write_still(recording, args.urdf, paths['still']))
+    say('wrote %s' % plot.write_plot(recording, paths['plot']))
+
+
+def _main(argv):
+    args, mover_argv = parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    started = time.monotonic()
+    if args.from_recording:
+        recording, error = Recording.load(args.from_recording), None
+    else:
+        recording, error = run_session(mover_argv, args.real_time,
+                                       os.path.join(args.out, FILES['sim_log']))
+        recording.save(os.path.join(args.out, FILES['recording']))
+    stats = run_stats(recording)
+    if not args.no_pictures and recording.session:
+        make_pictures(recording, args)
+    print('\n=== Gurdy demo summary ===')
+    for line in stats.lines():
+        print('  ' + line)
+    print('  wall time of the demo: %.1f s' % (time.monotonic() - started))
+    failures = ([error] if error else []) + \
+        (['not every move arrived'] if not stats.all_arrived else []) + \
+        (['Gurdy ended upside down'] if stats.upside_down else [])
+    if failures:
+        raise GurdyError('the run failed: %s' % '; '.join(failures))
+
+
+def main(argv=None):
+    try:
+        _main(sys.argv[1:] if argv is None else list(argv))
+    except GurdyError as exc:
+        print('demo: error: %s' % exc, file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print('demo: interrupted', file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
