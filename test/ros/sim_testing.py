@@ -11,6 +11,8 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Empty
 
 WALL_TIMEOUT = 60.0
+JOINTS = ['head_upperlegM%d_joint' % n for n in (1, 2, 3)] + \
+    ['upperlegM%d_lowerlegM%d_joint' % (n, n) for n in (1, 2, 3)]
 
 
 class Recorder:

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest: the controller manager's ROS API (over test/ros/fake_sim.py's in-memory robot)."""
+"""rostest: the controller manager's ROS API, on the real simulation."""
 import math
 import subprocess
 import time

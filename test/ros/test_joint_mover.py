@@ -1,15 +1,24 @@
 #!/usr/bin/env python3
-"""gurdy_joint_mover as a user runs it (rosrun), against fake_joint_sim.py: exit codes, a line per
-move, the summary, the joints named on a timeout, clear messages when nothing is there."""
+"""gurdy_joint_mover as a user runs it (rosrun), against the real simulation: exit codes, a line
+per move, the summary, the joints named on a timeout, clear messages when nothing is there."""
 import subprocess
 import unittest
 
 import rospy
 import rostest
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Bool, Float64
+from std_msgs.msg import Float64
+from std_srvs.srv import Empty
+
+import sim_testing as st
 
 PKG = 'my_gurdy_description'
+STUCK = '/gurdy/upperlegM2_lowerlegM2_joint_position_controller/pid'
+
+
+def dynparam(ctrl_pid, p):
+    subprocess.run(['rosrun', 'dynamic_reconfigure', 'dynparam', 'set', ctrl_pid, 'p', str(p)],
+                   check=True, timeout=60)
 
 
 def mover(*args, timeout=120):
@@ -51,11 +60,22 @@ class JointMover(unittest.TestCase):
         self.assertIn('[2/2] random_2: arrived in ', out)
 
     def test_stuck_joint_is_named_and_exit_1(self):
-        rc, out = mover('--namespace', '/stuckbot/gurdy', '--mode', 'init', '--timeout', '1.5')
+        # at init's first pose, then p = 0.001: the knee's effort (< 0.002 N m) never beats the
+        # joint friction, so that knee is stuck at 0
+        pubs = st.command_publishers(st.JOINTS)
+        for joint in st.JOINTS:
+            pubs[joint].publish(-1.55 if joint.startswith('head_') else 0.0)
+        st.wait_joints_at({j: (-1.55 if j.startswith('head_') else 0.0) for j in st.JOINTS},
+                          sim_timeout=2.0)
+        dynparam(STUCK, 0.001)
+        try:
+            rc, out = mover('--mode', 'init', '--timeout', '1.5')
+        finally:
+            dynparam(STUCK, 3.0)
         self.assertEqual(rc, 1, out)
         self.assertIn('[1/2] init_upper: arrived', out)
         self.assertIn('[2/2] init_lower: NOT ARRIVED after 1.5', out)
-        self.assertIn('upperlegM2_lowerlegM2_joint off by 1.5', out)
+        self.assertIn('upperlegM2_lowerlegM2_joint off by 1.', out)
         self.assertIn('summary: moves: 2 done, 1 arrived, 1 timed out', out)
         self.assertNotIn('upperlegM1_lowerlegM1_joint off by', out)
 
@@ -67,17 +87,19 @@ class JointMover(unittest.TestCase):
                       '/nobody/gurdy/joint_states (is joint_state_controller running?)', out)
 
     def test_simulation_paused_mid_session_is_an_error_with_the_summary(self):
-        pause = rospy.Publisher('/fake_joint_sim/pause', Bool, queue_size=1, latch=True)
+        rospy.wait_for_service('/gazebo/pause_physics', 30)
+        pause = rospy.ServiceProxy('/gazebo/pause_physics', Empty)
+        unpause = rospy.ServiceProxy('/gazebo/unpause_physics', Empty)
         proc = subprocess.Popen(['rosrun', PKG, 'gurdy_joint_mover', '--hops', '15', '--wait-timeout', '2'],
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
         try:
             out = ''
             while '[2/17]' not in out and proc.poll() is None:     # pause once it is moving
                 out += proc.stdout.readline()
-            pause.publish(Bool(True))
+            pause()
             out += proc.communicate(timeout=60)[0]
         finally:
-            pause.publish(Bool(False))
+            unpause()
             if proc.poll() is None:
                 proc.kill()
         self.assertEqual(proc.returncode, 1, out)

@@ -6,7 +6,7 @@ import pytest
 from my_gurdy_description.control.controllers import (
     EffortJointEffortController, EffortJointPositionController, JointStateController,
     PositionJointPositionController)
-from my_gurdy_description.control.fake_hw import FakeRobotHW
+from fake_hw import FakeRobotHW
 from my_gurdy_description.control.hardware import JointData
 from my_gurdy_description.errors import GurdyError
 
@@ -53,6 +53,22 @@ def test_effort_position_holds_current_position_on_start():
     assert c.command == 0.7
     c.update(0.001, DT)
     assert hw.joint('knee').command == pytest.approx(0.0)
+
+
+def test_effort_position_starts_at_the_set_configuration_once():
+    """gazebo_ros_pkgs #93 fixed: a joint set by set_model_configuration (spawn_model -J) is
+    held there by the controller that starts next, even if it drifted meanwhile; once."""
+    hw = robot()
+    knee = hw.joint('knee')
+    knee.hold_position, knee.position = -1.2, -0.9
+    c = effort_position(hw, 'knee')
+    c.starting(0.0)
+    assert c.command == -1.2
+    assert knee.hold_position is None
+    c.update(0.001, DT)
+    assert knee.command == pytest.approx(3.0 * (-1.2 + 0.9))
+    c.starting(0.002)              # a later restart holds where the joint is
+    assert c.command == -0.9
 
 
 def test_effort_position_start_outside_limits_holds_the_limit():

@@ -3,7 +3,7 @@ import threading
 
 import pytest
 
-from my_gurdy_description.control.fake_hw import FakeRobotHW
+from fake_hw import FakeRobotHW
 from my_gurdy_description.control.hardware import JointData
 from my_gurdy_description.control.manager import BEST_EFFORT, STRICT, ControllerManager
 
@@ -180,6 +180,22 @@ def test_reset_restarts_running_controllers(mgr):
     for k in range(1, 30):
         mgr.update(k * DT, DT)
     assert jsc.published == published + 1      # publishing again right after time went back
+
+
+def test_restart_now_keeps_a_command_sent_after_it(mgr):
+    """reset_simulation restarts at once, so a command sent right after the reset (while
+    paused) is the one the first update uses (the same script gives the same run)."""
+    mgr.load('hip_ctrl')
+    switch(mgr, ['hip_ctrl'], [])
+    hip = mgr.controller('hip_ctrl')
+    hip.set_command(-1.0)
+    mgr.update(DT, DT)
+    mgr.hw.joint('hip').position = -0.3
+    mgr.restart_now(0.0)
+    assert hip.command == -0.3
+    hip.set_command(-0.8)
+    mgr.update(0.0, DT)
+    assert hip.command == -0.8
 
 
 def test_reload_libraries(mgr):

@@ -4,7 +4,7 @@ Each joint is a unit inertia with viscous damping, integrated by write(): effort
 accelerate by (command - damping*velocity) / inertia, position joints jump to the target and
 velocity joints take it. No limits are enforced: that is the simulator's job.
 """
-from .hardware import INTERFACES, JointData, RobotHW
+from my_gurdy_description.control.hardware import INTERFACES, JointData, RobotHW
 
 INERTIA = 0.01    # kg m^2
 DAMPING = 0.1     # N m s / rad
