@@ -4,6 +4,8 @@
                                updated every controlPeriod in lockstep with physics
   libgazebo_ros_imu.so      -> ImuPlugin: sensor_msgs/Imu on <ns>/<topicName> at updateRate and
                                the std_srvs/Empty <ns>/<serviceName> ("always calibrated")
+  libgazebo_ros_p3d.so      -> P3dPlugin: nav_msgs/Odometry (ground truth) of <bodyName> on
+                               <ns>/<topicName> at updateRate, in <frameName> (world)
   libgazebo_ros_camera.so   -> CameraPlugin: sensor_msgs/Image <ns>/<cameraName>/<imageTopicName>
   (in <sensor type="camera">)  and sensor_msgs/CameraInfo .../<cameraInfoTopicName> at the
                                sensor's rate, rendered (CPU) only while someone subscribes
@@ -11,10 +13,14 @@
 Every plugin object has reset(time) (reset_simulation), joints_set(time, names)
 (set_model_configuration) and shutdown() (delete_model).
 """
+import random
+
 import rospy
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Imu as ImuMsg
 from std_srvs.srv import Empty, EmptyResponse
 
+from .. import sim_math
 from ..errors import GurdyError
 from ..control.ros_manager import RosControllerManager, sim_stamp
 from ..sensors.camera import CameraModel
@@ -103,6 +109,57 @@ class ImuPlugin(_Plugin):
         self.srv.shutdown()
 
 
+class P3dPlugin(_Plugin):
+    """gazebo_ros_p3d: the body's world pose and velocities as nav_msgs/Odometry (frame_id =
+    frameName, child_frame_id = bodyName, covariances gaussianNoise^2, noise on the twist)."""
+
+    def __init__(self, server, robot, spec):
+        self.sim, self.robot, self.spec = server.sim, robot, spec
+        if spec.frame_name not in ('world', '/world', 'map', '/map', ''):
+            raise GurdyError('p3d %s: frameName %s: only the world frame is supported'
+                             % (spec.name, spec.frame_name))
+        robot.link_state(spec.body_name)   # GurdyError for an unknown body, at spawn
+        ns = spec.robot_namespace or robot.namespace
+        self.pub = rospy.Publisher(ns_join(ns, spec.topic_name or 'odom'), Odometry, queue_size=1)
+        self.offset_q = sim_math.quaternion_from_rpy(*spec.rpy_offset)
+        self.multiply = sim_math.quaternion_multiply
+        self.gauss = random.Random(0).gauss
+        self.msg = Odometry()
+        self.msg.header.frame_id = spec.frame_name or 'world'
+        self.msg.child_frame_id = spec.body_name
+        cov = [0.0] * 36
+        for i in range(6):
+            cov[7 * i] = spec.gaussian_noise ** 2
+        self.msg.pose.covariance = cov
+        self.msg.twist.covariance = list(cov)
+        time_step = server.world.time_step
+        period = (max(1, int(round(1.0 / (spec.update_rate * time_step)))) * time_step
+                  if spec.update_rate > 0 else time_step)
+        self.hook = server.sim.add_control(robot, self.update, period)
+
+    def update(self, time, period):
+        if self.pub.get_num_connections() == 0:
+            return
+        spec, m, g = self.spec, self.msg, self.gauss
+        pos, q, lin, ang = self.robot.link_state(spec.body_name)
+        noise = spec.gaussian_noise
+        m.header.stamp = sim_stamp(time)
+        pp, po = m.pose.pose.position, m.pose.pose.orientation
+        pp.x, pp.y, pp.z = (c + o for c, o in zip(pos, spec.xyz_offset))
+        po.x, po.y, po.z, po.w = self.multiply(self.offset_q, q)
+        tl, ta = m.twist.twist.linear, m.twist.twist.angular
+        if noise:
+            lin = tuple(v + g(0, noise) for v in lin)
+            ang = tuple(v + g(0, noise) for v in ang)
+        tl.x, tl.y, tl.z = lin
+        ta.x, ta.y, ta.z = ang
+        self.pub.publish(m)
+
+    def shutdown(self):
+        self.sim.remove_hook(self.hook)
+        self.pub.unregister()
+
+
 class CameraPlugin(_Plugin):
     """gazebo_ros_camera: renders the world from a link with sensors.camera.CameraModel."""
 
@@ -156,6 +213,8 @@ def attach_plugins(server, robot):
             plugins.append(RosControlPlugin(server, robot))
         for spec in robot.gazebo.imus:
             plugins.append(ImuPlugin(server, robot, spec))
+        for spec in robot.gazebo.p3ds:
+            plugins.append(P3dPlugin(server, robot, spec))
         for spec in robot.gazebo.cameras:
             plugins.append(CameraPlugin(server, robot, spec))
     except Exception:
