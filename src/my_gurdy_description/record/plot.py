@@ -56,7 +56,11 @@ def write_plot(recording, path, title='Gurdy: commanded vs measured joint angles
     ax.plot(bt[inside] - t0, tilts_deg(bquat[inside]), color='#2ca02c', lw=1.2, label='base tilt')
     ax.axhline(UPRIGHT_DEG, color='0.4', ls='--', lw=1, label='%.0f deg' % UPRIGHT_DEG)
     ax.set_xlim(-lead, t_end - t0)
-    ax.set_ylim(bottom=0)
+    ax.set_ylim(0, max(UPRIGHT_DEG * 1.5, ax.get_ylim()[1]))
+    for move in recording.moves:          # the move names along the top of the tilt panel
+        ax.text(move.start - t0, 0.97, move.name.replace('init_', 'init ').replace('hop_', 'hop '),
+                transform=ax.get_xaxis_transform(), rotation=90, va='top', ha='left', fontsize=6,
+                color='0.35')
     ax.set_ylabel('deg', fontsize=8)
     ax.set_xlabel('sim time (s) from the first move', fontsize=9)
     ax.tick_params(labelsize=8)

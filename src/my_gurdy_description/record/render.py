@@ -86,7 +86,7 @@ class Replay:
             if name in self.joint_index and math.isfinite(value):
                 p.resetJointState(self.body, self.joint_index[name], value, physicsClientId=self.cid)
 
-    def render(self, target, size=(320, 240), distance=0.45, yaw=35.0, pitch=-25.0, fov=50.0):
+    def render(self, target, size=(320, 240), distance=0.38, yaw=35.0, pitch=-25.0, fov=50.0):
         """RGB image (H, W, 3) uint8 of the scene seen looking at `target` (x, y, z)."""
         width, height = size
         view = p.computeViewMatrixFromYawPitchRoll(list(target), distance, yaw, pitch, 0, 2,
@@ -130,13 +130,14 @@ def interpolate_quats(t_samples, quats, t):
     return out / np.linalg.norm(out, axis=1, keepdims=True)
 
 
-def follow(t, xy, tau=FOLLOW_SMOOTHING):
-    """A camera target that follows the points xy (M, 2) at times t smoothly (first-order lag)."""
-    out = np.empty_like(xy)
-    out[0] = xy[0]
+def follow(t, points, tau=FOLLOW_SMOOTHING):
+    """A camera target that follows `points` (M, k) at times t smoothly (first-order lag)."""
+    points = np.asarray(points, float)
+    out = np.empty_like(points)
+    out[0] = points[0]
     for i in range(1, len(t)):
         a = 1.0 - math.exp(-(t[i] - t[i - 1]) / tau)
-        out[i] = out[i - 1] + a * (xy[i] - out[i - 1])
+        out[i] = out[i - 1] + a * (points[i] - out[i - 1])
     return out
 
 
@@ -164,13 +165,14 @@ def states_at(recording, times):
 
 # ----------------------------------------------------------------------------------- pictures
 def _label(image, lines):
-    img = Image.fromarray(image)
-    draw = ImageDraw.Draw(img)
-    y = 3
-    for text in lines:
-        draw.text((5, y), text, fill=(30, 34, 40))
-        y += 12
-    return np.asarray(img)
+    """The lines written top left on a light band."""
+    img = Image.fromarray(image).convert('RGBA')
+    band = Image.new('RGBA', img.size, (0, 0, 0, 0))
+    draw = ImageDraw.Draw(band)
+    draw.rectangle((0, 0, img.size[0], 4 + 12 * len(lines)), fill=(255, 255, 255, 170))
+    for i, text in enumerate(lines):
+        draw.text((5, 3 + 12 * i), text, fill=(25, 28, 34, 255))
+    return np.asarray(Image.alpha_composite(img, band).convert('RGB'))
 
 
 def _caption(recording, t, t0, speed, quat):
@@ -186,13 +188,13 @@ def render_frames(recording, urdf_path, fps=20.0, speed=0.5, size=(320, 240), le
     t_last = min(end + tail, recording.base_t[-1], recording.joint_t[-1])
     times = frame_times(max(start - lead, recording.base_t[0], recording.joint_t[0]), t_last, fps, speed)
     pos, quat, joints = states_at(recording, times)
-    target = follow(times, pos[:, :2])
+    target = follow(times, pos)                # x, y and (half) the height, smoothed
     replay = Replay(urdf_path)
     try:
         frames = []
         for i, t in enumerate(times):
             replay.pose(pos[i], quat[i], joints[i])
-            image = replay.render((target[i, 0], target[i, 1], 0.04), size=size)
+            image = replay.render((target[i, 0], target[i, 1], 0.02 + 0.4 * target[i, 2]), size=size)
             frames.append(_label(image, _caption(recording, t, start, speed, quat[i])))
         return frames
     finally:
