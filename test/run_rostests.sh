@@ -6,7 +6,7 @@ export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
 export ROS_HOME="$PWD/build/.ros_home"
 results="$PWD/build/test_results"
 logs="$PWD/build/test_logs"
-rm -rf "$results" "$logs"; mkdir -p "$results" "$logs"
+mkdir -p "$results" "$logs"   # each test overwrites its own files: runs may overlap
 shopt -s nullglob
 tests=(test/ros/*.test)
 [[ -n "${ROSTEST_ONLY:-}" ]] && tests=(test/ros/${ROSTEST_ONLY}.test)
