@@ -110,6 +110,8 @@ class Recording:
             data['moves'] = [MoveRecord(**m) for m in data.get('moves', [])]
             data['commands'] = [(t, targets) for t, targets in data.get('commands', [])]
             data['limits'] = {k: tuple(v) for k, v in data.get('limits', {}).items()}
+            for key in ('base_pos', 'base_quat'):
+                data[key] = [tuple(v) for v in data.get(key, [])]
             for key in ('session', 'wall'):
                 data[key] = tuple(data[key]) if data.get(key) else None
             return cls(**data)
