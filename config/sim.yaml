@@ -58,12 +58,13 @@ massless_link:
 joints:
   # The one tuning adopted (issue 4: the course's hop with the course's controllers must arrive in
   # <= 0.5 s per move and stay upright; the faithful model gets 18/22 sessions and 0.58 s, see
-  # "tuning" below). A small Coulomb friction in every actuated joint whose URDF gives no
-  # <dynamics>: a zero-velocity motor with this max torque (N m; 5 % of the 1 N m effort limit),
-  # standing in for the servo gearbox friction the course's URDF leaves out. The URDF's own
-  # <dynamics friction> wins where given. Measured: 39/42 hop sessions upright, every move
-  # <= 0.47 s, step responses <= 0.35 s, standing drift unchanged. 0 restores the faithful model.
-  default_friction: 0.05
+  # "tuning" below). A small Coulomb friction in every joint whose URDF gives no <dynamics>: a
+  # zero-velocity motor whose max torque (force) is this share of the joint's effort limit,
+  # standing in for the servo gearbox friction the course's URDF leaves out (Gurdy's legs: 5 % of
+  # 1 N m = 0.05 N m). The URDF's own <dynamics friction> wins where given. Measured on the legs:
+  # 39/42 hop sessions upright, every move <= 0.47 s, step responses <= 0.35 s, standing drift
+  # unchanged. 0 restores the faithful model.
+  default_friction_share: 0.05
 
 limits:
   friction_cap: 10.0          # pybullet caps the combined friction at 10 (btManifoldResult)
@@ -85,4 +86,4 @@ limits:
 # What does help is joint friction, which only the URDF can give (<dynamics friction>, honoured
 # here as in Gazebo: a zero-velocity motor with that max force): 0.05 N m -> 39/42 sessions
 # (21 c values), every move <= 0.47 s; 0.1 N m -> 42/42 but a 0.65 s move. Adopted as
-# joints.default_friction above, without touching the course's URDF.
+# joints.default_friction_share above, without touching the course's URDF.

@@ -17,10 +17,10 @@ with open(COURSE_FIXTURE) as f:
 
 
 def frictionless():
-    """The faithful model: no joints.default_friction (these tests check gazebo_ros_control's
+    """The faithful model: no joints.default_friction_share (these tests check gazebo_ros_control's
     effort gating and pybullet's own joint behaviour, undisturbed)."""
     params = sim_params()
-    params['joints']['default_friction'] = 0.0
+    params['joints']['default_friction_share'] = 0.0
     return params
 
 
@@ -137,15 +137,15 @@ def test_default_joint_friction_only_where_the_urdf_has_no_dynamics():
     world = World(gravity=(0, 0, 0))
     try:
         robot = world.spawn('j', JOINTS, pose=((0, 0, 3), (0, 0, 0)))
-        default = sim_params()['joints']['default_friction']
-        assert default > 0
+        share = sim_params()['joints']['default_friction_share']
+        assert share > 0
         checked = 0
         for name, index in robot.joint_index.items():
             j = robot.joints.get(name)
             if j is None or j.interface != 'effort' or name in robot.parsed.joint_dynamics:
                 continue
             # the zero-velocity motor's max force: a push below it does not move the joint
-            want = default
+            want = share * j.effort_limit
             checked += 1
             p.resetJointState(robot.body_id, index, 0.0, 0.0, physicsClientId=world.client)
             for _ in range(50):

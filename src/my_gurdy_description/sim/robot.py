@@ -259,8 +259,11 @@ class Robot:
     def _configure_joints(self):
         cid, body = self.client, self.body_id
         idx = [self.joint_index[j] for j in self.moving_joints]
-        default = (0.0, float(self.world.params.get('joints', {}).get('default_friction', 0.0)))
-        friction = [self.parsed.joint_dynamics.get(j, default)[1] for j in self.moving_joints]
+        share = float(self.world.params['joints']['default_friction_share'])
+        limits = {j.name: j.effort_limit for j in self.parsed.joints}
+        friction = [self.parsed.joint_dynamics[j][1] if j in self.parsed.joint_dynamics
+                    else share * limits.get(j, 0.0) if math.isfinite(limits.get(j, 0.0)) else 0.0
+                    for j in self.moving_joints]
         if idx:
             p.setJointMotorControlArray(body, idx, p.VELOCITY_CONTROL,
                                         targetVelocities=[0.0] * len(idx), forces=friction,

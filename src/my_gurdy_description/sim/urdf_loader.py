@@ -237,7 +237,7 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
         joints.append(_joint_data(joint, jtype, interfaces.get(jname)))
         dyn = joint.find('dynamics')
         if dyn is None:
-            continue   # the simulator's joints.default_friction applies (config/sim.yaml)
+            continue   # the simulator's joints.default_friction_share applies (config/sim.yaml)
         dynamics[jname] = (_num(dyn, 'damping', 0.0, "joint '%s' <dynamics>" % jname),
                            _num(dyn, 'friction', 0.0, "joint '%s' <dynamics>" % jname))
 
