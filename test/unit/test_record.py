@@ -107,3 +107,13 @@ def test_an_empty_recording_says_n_a():
     s = run_stats(Recording(list(JOINTS)))
     assert s.samples == 0 and s.upright_share is None and not s.all_arrived
     assert 'n/a' in '\n'.join(s.lines())
+
+
+def test_sim_schedule_every_period_no_burst_after_a_stall_restarts_after_a_reset():
+    from my_gurdy_description.record.ros_recorder import SimSchedule
+    s = SimSchedule(0.02)
+    taken = [t for t in [i * 0.005 for i in range(17)] if s.due(round(t, 3))]
+    assert taken == pytest.approx([0.0, 0.02, 0.04, 0.06, 0.08])
+    assert s.due(1.0) and not s.due(1.01) and s.due(1.02)      # after a stall: from the new time on
+    assert s.due(0.5)                                           # time went back (a reset)
+    assert not s.due(0.51)

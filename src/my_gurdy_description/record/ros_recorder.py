@@ -1,16 +1,36 @@
 """Fill a Recording from a live simulation: joint_states, the base pose, what a mover sends.
 
-The base pose is polled with /gazebo/get_model_state every `period` s of sim time (its stamp is the
-sim time of the step it saw): /gazebo/model_states would come every 1 ms step.
+The base pose comes every `period` s of sim time, from one of two sources:
+* 'service' polls /gazebo/get_model_state (stamped with the sim time of the step it saw); cheap,
+  but in fast mode a call can wait up to ~60 ms wall for the server's stepping lock, which leaves
+  gaps of a few tenths of a sim second;
+* 'topic' takes /gazebo/model_states (every 1 ms step while subscribed: about halves the fast
+  mode's speed) at the arrival sim time (within a few ms), one message per period: no gaps.
 """
 import threading
 
 import rospy
+from gazebo_msgs.msg import ModelStates
 from gazebo_msgs.srv import GetModelState
 from sensor_msgs.msg import JointState
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.record.recording import Recording
+
+
+class SimSchedule:
+    """Samples every `period` s of sim time: due(t) says whether one is due at t (and books the next
+    one); after a stall it does not burst to catch up, after time went back it starts again."""
+
+    def __init__(self, period):
+        self.period, self.next = period, None
+
+    def due(self, t):
+        if self.next is not None and self.next - 2 * self.period < t < self.next:
+            return False
+        on_time = self.next is not None and self.next <= t < self.next + self.period
+        self.next = self.next + self.period if on_time else t + self.period
+        return True
 
 
 class RosRecorder:
@@ -19,27 +39,49 @@ class RosRecorder:
     ROS API:
       Subscribes  NS/joint_states (sensor_msgs/JointState)
       Calls       /gazebo/get_model_state (gazebo_msgs/GetModelState), every `period` sim s
+                  (source 'service'), or
+      Subscribes  /gazebo/model_states (gazebo_msgs/ModelStates) (source 'topic')
     Commands are added by the caller (`command(t, targets)`), e.g. from a mover's send().
     """
 
-    def __init__(self, joint_names, limits=None, namespace='/gurdy', model='gurdy', period=0.02):
+    SOURCES = ('service', 'topic')
+
+    def __init__(self, joint_names, limits=None, namespace='/gurdy', model='gurdy', period=0.02,
+                 source='service'):
         if not period > 0:
             raise GurdyError('the base pose period must be > 0')
+        if source not in self.SOURCES:
+            raise GurdyError('base pose source must be one of %s, got %r' % (', '.join(self.SOURCES), source))
         self.recording = Recording(list(joint_names), dict(limits or {}))
-        self.ns, self.model, self.period = namespace, model, period
+        self.ns, self.model, self.source = namespace, model, source
+        self._schedule = SimSchedule(period)
         self._lock = threading.Lock()
         self._stop = threading.Event()
-        self._thread = None
-        self._sub = None
+        self._thread = self._sub = self._states_sub = self._state = None
         self.error = None
 
     def start(self, wait=30.0):
-        rospy.wait_for_service('/gazebo/get_model_state', timeout=wait)
-        self._state = rospy.ServiceProxy('/gazebo/get_model_state', GetModelState, persistent=True)
         self._sub = rospy.Subscriber(self.ns + '/joint_states', JointState, self._on_joints,
                                      queue_size=50)
+        if self.source == 'topic':
+            self._states_sub = rospy.Subscriber('/gazebo/model_states', ModelStates,
+                                                self._on_model_states, queue_size=1)
+            return
+        rospy.wait_for_service('/gazebo/get_model_state', timeout=wait)
+        self._state = rospy.ServiceProxy('/gazebo/get_model_state', GetModelState, persistent=True)
         self._thread = threading.Thread(target=self._poll, name='base_pose', daemon=True)
         self._thread.start()
+
+    def _on_model_states(self, msg):
+        t = rospy.get_time()
+        if self.model not in msg.name or not self._schedule.due(t):
+            return
+        self._add_pose(t, msg.pose[msg.name.index(self.model)])
+
+    def _add_pose(self, t, pose):
+        p, o = pose.position, pose.orientation
+        with self._lock:
+            self.recording.add_base(t, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w))
 
     def _on_joints(self, msg):
         with self._lock:
@@ -51,12 +93,8 @@ class RosRecorder:
 
     def _poll(self):
         cond = rospy.rostime.get_rostime_cond()
-        due = rospy.get_time()
         while not self._stop.is_set() and not rospy.is_shutdown():
-            now = rospy.get_time()
-            if now < due - self.period:          # time went back (a reset): start again
-                due = now
-            if now < due:
+            if not self._schedule.due(rospy.get_time()):
                 with cond:
                     cond.wait(0.05)
                 continue
@@ -67,20 +105,15 @@ class RosRecorder:
                     self.error = 'get_model_state failed: %s' % exc
                 return
             if resp.success:
-                p, o = resp.pose.position, resp.pose.orientation
-                with self._lock:
-                    self.recording.add_base(resp.header.stamp.to_sec(), (p.x, p.y, p.z),
-                                            (o.x, o.y, o.z, o.w))
-            due += self.period
-            if due < now:                        # fell behind (fast mode): skip, do not burst
-                due = now + self.period
+                self._add_pose(resp.header.stamp.to_sec(), resp.pose)
 
     def stop(self):
         self._stop.set()
         if self._thread is not None:
             self._thread.join(timeout=5)
-        if self._sub is not None:
-            self._sub.unregister()
-        if getattr(self, '_state', None) is not None:
+        for sub in (self._sub, self._states_sub):
+            if sub is not None:
+                sub.unregister()
+        if self._state is not None:
             self._state.close()
         return self.recording

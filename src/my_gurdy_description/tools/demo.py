@@ -54,6 +54,9 @@ def build_parser():
     p.add_argument('--speed', type=float, default=0.5,
                    help='GIF playback speed, sim s per GIF s (0.5: slow motion, the hops are quick)')
     p.add_argument('--size', default='320x240', metavar='WxH', help='GIF frame size (320x240)')
+    p.add_argument('--poses', choices=('topic', 'service'), default='topic',
+                   help='base pose from /gazebo/model_states (topic: every 20 ms sim, the default; '
+                        'slows fast mode) or get_model_state (service: cheaper, gaps in fast mode)')
     p.add_argument('--no-pictures', action='store_true', help='numbers only')
     p.add_argument('--from-recording', metavar='JSON',
                    help='no simulation: summary and pictures from a saved demo_recording.json')
@@ -122,7 +125,7 @@ def wait_ready(proc, log_path, timeout=READY_TIMEOUT):
 
 
 # ----------------------------------------------------------------------------------- session
-def recording_mover(mover_args):
+def recording_mover(mover_args, poses):
     """A JointMoverNode whose every send is also recorded (with the sim time)."""
     import rospy
     from my_gurdy_description.gait.ros_mover import JointMoverNode
@@ -133,7 +136,7 @@ def recording_mover(mover_args):
             super().__init__(args)
             self.recorder = RosRecorder(self.table.names, {j.name: (j.lower, j.upper)
                                                            for j in self.table.joints},
-                                        namespace=self.ns)
+                                        namespace=self.ns, source=poses)
             self.first_send = None           # (sim, wall) of the first command
 
         def send(self, targets):
@@ -158,7 +161,7 @@ def attach_moves(recording, results):
                        for r, s in zip(results, starts)]
 
 
-def run_session(mover_argv, real_time, log_path):
+def run_session(mover_argv, real_time, log_path, poses):
     """Simulation up, mover session recorded, simulation down; returns (Recording, error or None)."""
     import rospy
     from my_gurdy_description.gait import ros_mover
@@ -174,7 +177,7 @@ def run_session(mover_argv, real_time, log_path):
             wait_sim_time_param(sim, log_path)
             rospy.init_node('gurdy_demo', disable_signals=True)     # now on sim time
             wait_ready(sim, log_path)
-            mover = recording_mover(mover_args)
+            mover = recording_mover(mover_args, poses)
             mover.recorder.start()
             say('moving (log lines: [level] [wall clock, sim time s])')
             error = None
@@ -227,7 +230,7 @@ def _main(argv):
         recording, error = Recording.load(args.from_recording), None
     else:
         recording, error = run_session(mover_argv, args.real_time,
-                                       os.path.join(args.out, FILES['sim_log']))
+                                       os.path.join(args.out, FILES['sim_log']), args.poses)
         recording.save(os.path.join(args.out, FILES['recording']))
     stats = run_stats(recording)
     if not args.no_pictures and recording.session:
