@@ -418,4 +418,13 @@
       <gaussianNoise>0</gaussianNoise>
     </plugin>
   </gazebo>
+  <gazebo>
+    <plugin filename="libgazebo_ros_p3d.so" name="gazebo_ros_p3d">
+      <updateRate>50.0</updateRate>
+      <robotNamespace>/gurdy</robotNamespace>
+      <bodyName>base_link</bodyName>
+      <topicName>odom</topicName>
+      <frameName>world</frameName>
+    </plugin>
+  </gazebo>
 </robot>

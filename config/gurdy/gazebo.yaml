@@ -40,6 +40,17 @@ imu:
   update_rate: 10.0
   always_on: true
 
+# Ground truth (issue 6): libgazebo_ros_p3d.so on base_link -> nav_msgs/Odometry on /gurdy/odom at
+# 50 Hz, pose and twist in the world frame (what the walking benchmark measures with).
+p3d:
+  plugin_name: gazebo_ros_p3d
+  filename: libgazebo_ros_p3d.so
+  robot_namespace: /gurdy
+  body_name: base_link
+  topic_name: odom
+  frame_name: world
+  update_rate: 50.0
+
 # camera_arm (issue 5): the Gazebo camera sensor on camera_link with the libgazebo_ros_camera.so
 # plugin. Topics: <robotNamespace>/<cameraName>/<imageTopicName> = /gurdy/camera/image_raw and
 # /gurdy/camera/camera_info. A small image at 10 Hz, for CPU rendering (pybullet's TinyRenderer).

@@ -215,4 +215,12 @@ def test_imu_block_exactly_as_the_course(model):
         ('robotNamespace', '/gurdy'), ('topicName', 'imu/data'), ('serviceName', 'imu/service'),
         ('bodyName', 'base_link'), ('gaussianNoise', '0'), ('rpyOffsets', '0 0 0'),
         ('updateRate', '10.0'), ('alwaysOn', 'true'), ('gaussianNoise', '0'))
-    assert len(model.plugins()) == 2
+    assert len(model.plugins()) == 3
+
+
+def test_p3d_ground_truth_block(model):
+    (p3d,) = model.plugins('libgazebo_ros_p3d.so')
+    assert p3d.name == 'gazebo_ros_p3d'
+    assert p3d.params == (
+        ('updateRate', '50.0'), ('robotNamespace', '/gurdy'), ('bodyName', 'base_link'),
+        ('topicName', 'odom'), ('frameName', 'world'))

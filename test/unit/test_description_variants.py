@@ -338,4 +338,4 @@ def test_camera_sensor_block(arm):
     assert float(sensor.get('camera/clip/near')) > box[0] / 2
     # and the frame it names exists in the robot (the leading slash only stops the tf prefix)
     assert plugin.get('frameName').lstrip('/') in arm.links
-    assert len(arm.plugins()) == 3   # ros_control, IMU, camera
+    assert len(arm.plugins()) == 4   # ros_control, IMU, p3d, camera

@@ -52,6 +52,7 @@
       <xacro:gurdy_gazebo_link link="base_link" role="base_link"/>
       <xacro:gurdy_gazebo_link link="head_link" role="head_link"/>
       <xacro:gurdy_imu/>
+      <xacro:gurdy_p3d/>
     </xacro:if>
   </xacro:macro>
 </robot>

@@ -3,7 +3,8 @@
      appears twice, as in the course; upstream gazebo_ros_imu reads `rpyOffset` (singular) and
      ignores `rpyOffsets` and `alwaysOn`.
      The camera_arm variant's camera (gazebo.yaml: camera): a Gazebo <sensor type="camera"> with the
-     libgazebo_ros_camera.so plugin, as the gazebo_ros tutorials write it. -->
+     libgazebo_ros_camera.so plugin, as the gazebo_ros tutorials write it.
+     Ground truth (gazebo.yaml: p3d): libgazebo_ros_p3d.so, base_link's world pose on /gurdy/odom. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:macro name="gurdy_imu">
     <xacro:property name="imu" value="${gurdy_sim.imu}"/>
@@ -18,6 +19,19 @@
         <updateRate>${imu.update_rate}</updateRate>
         <alwaysOn>${str(imu.always_on).lower()}</alwaysOn>
         <gaussianNoise>${imu.gaussian_noise}</gaussianNoise>
+      </plugin>
+    </gazebo>
+  </xacro:macro>
+
+  <xacro:macro name="gurdy_p3d">
+    <xacro:property name="p3d" value="${gurdy_sim.p3d}"/>
+    <gazebo>
+      <plugin name="${p3d.plugin_name}" filename="${p3d.filename}">
+        <updateRate>${p3d.update_rate}</updateRate>
+        <robotNamespace>${p3d.robot_namespace}</robotNamespace>
+        <bodyName>${p3d.body_name}</bodyName>
+        <topicName>${p3d.topic_name}</topicName>
+        <frameName>${p3d.frame_name}</frameName>
       </plugin>
     </gazebo>
   </xacro:macro>
