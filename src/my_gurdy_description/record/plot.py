@@ -65,7 +65,7 @@ def write_plot(recording, path, title='Gurdy: commanded vs measured joint angles
     ax.set_xlabel('sim time (s) from the first move', fontsize=9)
     ax.tick_params(labelsize=8)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc='upper right')
+    ax.legend(fontsize=8, loc='upper left', bbox_to_anchor=(1.005, 1.0))
     fig.suptitle(title, fontsize=11)
     fig.savefig(path, bbox_inches='tight')
     plt.close(fig)

@@ -177,9 +177,12 @@ def _label(image, lines):
 
 def _caption(recording, t, t0, speed, quat):
     move = recording.move_at(t)
+    if recording.session and t > recording.session[1]:
+        what = 'done'
+    else:
+        what = move.name if move else 'settling'
     tilt = math.degrees(tilt_from_quaternion(quat))
-    first = 't = %5.2f s (sim)   x%g speed' % (t - t0, speed)
-    return [first, '%s   tilt %2.0f deg' % (move.name if move else 'settling', tilt)]
+    return ['t = %5.2f s (sim)   x%g speed' % (t - t0, speed), '%s   tilt %2.0f deg' % (what, tilt)]
 
 
 def render_frames(recording, urdf_path, fps=20.0, speed=0.5, size=(320, 240), lead=0.3, tail=0.5):
