@@ -1,21 +1,31 @@
 """Fill a Recording from a live simulation: joint_states, the base pose, what a mover sends.
 
-The base pose comes every `period` s of sim time, from one of two sources:
-* 'service' polls /gazebo/get_model_state (stamped with the sim time of the step it saw); cheap,
-  but in fast mode a call can wait up to ~60 ms wall for the server's stepping lock, which leaves
-  gaps of a few tenths of a sim second;
-* 'topic' takes /gazebo/model_states (every 1 ms step while subscribed: about halves the fast
-  mode's speed) at the arrival sim time (within a few ms), one message per period: no gaps.
+The base pose comes from one of three sources:
+* 'odom': NS/odom, the URDF's gazebo_ros_p3d ground truth of base_link (50 Hz sim, stamped);
+* 'topic': /gazebo/model_states (every 1 ms step while subscribed: about halves the fast mode's
+  speed), kept every `period` s of sim time at its arrival time (within a few ms);
+* 'service': /gazebo/get_model_state polled every `period` s of sim time (stamped); in fast mode
+  a call can wait up to ~60 ms wall for the server's stepping lock: gaps of tenths of a sim second.
+`auto_source(ns)` picks 'odom' when something publishes NS/odom, else 'topic'.
 """
 import threading
 
+import rosgraph
 import rospy
 from gazebo_msgs.msg import ModelStates
 from gazebo_msgs.srv import GetModelState
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.record.recording import Recording
+
+
+def auto_source(namespace='/gurdy'):
+    """'odom' when NS/odom is published (a p3d plugin on the robot), else 'topic'."""
+    topic = namespace.rstrip('/') + '/odom'
+    published = dict(rosgraph.Master(rospy.get_name()).getPublishedTopics(''))
+    return 'odom' if published.get(topic) == 'nav_msgs/Odometry' else 'topic'
 
 
 class SimSchedule:
@@ -38,13 +48,13 @@ class RosRecorder:
 
     ROS API:
       Subscribes  NS/joint_states (sensor_msgs/JointState)
-      Calls       /gazebo/get_model_state (gazebo_msgs/GetModelState), every `period` sim s
-                  (source 'service'), or
-      Subscribes  /gazebo/model_states (gazebo_msgs/ModelStates) (source 'topic')
+      Subscribes  NS/odom (nav_msgs/Odometry) (source 'odom'), or
+                  /gazebo/model_states (gazebo_msgs/ModelStates) (source 'topic'), or
+      Calls       /gazebo/get_model_state (gazebo_msgs/GetModelState) (source 'service')
     Commands are added by the caller (`command(t, targets)`), e.g. from a mover's send().
     """
 
-    SOURCES = ('service', 'topic')
+    SOURCES = ('odom', 'topic', 'service')
 
     def __init__(self, joint_names, limits=None, namespace='/gurdy', model='gurdy', period=0.02,
                  source='service'):
@@ -63,6 +73,10 @@ class RosRecorder:
     def start(self, wait=30.0):
         self._sub = rospy.Subscriber(self.ns + '/joint_states', JointState, self._on_joints,
                                      queue_size=50)
+        if self.source == 'odom':
+            self._states_sub = rospy.Subscriber(self.ns + '/odom', Odometry, self._on_odom,
+                                                queue_size=50)
+            return
         if self.source == 'topic':
             self._states_sub = rospy.Subscriber('/gazebo/model_states', ModelStates,
                                                 self._on_model_states, queue_size=1)
@@ -77,6 +91,9 @@ class RosRecorder:
         if self.model not in msg.name or not self._schedule.due(t):
             return
         self._add_pose(t, msg.pose[msg.name.index(self.model)])
+
+    def _on_odom(self, msg):
+        self._add_pose(msg.header.stamp.to_sec(), msg.pose.pose)
 
     def _add_pose(self, t, pose):
         p, o = pose.position, pose.orientation

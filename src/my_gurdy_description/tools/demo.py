@@ -6,9 +6,9 @@
 A private ROS master, spawn_gurdy.launch (real_time_factor 0 with --fast, the default; 1 with
 --real-time; its output in OUT/demo_sim.log), then the joint mover in this process (any
 gurdy_joint_mover option: --mode, --hops, --angle-change, --seed, ...; default init + 15 hops),
-recording joint_states, the base pose (get_model_state at 50 Hz sim) and every command. It prints a
-line per move (wall clock, sim time), then the summary (moves, time per move, upright share, end
-tilt, distance, real-time factor) and writes to OUT (build/artifacts): demo_hop.gif (the run
+recording joint_states, the base pose (/gurdy/odom, 50 Hz sim; see --poses) and every command.
+It prints a line per move (wall clock, sim time), then the summary (moves, time per move, upright
+share, end tilt, distance, real-time factor) and writes to OUT (build/artifacts): demo_hop.gif (the run
 replayed in pybullet from a camera following the robot), demo_still.png, demo_joints.png
 (commanded vs measured joint angles) and demo_recording.json (--from-recording redraws from it).
 Exit 1 when a move did not arrive, Gurdy ended upside down, or anything failed.
@@ -54,9 +54,10 @@ def build_parser():
     p.add_argument('--speed', type=float, default=0.5,
                    help='GIF playback speed, sim s per GIF s (0.5: slow motion, the hops are quick)')
     p.add_argument('--size', default='320x240', metavar='WxH', help='GIF frame size (320x240)')
-    p.add_argument('--poses', choices=('topic', 'service'), default='topic',
-                   help='base pose from /gazebo/model_states (topic: every 20 ms sim, the default; '
-                        'slows fast mode) or get_model_state (service: cheaper, gaps in fast mode)')
+    p.add_argument('--poses', choices=('auto', 'odom', 'topic', 'service'), default='auto',
+                   help='base pose source: odom (/gurdy/odom, the p3d ground truth, 50 Hz), topic '
+                        '(/gazebo/model_states every 20 ms sim; slows fast mode), service '
+                        '(get_model_state polled; gaps in fast mode); auto (default): odom if published')
     p.add_argument('--no-pictures', action='store_true', help='numbers only')
     p.add_argument('--from-recording', metavar='JSON',
                    help='no simulation: summary and pictures from a saved demo_recording.json')
@@ -129,14 +130,15 @@ def recording_mover(mover_args, poses):
     """A JointMoverNode whose every send is also recorded (with the sim time)."""
     import rospy
     from my_gurdy_description.gait.ros_mover import JointMoverNode
-    from my_gurdy_description.record.ros_recorder import RosRecorder
+    from my_gurdy_description.record.ros_recorder import RosRecorder, auto_source
 
     class RecordingMover(JointMoverNode):
         def __init__(self, args):
             super().__init__(args)
+            source = auto_source(self.ns) if poses == 'auto' else poses
             self.recorder = RosRecorder(self.table.names, {j.name: (j.lower, j.upper)
                                                            for j in self.table.joints},
-                                        namespace=self.ns, source=poses)
+                                        namespace=self.ns, source=source)
             self.first_send = None           # (sim, wall) of the first command
 
         def send(self, targets):
@@ -179,7 +181,9 @@ def run_session(mover_argv, real_time, log_path, poses):
             wait_ready(sim, log_path)
             mover = recording_mover(mover_args, poses)
             mover.recorder.start()
-            say('moving (log lines: [level] [wall clock, sim time s])')
+            say('recording the base pose from %s; moving (log lines: [level] [wall clock, sim time s])'
+                % {'odom': '/gurdy/odom', 'topic': '/gazebo/model_states',
+                   'service': '/gazebo/get_model_state'}[mover.recorder.source])
             error = None
             try:
                 summary = mover.run_session()
