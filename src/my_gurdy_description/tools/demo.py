@@ -28,6 +28,7 @@ DEFAULT_OUT = os.path.join(PACKAGE_ROOT, 'build', 'artifacts')
 DEFAULT_URDF = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
 LOG_FORMAT = '[${severity}] [${walltime:%H:%M:%S}${time:}] ${message}'   # [INFO] [wall, sim]
 READY_TIMEOUT = 120.0       # wall s for the simulation to publish joint_states
+LEAD = 0.3                  # sim s recorded before the first move
 TAIL = 0.5                  # sim s recorded after the last move (the robot settles)
 FILES = {'gif': 'demo_hop.gif', 'still': 'demo_still.png', 'plot': 'demo_joints.png',
          'recording': 'demo_recording.json', 'sim_log': 'demo_sim.log'}
@@ -181,6 +182,7 @@ def run_session(mover_argv, real_time, log_path, poses):
             wait_ready(sim, log_path)
             mover = recording_mover(mover_args, poses)
             mover.recorder.start()
+            _let_sim_run(LEAD)                   # the GIF starts a little before the first move
             say('recording the base pose from %s; moving (log lines: [level] [wall clock, sim time s])'
                 % {'odom': '/gurdy/odom', 'topic': '/gazebo/model_states',
                    'service': '/gazebo/get_model_state'}[mover.recorder.source])
