@@ -1,0 +1,40 @@
+# Fall detection and recovery (issue 6): gurdy_fall_monitor, gait/fall.py. Angles in degrees
+# (classifier) and radians (joint targets), times in sim seconds.
+classifier:
+  # State from the tilt of base_link's Z axis against the world's Z axis (IMU orientation):
+  #   upright [0, tilted), tilted [tilted, on_side), on_side [on_side, upside_down),
+  #   upside_down [upside_down, 180].
+  bounds_deg: {tilted: 30.0, on_side: 60.0, upside_down: 120.0}
+  hysteresis_deg: 5.0         # leaving the current state needs the bound crossed by this much
+  hold_time: 0.2              # s a new state must persist before it is reported (IMU at 10 Hz)
+
+recovery:
+  fallen_states: [upside_down, on_side]   # states that start the recovery routine
+  legs: [1, 2, 3]             # leg numbers: the joints below with {n} replaced
+  upper_joint: 'head_upperlegM{n}_joint'
+  lower_joint: 'upperlegM{n}_lowerlegM{n}_joint'
+  # One attempt = these steps in order, each held for its duration. Leg targets per group: `odd`
+  # is one leg (attempt k uses legs[k % 3], so a retry pushes from another side), `pushers` are
+  # the other two. Why it works upside down: the head is a flat disc lying on its top; with the
+  # legs straight (pointing up) the two pushers swing out and fold their knees over the rim
+  # (+1.57), pressing that side of the disc up while the odd leg stays up as a lever arm whose
+  # weight (legs are 90 % of Gurdy's mass) tips the body over the third side.
+  steps:
+    - name: straighten        # every leg straight (upside down: pointing at the sky)
+      duration: 0.6
+      odd: {upper: 0.0, lower: 0.0}
+      pushers: {upper: 0.0, lower: 0.0}
+    - name: push              # the pushers swing out and press the ground over the rim
+      duration: 0.6
+      odd: {upper: 0.0, lower: 0.0}
+      pushers: {upper: -1.55, lower: 1.57}
+    - name: curl              # knees fully in: a body left on its rim rolls onto its feet
+      duration: 0.6
+      odd: {upper: -0.8, lower: -2.9}
+      pushers: {upper: -0.8, lower: -2.9}
+    - name: stand             # the course's standing pose (end of the init sequence)
+      duration: 1.0
+      odd: {upper: -1.55, lower: -1.55}
+      pushers: {upper: -1.55, lower: -1.55}
+  max_attempts: 3             # attempts (2.8 s each) before giving up (then cooldown, then again if fallen)
+  cooldown: 2.0               # s
