@@ -1,0 +1,31 @@
+"""Issue 6's benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
+(tools/bench_fall.py) and walking in 8 directions (tools/bench_walk.py).
+
+    python3 -m my_gurdy_description.tools.bench_locomotion [--quick]
+"""
+import argparse
+import logging
+import os
+import sys
+
+from . import bench_fall, bench_walk
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--quick', action='store_true',
+                        help='8 fall poses, 10 s per walking direction')
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.ERROR)
+    falls = bench_fall.run_bench(8 if args.quick else 20)
+    print('\n'.join(bench_fall.report(falls, 10.0)))
+    walks = bench_walk.run_bench(10.0 if args.quick else 30.0)
+    print('\n'.join(bench_walk.report(walks)))
+    print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS,
+                                                                  'walk_paths.png')))
+    print('jump: not implemented (issue 6 part 4 open)')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
