@@ -22,13 +22,12 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from ..errors import GurdyError
+from ..ros_util import sim_publisher
 from .controllers import (EffortJointPositionController, ForwardCommandController,
                           JointStateController, to_nsec)
 from .manager import ControllerManager
 
 WARN_PERIOD = 5.0        # s (wall) between two warnings about ignored NaN/inf commands
-STATE_QUEUE = 1          # <ctrl>/state, as upstream's RealtimePublisher
-JOINT_STATES_QUEUE = 4   # joint_states, as upstream
 
 
 class RospyLog:
@@ -99,8 +98,7 @@ def _command_subscriber(controller, set_command):
 
 def _attach_effort_position(controller, io, _root):
     io.subscribers.append(_command_subscriber(controller, controller.set_command))
-    pub = rospy.Publisher(controller.namespace + '/state', JointControllerState,
-                          queue_size=STATE_QUEUE)
+    pub = sim_publisher(controller.namespace + '/state', JointControllerState)
     io.publishers.append(pub)
     io.servers.append(PidReconfigure(controller.pid, controller.namespace + '/pid').server)
     impl, msg = pub.impl, JointControllerState()
@@ -119,7 +117,7 @@ def _attach_forward(controller, io, _root):
 
 
 def _attach_joint_state(controller, io, root):
-    pub = rospy.Publisher(root + '/joint_states', JointState, queue_size=JOINT_STATES_QUEUE)
+    pub = sim_publisher(root + '/joint_states', JointState)
     io.publishers.append(pub)
     impl, msg = pub.impl, JointState()
     msg.name = list(controller.names)

@@ -22,6 +22,7 @@ from std_srvs.srv import Empty, EmptyResponse
 
 from .. import sim_math
 from ..errors import GurdyError
+from ..ros_util import sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
 from ..sensors.camera import CameraModel
 from ..sensors.imu import Imu
@@ -81,7 +82,7 @@ class ImuPlugin(_Plugin):
         self.sim = server.sim
         self.imu = Imu.from_plugin(spec, world.time_step, gravity=world.gravity)
         ns = spec.robot_namespace or robot.namespace
-        self.pub = rospy.Publisher(ns_join(ns, spec.topic_name), ImuMsg, queue_size=1)
+        self.pub = sim_publisher(ns_join(ns, spec.topic_name), ImuMsg)
         self.srv = rospy.Service(ns_join(ns, spec.service_name), Empty, lambda _req: EmptyResponse())
         self.msg = ImuMsg()
         self.hook = server.sim.add_sensor(robot, self.imu, self.publish)
@@ -120,7 +121,7 @@ class P3dPlugin(_Plugin):
                              % (spec.name, spec.frame_name))
         robot.link_state(spec.body_name)   # GurdyError for an unknown body, at spawn
         ns = spec.robot_namespace or robot.namespace
-        self.pub = rospy.Publisher(ns_join(ns, spec.topic_name or 'odom'), Odometry, queue_size=1)
+        self.pub = sim_publisher(ns_join(ns, spec.topic_name or 'odom'), Odometry)
         self.offset_q = sim_math.quaternion_from_rpy(*spec.rpy_offset)
         self.multiply = sim_math.quaternion_multiply
         self.gauss = random.Random(0).gauss
@@ -170,8 +171,8 @@ class CameraPlugin(_Plugin):
         if spec.link not in robot.link_index:
             raise GurdyError("camera %s: no link '%s'" % (spec.name, spec.link))
         self.link = spec.link
-        self.image_pub = rospy.Publisher(self.camera.image_topic, Image, queue_size=1)
-        self.info_pub = rospy.Publisher(self.camera.camera_info_topic, CameraInfo, queue_size=1)
+        self.image_pub = sim_publisher(self.camera.image_topic, Image)
+        self.info_pub = sim_publisher(self.camera.camera_info_topic, CameraInfo)
         self.frame_id = self.camera.frame_id()
         self.info = self._camera_info()
         period = self.camera.steps_per_update(self.world.time_step) * self.world.time_step

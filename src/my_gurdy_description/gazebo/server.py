@@ -27,12 +27,18 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
+from ..ros_util import sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from .pacing import Pacer, Throttle
 
 
-CLOCK_WALL_PERIOD = 0.0008  # s: /clock at most ~1250 times per wall second
+# /clock is due every step (or at pub_clock_frequency), but is sent at most once per this much
+# wall time: every node with use_sim_time subscribes to it, and each subscriber costs a socket
+# write (~50-100 us on this machine). Real time: ~every step. Fast mode: 200 per wall second,
+# i.e. sim time seen in ~0.1 s increments at 25x.
+CLOCK_WALL_PERIOD = {'real_time': 0.0008, 'fast': 0.005}   # s
+FAST_BATCH = 20             # fast mode: steps per lock hold, between two yields to services
 
 
 class GazeboServer:
@@ -51,13 +57,15 @@ class GazeboServer:
         self.sim = Simulation(self.world)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
-        self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
-        self.states_pub = rospy.Publisher('~model_states', gmsg.ModelStates, queue_size=1)
+        self.clock_pub = sim_publisher('/clock', Clock)
+        self.states_pub = sim_publisher('~model_states', gmsg.ModelStates)
         clock_hz = float(rospy.get_param('~pub_clock_frequency', 0))
         self.clock_throttle = Throttle(clock_hz, self.time_step)
         self.states_throttle = Throttle(0, self.time_step)
         self._clock_msg = Clock()
         self._clock_wall = 0.0
+        self._clock_wall_period = CLOCK_WALL_PERIOD['fast' if self.real_time_factor == 0
+                                                    else 'real_time']
         self._advertise()
         self._publish_clock(force=True)
 
@@ -243,11 +251,9 @@ class GazeboServer:
         return rospy.Time.from_sec(self.world.time)
 
     def _publish_clock(self, force=False):
-        # Due by sim time (pub_clock_frequency), and at most once per CLOCK_WALL_PERIOD of wall
-        # time: in fast mode every subscriber of /clock (every node with use_sim_time) would
-        # otherwise cost a publish per 1 ms step.
+        # Due by sim time (pub_clock_frequency), and at most once per CLOCK_WALL_PERIOD.
         if force or (self.clock_throttle.due(self.world.steps)
-                     and time.perf_counter() - self._clock_wall >= CLOCK_WALL_PERIOD):
+                     and time.perf_counter() - self._clock_wall >= self._clock_wall_period):
             self._clock_wall = time.perf_counter()
             self._clock_msg.clock = rospy.Time(*divmod_ns(self.world.steps, self.time_step))
             self.clock_pub.publish(self._clock_msg)
@@ -262,22 +268,27 @@ class GazeboServer:
             msg.twist.append(conv.twist_to_msg(*robot.base_twist()))
         self.states_pub.publish(msg)
 
-    def step_once(self):
-        """One physics step with controllers and sensors, then the world topics."""
-        self.sim.step()
+    def step_once(self, n=1):
+        """n physics steps with controllers and sensors, then the world topics."""
+        self.sim.step(n)
         self._publish_clock()
         self._publish_model_states()
 
     def spin(self):
+        """Step until shutdown: paced to real_time_factor, or (0) as fast as possible in
+        batches of FAST_BATCH steps per lock hold (services wait at most one batch)."""
         pacer = Pacer(self.time_step, self.real_time_factor)
+        batch = FAST_BATCH if self.real_time_factor == 0 else 1
         while not rospy.is_shutdown():
             with self.lock:
                 paused = self.paused
                 if not paused:
-                    self.step_once()
+                    self.step_once(batch)
             if paused:
                 pacer.restart()
                 time.sleep(0.005)
+            elif batch > 1:
+                time.sleep(0)   # let service threads waiting for the lock in
             else:
                 pacer.wait()
 
