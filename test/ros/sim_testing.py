@@ -45,6 +45,14 @@ class Recorder:
         raise AssertionError('%s: %d messages within %.0f s wall, wanted %d'
                              % (self.sub.name, len(self.msgs), timeout, count))
 
+    def wait_connected(self, timeout=WALL_TIMEOUT):
+        """Until a publisher is connected (messages sent from now on are received)."""
+        deadline = time.time() + timeout
+        while self.sub.get_num_connections() == 0:
+            if time.time() > deadline:
+                raise AssertionError('%s: no publisher connected' % self.sub.name)
+            time.sleep(0.01)
+
     def unregister(self):
         self.sub.unregister()
 

@@ -69,13 +69,15 @@ class WorldServices(unittest.TestCase):
 
     def test_imu_follows_pose(self):
         st.gazebo('pause_physics')()
+        st.gazebo('reset_simulation')()   # joints still and held: nothing turns the body in the air
         set_state = st.gazebo('set_model_state', gsrv.SetModelState)
         ms = gmsg.ModelState(model_name='gurdy')
-        ms.pose.position.z = 0.3
+        ms.pose.position.z = 1.5      # in free fall, no twist: the orientation stays as set
         q = quaternion_from_rpy(0.4, -0.3, 0.0)
         ms.pose.orientation.x, ms.pose.orientation.y, ms.pose.orientation.z, ms.pose.orientation.w = q
         self.assertTrue(set_state(ms).success)
         imu = st.Recorder('/gurdy/imu/data', Imu)
+        imu.wait_connected()
         st.gazebo('unpause_physics')()
         first = imu.wait(1)[0]
         st.gazebo('pause_physics')()

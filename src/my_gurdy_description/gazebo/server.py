@@ -57,6 +57,7 @@ class GazeboServer:
         self.sim = Simulation(self.world)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
+        self.closed = False
         self.clock_pub = sim_publisher('/clock', Clock)
         self.states_pub = sim_publisher('~model_states', gmsg.ModelStates)
         clock_hz = float(rospy.get_param('~pub_clock_frequency', 0))
@@ -281,9 +282,16 @@ class GazeboServer:
         batch = FAST_BATCH if self.real_time_factor == 0 else 1
         while not rospy.is_shutdown():
             with self.lock:
+                if self.closed:
+                    break
                 paused = self.paused
                 if not paused:
-                    self.step_once(batch)
+                    try:
+                        self.step_once(batch)
+                    except (AttributeError, rospy.ROSException):
+                        if rospy.is_shutdown():   # rospy closed the publishers under us
+                            break
+                        raise
             if paused:
                 pacer.restart()
                 time.sleep(0.005)
@@ -293,7 +301,13 @@ class GazeboServer:
                 pacer.wait()
 
     def shutdown(self):
+        """rospy's shutdown hook. It may run inside the loop (a signal handler in the main
+        thread), so it only asks the loop to stop; close() runs when the loop has left."""
+        self.closed = True
+
+    def close(self):
         with self.lock:
+            self.closed = True
             for name in list(self.world.models):
                 self._remove(name)
             self.world.close()
@@ -336,4 +350,6 @@ def main():
         server.spin()
     except rospy.ROSInterruptException:
         pass
+    finally:
+        server.close()
     return 0
