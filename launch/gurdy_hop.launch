@@ -7,7 +7,7 @@
   <arg name="gui" default="false" doc="pybullet GUI window, needs a display (passed to spawn_gurdy.launch)"/>
   <arg name="x" default="0.0" doc="spawn position x in m (passed to spawn_gurdy.launch)"/>
   <arg name="y" default="0.0" doc="spawn position y in m (passed to spawn_gurdy.launch)"/>
-  <arg name="z" default="0.18" doc="spawn height in m (passed to spawn_gurdy.launch)"/>
+  <arg name="z" default="0.14" doc="spawn height in m (passed to spawn_gurdy.launch)"/>
   <arg name="mode" default="hop" doc="mover mode: init, hop (init then hops), random or pose"/>
   <arg name="hops" default="15" doc="number of hop moves (the course's num_hops)"/>
   <arg name="angle_change" default="" doc="hop angle change c in rad (0.2..0.7); empty = drawn with the seed"/>
