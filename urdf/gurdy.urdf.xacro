@@ -12,9 +12,13 @@
   <xacro:arg name="yaw_joints" default="false"/>
   <xacro:arg name="camera_arm" default="false"/>
   <xacro:arg name="prismatic_feet" default="false"/>
+  <!-- jump:=true (gurdy_jump.launch only): the hips and knees get joints.yaml's jump_limits (a
+       stronger, faster actuator) instead of the course's limits -->
+  <xacro:arg name="jump" default="false"/>
 
   <xacro:include filename="inc/gurdy.xacro"/>
 
   <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)" yaw_joints="$(arg yaw_joints)"
-               camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"/>
+               camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"
+               jump="$(arg jump)"/>
 </robot>

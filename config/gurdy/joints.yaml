@@ -34,6 +34,23 @@ limits:
     effort: 1.0
     velocity: 0.005
 
+# Jump actuator (urdf/gurdy.urdf.xacro jump:=true, used by launch/gurdy_jump.launch only): the same
+# ranges, a stronger and above all faster servo. With the course's velocity 0.005 rad/s the
+# effort gate (effort zeroed while a joint moves faster than its limit) caps any push-off: the
+# course's stand -> straight legs lifts the base by only 0.049 m and the feet never leave the
+# ground (tools/bench_jump.py --limits course). Measured figures: tools/bench_jump.py.
+jump_limits:
+  hip:
+    lower: -1.55
+    upper: 0.0
+    effort: 3.0
+    velocity: 30.0
+  knee:
+    lower: -2.9
+    upper: 1.5708
+    effort: 3.0
+    velocity: 30.0
+
 # --- Variants (issue 5), used only when their xacro arg is true -----------------------------------
 # yaw_joints: head_upperlegM{n}_yaw_joint (revolute) sits at the hip position hip[Mn].xyz, turned by
 # the hip's yaw only (rpy 0 0 yaw), and turns about its Z, which is the head's Z there; the hip joint

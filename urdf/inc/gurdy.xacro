@@ -15,12 +15,13 @@
   <xacro:include filename="camera_arm.xacro"/>
 
   <xacro:macro name="gurdy"
-               params="gazebo:=true meshes:=true yaw_joints:=false camera_arm:=false prismatic_feet:=false">
+               params="gazebo:=true meshes:=true yaw_joints:=false camera_arm:=false prismatic_feet:=false jump:=false">
     <xacro:gurdy_bool name="sim" arg="gazebo" value="${gazebo}"/>
     <xacro:gurdy_bool name="mesh" arg="meshes" value="${meshes}"/>
     <xacro:gurdy_bool name="yaw" arg="yaw_joints" value="${yaw_joints}"/>
     <xacro:gurdy_bool name="arm" arg="camera_arm" value="${camera_arm}"/>
     <xacro:gurdy_bool name="slide" arg="prismatic_feet" value="${prismatic_feet}"/>
+    <xacro:gurdy_bool name="strong" arg="jump" value="${jump}"/>
     <xacro:property name="hip" value="${gurdy_joints.hip}"/>
 
     <xacro:gurdy_materials/>
@@ -38,11 +39,11 @@
                        placement="${gurdy_joints.base_head}"/>
 
     <xacro:gurdy_leg n="1" xyz="${hip.M1.xyz}" rpy="${hip.M1.rpy}" gazebo="${sim}" meshes="${mesh}"
-                    yaw="${yaw}" prismatic="${slide}"/>
+                    yaw="${yaw}" prismatic="${slide}" jump="${strong}"/>
     <xacro:gurdy_leg n="2" xyz="${hip.M2.xyz}" rpy="${hip.M2.rpy}" gazebo="${sim}" meshes="${mesh}"
-                    yaw="${yaw}" prismatic="${slide}"/>
+                    yaw="${yaw}" prismatic="${slide}" jump="${strong}"/>
     <xacro:gurdy_leg n="3" xyz="${hip.M3.xyz}" rpy="${hip.M3.rpy}" gazebo="${sim}" meshes="${mesh}"
-                    yaw="${yaw}" prismatic="${slide}"/>
+                    yaw="${yaw}" prismatic="${slide}" jump="${strong}"/>
     <xacro:if value="${arm}">
       <xacro:gurdy_camera_arm gazebo="${sim}" meshes="${mesh}"/>
     </xacro:if>

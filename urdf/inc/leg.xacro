@@ -6,13 +6,15 @@
      `prismatic` makes the foot joint a prismatic joint along the lower leg, with a piston rod. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:macro name="gurdy_leg"
-               params="n xyz rpy gazebo meshes parent:=head_link yaw:=${False} prismatic:=${False}">
+               params="n xyz rpy gazebo meshes parent:=head_link yaw:=${False} prismatic:=${False} jump:=${False}">
     <xacro:property name="upper" value="upperlegM${n}_link"/>
     <xacro:property name="lower" value="lowerlegM${n}_link"/>
     <xacro:property name="foot" value="footM${n}_link"/>
     <xacro:property name="hip_joint" value="head_upperlegM${n}_joint"/>
     <xacro:property name="knee_joint" value="upperlegM${n}_lowerlegM${n}_joint"/>
     <xacro:property name="foot_joint" value="lowerlegM${n}_footM${n}_joint"/>
+    <!-- `jump`: hip and knee limits from jump_limits (gurdy_jump.launch) -->
+    <xacro:property name="limits" value="${gurdy_joints.jump_limits if jump else gurdy_joints.limits}"/>
 
     <xacro:if value="${yaw}">
       <xacro:gurdy_yaw_hub n="${n}" parent="${parent}" xyz="${xyz}" yaw="${rpy[2]}"
@@ -25,10 +27,10 @@
 
     <xacro:gurdy_link name="${upper}" role="upperleg" meshes="${meshes}"/>
     <xacro:gurdy_joint name="${hip_joint}" type="revolute" parent="${hip_parent}" child="${upper}"
-                       placement="${xacro.dotify(hip_placement)}" limit="${gurdy_joints.limits.hip}"/>
+                       placement="${xacro.dotify(hip_placement)}" limit="${limits.hip}"/>
     <xacro:gurdy_link name="${lower}" role="lowerleg" meshes="${meshes}"/>
     <xacro:gurdy_joint name="${knee_joint}" type="revolute" parent="${upper}" child="${lower}"
-                       placement="${gurdy_joints.knee}" limit="${gurdy_joints.limits.knee}"/>
+                       placement="${gurdy_joints.knee}" limit="${limits.knee}"/>
     <xacro:if value="${prismatic}">
       <xacro:gurdy_link name="${foot}" role="foot" meshes="${meshes}" extra_visual="foot_rod"/>
       <xacro:gurdy_joint name="${foot_joint}" type="prismatic" parent="${lower}" child="${foot}"
