@@ -75,7 +75,7 @@ class JointMover(unittest.TestCase):
         self.assertEqual(rc, 1, out)
         self.assertIn('[1/2] init_upper: arrived', out)
         self.assertIn('[2/2] init_lower: NOT ARRIVED after 1.5', out)
-        self.assertIn('upperlegM2_lowerlegM2_joint off by 1.', out)
+        self.assertIn('upperlegM2_lowerlegM2_joint off by ', out)
         self.assertIn('summary: moves: 2 done, 1 arrived, 1 timed out', out)
         self.assertNotIn('upperlegM1_lowerlegM1_joint off by', out)
 

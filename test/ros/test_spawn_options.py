@@ -10,6 +10,7 @@ import rosparam
 import rospkg
 import rospy
 import rostest
+from control_msgs.msg import JointControllerState
 from sensor_msgs.msg import JointState
 
 import sim_testing as st
@@ -73,12 +74,16 @@ class SpawnOptions(unittest.TestCase):
         self.assertEqual(out.returncode, 0, out.stderr)
         self.spawners.append(start_controllers('g2'))
         st.Recorder('/g2/joint_states', JointState).wait(5)
-        g1_before, _ = st.joint_positions('/g1')
+        hip = 'head_upperlegM2_joint_position_controller/state'
+        g1_before = rospy.wait_for_message('/g1/' + hip, JointControllerState, timeout=30)
         pubs = st.command_publishers(['head_upperlegM2_joint'], ns='/g2')
         pubs['head_upperlegM2_joint'].publish(-1.0)
         st.wait_joints_at({'head_upperlegM2_joint': -1.0}, ns='/g2')
-        g1_after, _ = st.joint_positions('/g1')
-        self.assertAlmostEqual(g1_after['head_upperlegM2_joint'], g1_before['head_upperlegM2_joint'], delta=0.05)
+        g1_after = rospy.wait_for_message('/g1/' + hip, JointControllerState, timeout=30)
+        g2_state = rospy.wait_for_message('/g2/' + hip, JointControllerState, timeout=30)
+        self.assertEqual(g2_state.set_point, -1.0)
+        self.assertEqual(g1_after.set_point, g1_before.set_point)   # g1 did not get g2's command
+        self.assertNotEqual(g1_after.set_point, -1.0)
         self.assertGreater(st.model_state('g2').pose.position.x, 0.4)
 
     def run_script(self, ns):
