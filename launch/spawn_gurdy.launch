@@ -19,6 +19,7 @@
   <arg name="yaw_joints" default="false" doc="variant: a yaw joint per leg (xacro arg and its controllers)"/>
   <arg name="camera_arm" default="false" doc="variant: a pan-tilt camera arm with a camera (xacro arg and its controllers)"/>
   <arg name="prismatic_feet" default="false" doc="variant: prismatic feet (xacro arg and its controllers)"/>
+  <arg name="xacro_args" default="" doc="xacro model: further xacro arguments (name:=value ...), e.g. jump:=true (gurdy_jump.launch)"/>
 
   <include file="$(find my_gurdy_description)/launch/empty_world.launch" if="$(arg start_world)">
     <arg name="paused" value="$(arg paused)"/>
@@ -33,6 +34,7 @@
     <arg name="yaw_joints" value="$(arg yaw_joints)"/>
     <arg name="camera_arm" value="$(arg camera_arm)"/>
     <arg name="prismatic_feet" value="$(arg prismatic_feet)"/>
+    <arg name="xacro_args" value="$(arg xacro_args)"/>
   </include>
 
   <!-- first: spawn the robot -->

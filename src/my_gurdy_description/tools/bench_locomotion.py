@@ -1,5 +1,6 @@
 """Issue 6's benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
-(tools/bench_fall.py) and walking in 8 directions (tools/bench_walk.py).
+(tools/bench_fall.py), walking in 8 directions (tools/bench_walk.py) and 10 jumps on the jump
+model (tools/bench_jump.py).
 
     python3 -m my_gurdy_description.tools.bench_locomotion [--quick]
 """
@@ -8,13 +9,13 @@ import logging
 import os
 import sys
 
-from . import bench_fall, bench_walk
+from . import bench_fall, bench_jump, bench_walk
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--quick', action='store_true',
-                        help='8 fall poses, 10 s per walking direction')
+                        help='8 fall poses, 10 s per walking direction, 10 jumps')
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
     falls = bench_fall.run_bench(8 if args.quick else 20)
@@ -23,7 +24,7 @@ def main(argv=None):
     print('\n'.join(bench_walk.report(walks)))
     print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS,
                                                                   'walk_paths.png')))
-    print('jump: not implemented (issue 6 part 4 open)')
+    print('\n'.join(bench_jump.report(bench_jump.run_jumps(10))))
     return 0
 
 

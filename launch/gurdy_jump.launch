@@ -1,0 +1,37 @@
+<?xml version="1.0"?>
+<!-- Gurdy jumping (issue 6): spawn_gurdy.launch with the jump model (xacro jump:=true: hips and
+     knees with config/gurdy/joints.yaml's jump_limits, 3 N m and 30 rad/s instead of the course's
+     1 N m and 0.005 rad/s) and the jump gains (config/control/jump.yaml: p 10 instead of the
+     course's 3), then gurdy_jumper running config/gait/jump.yaml. Figures: tools/bench_jump.py. -->
+<launch>
+  <arg name="paused" default="false" doc="start the world paused"/>
+  <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>
+  <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible"/>
+  <arg name="namespace" default="gurdy" doc="robot namespace"/>
+  <arg name="x" default="0.0" doc="spawn position x (m)"/>
+  <arg name="y" default="0.0" doc="spawn position y (m)"/>
+  <arg name="z" default="0.14" doc="spawn height (m)"/>
+  <arg name="yaw" default="0.0" doc="spawn heading (rad)"/>
+  <arg name="control_config" default="$(find my_gurdy_description)/config/control/jump.yaml" doc="controllers and gains for jumping"/>
+  <arg name="jump_config" default="$(find my_gurdy_description)/config/gait/jump.yaml" doc="the jump phases (targets and durations)"/>
+  <arg name="jumps" default="0" doc="number of jumps (0 = keep jumping)"/>
+
+  <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
+    <arg name="paused" value="$(arg paused)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="namespace" value="$(arg namespace)"/>
+    <arg name="x" value="$(arg x)"/>
+    <arg name="y" value="$(arg y)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="yaw" value="$(arg yaw)"/>
+    <arg name="control_config" value="$(arg control_config)"/>
+    <arg name="xacro_args" value="jump:=true"/>
+  </include>
+
+  <node name="gurdy_jumper" pkg="my_gurdy_description" type="gurdy_jumper" output="screen">
+    <param name="namespace" value="/$(arg namespace)"/>
+    <param name="config" value="$(arg jump_config)"/>
+    <param name="jumps" value="$(arg jumps)"/>
+  </node>
+</launch>
