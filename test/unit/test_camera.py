@@ -128,13 +128,6 @@ def test_publish_rate_and_schedule():
         CameraModel(update_rate=300.0).steps_per_update(0.001)   # 1 kHz is not divisible by 300
 
 
-def test_from_record_takes_the_simulators_record():
-    record = SimpleNamespace(name='c', link='l', width=64, height=48, horizontal_fov=1.0,
-                             robot_namespace='/ns', camera_name='cam', unrelated=1)
-    cam = CameraModel.from_record(record)
-    assert (cam.width, cam.height, cam.near, cam.image_topic) == (64, 48, 0.1, '/ns/cam/image_raw')
-
-
 @pytest.mark.parametrize('kwargs, message', [
     (dict(width=0), 'image width and height must be positive integers'),
     (dict(height=2.5), 'image width and height must be positive integers'),

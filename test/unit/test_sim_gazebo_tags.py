@@ -111,7 +111,7 @@ def test_p3d_and_camera_are_recorded():
     assert (cam.link, cam.update_rate, cam.horizontal_fov, cam.width, cam.height, cam.near,
             cam.far, cam.camera_name, cam.image_topic_name) == (
         'b', 15.0, 1.2, 64, 48, 0.02, 30.0, 'cam1', 'image_raw')
-    assert '<sensor type="camera"> is recorded but not simulated yet' in tags.warnings
+    assert cam.camera_info_topic == '/cam1/camera_info' and cam.intrinsics().width == 64
 
 
 def test_unknown_things_are_warned_not_dropped():

@@ -24,7 +24,6 @@ from .. import sim_math
 from ..errors import GurdyError
 from ..ros_util import sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
-from ..sensors.camera import CameraModel
 from ..sensors.imu import Imu
 
 
@@ -166,8 +165,7 @@ class CameraPlugin(_Plugin):
 
     def __init__(self, server, robot, spec):
         self.sim, self.world, self.robot = server.sim, server.world, robot
-        self.camera = CameraModel.from_record(spec).with_namespace(
-            spec.robot_namespace or robot.namespace)
+        self.camera = spec.with_namespace(spec.robot_namespace or robot.namespace)
         if spec.link not in robot.link_index:
             raise GurdyError("camera %s: no link '%s'" % (spec.name, spec.link))
         self.link = spec.link

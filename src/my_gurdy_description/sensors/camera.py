@@ -68,7 +68,7 @@ _PLUGIN_VALUES = (('robotNamespace', 'robot_namespace', str), ('cameraName', 'ca
                   ('frameName', 'frame_name', str), ('updateRate', 'plugin_update_rate', float),
                   ('hackBaseline', 'hack_baseline', float), ('Cx', 'cx', float),
                   ('Cy', 'cy', float), ('focalLength', 'focal_length', float))
-_DISTORTION_TAGS = ('distortionK1', 'distortionK2', 'distortionT1', 'distortionT2',
+DISTORTION_TAGS = ('distortionK1', 'distortionK2', 'distortionT1', 'distortionT2',
                     'distortionK3')   # in D's order
 
 
@@ -213,15 +213,8 @@ class CameraModel:
                         else text
             values['distortion'] = tuple(
                 _number(plugin.get(tag, '0'), float, '%s <%s>' % (where, tag))
-                for tag in _DISTORTION_TAGS)
+                for tag in DISTORTION_TAGS)
         return cls(**values)
-
-    @classmethod
-    def from_record(cls, record):
-        """From any object with this class's field names as attributes (e.g. the simulator's
-        gazebo_tags.CameraSensor); missing attributes keep upstream's defaults."""
-        names = cls.__dataclass_fields__
-        return cls(**{k: getattr(record, k) for k in names if hasattr(record, k)})
 
     def with_namespace(self, namespace):
         """A copy under another robotNamespace (spawn_model -robot_namespace replaces it)."""

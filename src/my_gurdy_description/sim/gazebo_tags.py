@@ -10,7 +10,7 @@ What Gazebo classic reads, and what this stand-in does with it:
 * `libgazebo_ros_imu.so` (model plugin) -> `ImuPlugin`; `libgazebo_ros_imu_sensor.so` inside
   `<sensor type="imu">` -> `ImuPlugin(rep145=True)`.
 * `libgazebo_ros_p3d.so` -> `P3dPlugin`; `libgazebo_ros_camera.so` inside `<sensor type="camera">`
-  -> `CameraSensor` (recorded for later use).
+  -> `sensors.camera.CameraModel` (rendered by the simulator's camera plugin).
 
 Everything else is kept in `other_plugins` / `extra` and reported in `warnings` (one message per
 kind of tag), never silently dropped.
@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
 from ..errors import GurdyError
+from ..sensors.camera import DISTORTION_TAGS, CameraModel
 
 CONTROL_PLUGIN = 'libgazebo_ros_control.so'
 IMU_PLUGIN = 'libgazebo_ros_imu.so'
@@ -92,26 +93,6 @@ class P3dPlugin:
 
 
 @dataclass
-class CameraSensor:
-    """`<sensor type="camera">` on a link with a libgazebo_ros_camera.so plugin."""
-    name: str
-    link: str
-    update_rate: float = 0.0
-    horizontal_fov: float = 1.047
-    width: int = 320
-    height: int = 240
-    format: str = 'R8G8B8'
-    near: float = 0.1
-    far: float = 100.0
-    robot_namespace: str = ''
-    camera_name: str = ''
-    image_topic_name: str = 'image_raw'
-    camera_info_topic_name: str = 'camera_info'
-    frame_name: str = ''
-    plugin_update_rate: float = 0.0
-
-
-@dataclass
 class GazeboTags:
     """All `<gazebo>` content of one URDF, plus the warnings about what is not supported."""
     links: Dict[str, LinkTags] = field(default_factory=dict)
@@ -119,7 +100,7 @@ class GazeboTags:
     control: Optional[ControlPlugin] = None
     imus: List[ImuPlugin] = field(default_factory=list)
     p3ds: List[P3dPlugin] = field(default_factory=list)
-    cameras: List[CameraSensor] = field(default_factory=list)
+    cameras: List[CameraModel] = field(default_factory=list)
     other_plugins: List[Tuple[str, str, Dict[str, str]]] = field(default_factory=list)
     model_tags: Dict[str, str] = field(default_factory=dict)
     warnings: List[str] = field(default_factory=list)
@@ -343,10 +324,10 @@ def _text(element, path, default=None):
 
 def _parse_camera(sensor, link, warnings):
     where = '<sensor type="camera">'
-    cam = CameraSensor(name=sensor.get('name', ''), link=link)
+    values = {'name': sensor.get('name', ''), 'link': link}
     rate = _text(sensor, 'update_rate')
     if rate is not None:
-        cam.update_rate = _float(rate, where + ' <update_rate>')
+        values['update_rate'] = _float(rate, where + ' <update_rate>')
     for path, attr, conv in (('camera/horizontal_fov', 'horizontal_fov', float),
                              ('camera/image/width', 'width', int),
                              ('camera/image/height', 'height', int),
@@ -356,7 +337,7 @@ def _parse_camera(sensor, link, warnings):
         value = _text(sensor, path)
         if value is not None:
             try:
-                setattr(cam, attr, conv(value))
+                values[attr] = conv(value)
             except ValueError:
                 raise GurdyError('%s <%s>: bad value %r' % (where, path, value)) from None
     plugin = sensor.find('plugin')
@@ -366,15 +347,20 @@ def _parse_camera(sensor, link, warnings):
                   'frameName', 'updateRate', 'hackBaseline', 'distortionK1', 'distortionK2',
                   'distortionK3', 'distortionT1', 'distortionT2', 'alwaysOn'),
               warnings, CAMERA_PLUGIN)
-        cam.robot_namespace = v.get('robotNamespace', '')
-        cam.camera_name = v.get('cameraName', '')
-        cam.image_topic_name = v.get('imageTopicName', 'image_raw')
-        cam.camera_info_topic_name = v.get('cameraInfoTopicName', 'camera_info')
-        cam.frame_name = v.get('frameName', '')
+        for tag, attr in (('robotNamespace', 'robot_namespace'), ('cameraName', 'camera_name'),
+                          ('imageTopicName', 'image_topic_name'),
+                          ('cameraInfoTopicName', 'camera_info_topic_name'),
+                          ('frameName', 'frame_name')):
+            if tag in v:
+                values[attr] = v[tag]
         if 'updateRate' in v:
-            cam.plugin_update_rate = _float(v['updateRate'], CAMERA_PLUGIN + ' <updateRate>')
-    warnings.add('<sensor type="camera"> is recorded but not simulated yet')
-    return cam
+            values['plugin_update_rate'] = _float(v['updateRate'], CAMERA_PLUGIN + ' <updateRate>')
+        if 'hackBaseline' in v:
+            values['hack_baseline'] = _float(v['hackBaseline'], CAMERA_PLUGIN + ' <hackBaseline>')
+        values['distortion'] = tuple(
+            _float(v.get(tag, '0'), '%s <%s>' % (CAMERA_PLUGIN, tag))
+            for tag in DISTORTION_TAGS)
+    return CameraModel(**values)
 
 
 def _parse_sensor(sensor, link, tags, warnings):
