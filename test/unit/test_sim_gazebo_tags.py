@@ -145,3 +145,14 @@ def test_bad_values_are_errors():
         tags_of(robot('<gazebo reference="a"><mu1>lots</mu1></gazebo>'))
     with pytest.raises(GurdyError, match=r'<selfCollide>: expected true/false'):
         tags_of(robot('<gazebo reference="a"><selfCollide>maybe</selfCollide></gazebo>'))
+
+
+def test_robot_namespace_overrides_every_plugin_camera_included():
+    xml = robot('<gazebo><plugin name="c" filename="libgazebo_ros_control.so"><robotNamespace>/a'
+                '</robotNamespace></plugin></gazebo>',
+                '<gazebo reference="b"><sensor type="camera" name="cam"><plugin name="cp" '
+                'filename="libgazebo_ros_camera.so"><robotNamespace>/a</robotNamespace>'
+                '<cameraName>camera</cameraName></plugin></sensor></gazebo>')
+    tags = tags_of(xml, namespace='/other')
+    assert tags.control.robot_namespace == '/other'
+    assert tags.cameras[0].image_topic == '/other/camera/image_raw'

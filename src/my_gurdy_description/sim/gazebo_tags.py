@@ -382,8 +382,9 @@ def _apply_namespace(tags, namespace):
     <robotNamespace> with it (walkChildAddRobotNamespace)."""
     if tags.control is not None:
         tags.control.robot_namespace = namespace
-    for record in tags.imus + tags.p3ds + tags.cameras:
+    for record in tags.imus + tags.p3ds:
         record.robot_namespace = namespace
+    tags.cameras = [c.with_namespace(namespace) for c in tags.cameras]
 
 
 def parse_gazebo_tags(robot, model_name, robot_namespace=None) -> GazeboTags:
