@@ -115,12 +115,17 @@ class GazeboServer:
             self.sim.add_robot(robot)
             self.plugins[name] = attach_plugins(self, robot)
         except (GurdyError, rospy.ServiceException) as e:
-            if name in self.world.models:
-                self._remove(name)
-            rospy.logerr('SpawnModel: Failure - %s', e)
-            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s' % e)
+            return self._spawn_failed(name, str(e))
+        except Exception as e:   # a model we cannot handle must not take the world down
+            return self._spawn_failed(name, '%s: %s' % (type(e).__name__, e))
         rospy.loginfo('Spawned model [%s]', name)
         return gsrv.SpawnModelResponse(True, 'SpawnModel: Successfully spawned entity')
+
+    def _spawn_failed(self, name, why):
+        if name in self.world.models:
+            self._remove(name)
+        rospy.logerr('SpawnModel: Failure - %s', why)
+        return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s' % why)
 
     def _remove(self, name):
         for plugin in self.plugins.pop(name, []):
