@@ -120,6 +120,35 @@ class SpawnOptions(unittest.TestCase):
             self.assertEqual(a[stamp], b[stamp], 'differs at t=%.3f' % (stamp * 1e-9))
         st.gazebo('unpause_physics')()
 
+    def test_5_unpause_wait_and_bond(self):
+        from gazebo_msgs.srv import GetWorldProperties
+        world = st.gazebo('get_world_properties', GetWorldProperties)
+        models = lambda: world().model_names
+        st.gazebo('pause_physics')()
+        t0 = world().sim_time                             # no /clock while paused
+        out = spawn_model('-model', 'g3', '-robot_namespace', '/g3', '-x', '-0.5', '-z', '0.2',
+                          '-unpause')
+        self.assertEqual(out.returncode, 0, out.stderr)
+        st.wait_sim(0.2)                                  # -unpause: time runs again
+        self.assertGreater(st.sim_now(), t0)
+        base = ['rosrun', 'my_gurdy_description', 'spawn_model', '-urdf', '-param',
+                'robot_description', '-z', '0.2']
+        waiting = subprocess.Popen(base + ['-model', 'g4', '-robot_namespace', '/g4', '-y', '0.5',
+                                           '-wait', 'g5'])
+        time.sleep(3.0)
+        self.assertNotIn('g4', models())                  # -wait: not before g5 exists
+        bonded = subprocess.Popen(base + ['-model', 'g5', '-robot_namespace', '/g5', '-y', '-0.5',
+                                          '-b'])
+        self.assertEqual(waiting.wait(60), 0)
+        self.assertIn('g4', models())
+        self.assertIn('g5', models())
+        bonded.send_signal(2)                             # -b: the model goes with the spawner
+        bonded.wait(60)
+        deadline = time.time() + 30
+        while 'g5' in models() and time.time() < deadline:
+            time.sleep(0.1)
+        self.assertNotIn('g5', models())
+
 
 if __name__ == '__main__':
     rostest.rosrun('my_gurdy_description', 'spawn_options', SpawnOptions)
