@@ -78,6 +78,15 @@ class Variants(unittest.TestCase):
         moved, _ = image()
         self.assertGreater(np.mean(np.abs(moved.astype(int) - panned.astype(int))), 2.0)
 
+    def test_6_joint_mover_hops_on_the_variant(self):
+        import subprocess
+        self.hold({j: 0.0 for j in YAW + FEET}, 0.1)
+        out = subprocess.run(['rosrun', 'my_gurdy_description', 'gurdy_joint_mover', '--mode', 'hop',
+                              '--hops', '2', '--angle-change', '0.4', '--timeout', '3'],
+                             capture_output=True, text=True, timeout=180)
+        self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
+        self.assertIn('summary: moves: 4 done, 4 arrived', out.stdout + out.stderr)
+
 
 if __name__ == '__main__':
     rostest.rosrun('my_gurdy_description', 'variants_sim', Variants)
