@@ -2,6 +2,7 @@
 """gurdy_joint_mover as a user runs it (rosrun), against the real simulation: exit codes, a line
 per move, the summary, the joints named on a timeout, clear messages when nothing is there."""
 import subprocess
+import time
 import unittest
 
 import rospy
@@ -108,6 +109,36 @@ class JointMover(unittest.TestCase):
         self.assertIn('(is the simulation paused?)', out)
         self.assertRegex(out, r'summary: moves: \d+ done, \d+ arrived, 0 timed out')
         self.assertNotIn('[17/17]', out)
+
+    def test_pauses_while_the_robot_recovers(self):
+        from std_msgs.msg import Bool
+        recovering = rospy.Publisher('/gurdy/recovering', Bool, queue_size=1, latch=True)
+        recovering.publish(Bool(True))
+        sent = []
+        sub = rospy.Subscriber('/gurdy/head_upperlegM1_joint_position_controller/command',
+                               Float64, lambda m: sent.append(m.data))
+        proc = subprocess.Popen(['rosrun', PKG, 'gurdy_joint_mover', '--mode', 'init',
+                                 '--timeout', '1.0'], stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, universal_newlines=True)
+        try:
+            deadline = time.time() + 60
+            while recovering.get_num_connections() == 0 and time.time() < deadline:
+                time.sleep(0.05)          # the mover is up and has heard "recovering"
+            time.sleep(1.0)
+            st.wait_sim(3.0)              # three timeouts' worth of sim time pass, paused
+            self.assertIsNone(proc.poll())
+            self.assertEqual(sent, [])
+            recovering.publish(Bool(False))
+            out = proc.communicate(timeout=120)[0]
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+            sub.unregister()
+            recovering.unregister()
+        self.assertEqual(proc.returncode, 0, out)
+        self.assertIn('paused while the robot recovers', out)
+        self.assertIn('summary: moves: 2 done, 2 arrived', out)
+        self.assertTrue(sent)
 
     def test_no_controller_params(self):
         rc, out = mover('--namespace', '/none', '--wait-timeout', '1')

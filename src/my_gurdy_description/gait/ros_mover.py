@@ -15,12 +15,13 @@ import time
 
 import rospy
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64
+from std_msgs.msg import Bool, Float64
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import HOP_YAML, POSES_YAML, load_gait_config, load_poses
 from my_gurdy_description.gait.joints import JointTable
 from my_gurdy_description.gait.mover import MODES, MovePlanner
+from my_gurdy_description.gait.pause import PauseTimer
 from my_gurdy_description.gait.runner import SessionSummary, run_move
 
 WARN_EVERY = 5.0          # wall s between "still waiting" warnings
@@ -125,7 +126,8 @@ class JointMoverNode:
     """Moves Gurdy's joints through a mode's Moves, checking arrival on joint_states.
 
     ROS API (NS = --namespace, /gurdy):
-      Subscribes  NS/joint_states (sensor_msgs/JointState)
+      Subscribes  NS/joint_states (sensor_msgs/JointState), NS/recovering (std_msgs/Bool, from
+                  gurdy_fall_monitor: while True nothing is sent and the move's timeout stands still)
       Publishes   NS/<controller>/command (std_msgs/Float64), one per controller found under NS
       Parameters  robot_description (searched upwards; joint limits), NS/<controller>/joint (every
                   controller with a joint parameter is commanded), /use_sim_time (times in sim s)
@@ -152,6 +154,9 @@ class JointMoverNode:
                                               queue_size=1) for j in self.table.joints}
         self._sub = rospy.Subscriber(self.ns + '/joint_states', JointState, self._on_joint_states,
                                      queue_size=1)
+        self._pause = PauseTimer()
+        self._recovering_sub = rospy.Subscriber(self.ns + '/recovering', Bool, self._on_recovering,
+                                                queue_size=1)
         rospy.loginfo('gurdy_joint_mover: %d joints under %s: %s', len(self.table), self.ns,
                       ', '.join('%s [%g, %g]' % (j.name, j.lower, j.upper) for j in self.table.joints))
 
@@ -181,6 +186,16 @@ class JointMoverNode:
         self._positions = positions
         self._first.set()
 
+    def _on_recovering(self, msg):
+        if msg.data != self._pause.paused:
+            rospy.loginfo('gurdy_joint_mover: %s', 'paused while the robot recovers' if msg.data
+                          else 'resumed')
+        self._pause.set(msg.data, rospy.get_time())
+
+    def now(self):
+        """Move time: sim time that stands still while the robot recovers."""
+        return self._pause.time(self.clock.now())
+
     def read_positions(self):
         return self._positions
 
@@ -204,6 +219,8 @@ class JointMoverNode:
     # --- moving ----------------------------------------------------------------------------------
 
     def send(self, targets):
+        if self._pause.paused:
+            return
         for name, value in targets.items():
             self._pubs[name].publish(Float64(value))
 
@@ -238,7 +255,7 @@ class JointMoverNode:
                 rospy.logwarn_once('%s: targets beyond the limits clamped for %s'
                                    % (move.name, ', '.join(move.clamped)))
             result = summary.add(run_move(
-                move, self.read_positions, self.send, self.clock.now, self.clock.sleep,
+                move, self.read_positions, self.send, self.now, self.clock.sleep,
                 timeout=self.timeout, tolerance=self.tolerance,
                 check_period=1.0 / self.run_cfg.check_rate,
                 resend_period=1.0 / self.run_cfg.resend_rate))
