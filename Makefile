@@ -37,8 +37,10 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
+## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.bench $(ARGS)
+	@$(ENV) python3 -m my_gurdy_description.tools.bench_locomotion $(LOCOMOTION_ARGS)
 
 clean:
 	rm -rf build
