@@ -24,3 +24,30 @@ limits:
   max_speed: 0.05             # m/s (commanded; what is reached: tools/bench_walk.py): commands above are scaled down to this
   max_yaw_rate: 0.5           # rad/s
   timeout: 0.5                # s sim without cmd_vel -> stop (stand)
+# The yaw_joints variant (xacro yaw_joints:=true): head_upperlegM{n}_yaw_joint turns each leg's plane
+# about the head's Z at the hip, so every foot is placed in 2-D (gait/walk.py YawWalkGait: yaw + hip +
+# knee IK). Wave gait: one foot at a time lifts and swings forward along the commanded motion, the
+# stance feet move back together (and rotate about the body centre for angular.z): no foot slip.
+yaw_joint: 'head_upperlegM{n}_yaw_joint'
+yaw_gait:
+  period: 1.0                 # s per cycle: every leg swings once
+  swing_share: 0.3            # share of a leg's cycle in the air
+  order: [M1, M3, M2]
+  lift: 0.02                  # foot lift in swing
+  # taller than the base stand: the hips stop at the horizontal (-1.55), so with the course's
+  # stand (0.085, 0.069) a foot cannot reach further out; at 0.09 below base_link a foot reaches
+  # 0.02..0.11 m from the head's axis, 0.07 below (lifted) up to 0.125 m
+  stand_radius: 0.085
+  stand_height: 0.09
+  # m: every foot moved towards the leg in the air (the body away from it, over the other two
+  # feet) so the lifted foot carries less and drags less; above ~0.025 Gurdy tips over
+  shift: 0.02
+  yaw_limit: 0.8              # rad, the yaw joints' URDF limit
+  heading_gain: 1.0           # 1/s: closed-loop heading (odom/IMU yaw) -> extra yaw rate command
+  max_heading_rate: 0.5       # rad/s: at most this much yaw rate from the heading loop
+  max_speed: 0.06             # m/s commanded at most (stride = speed x stance time)
+  # closed-loop course on the odom position: the commanded direction turns by the integral of the
+  # travelled-vs-commanded direction error (the gait's sideways bias)
+  course_gain: 0.3            # 1/s
+  max_course_correction: 0.6  # rad
+  course_window: 2.0          # s of odom positions for the travelled direction

@@ -9,12 +9,13 @@ commanded speed over max_speed: legs ahead reach out and pull, legs behind push.
 """
 import math
 from dataclasses import dataclass
-from typing import Dict, Tuple
+from typing import Dict, Optional, Tuple
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import CONFIG_DIR, _Reader, read_yaml
 
 WALK_YAML = CONFIG_DIR / 'walk.yaml'
+REACH_SHARE = 0.98           # yaw gait: feet no further from the hip than this share of the leg
 
 
 @dataclass(frozen=True)
@@ -36,10 +37,63 @@ class WalkConfig:
     max_speed: float
     max_yaw_rate: float
     timeout: float
+    yaw_joint: Optional[str] = None
+    yaw_gait: Optional['YawGaitConfig'] = None
 
     def joints(self, leg):
         n = leg.lstrip('M')
         return self.upper_joint.format(n=n), self.lower_joint.format(n=n)
+
+    def yaw_joint_of(self, leg):
+        return self.yaw_joint.format(n=leg.lstrip('M'))
+
+
+@dataclass(frozen=True)
+class YawGaitConfig:
+    """The yaw_gait section: the 2-D wave gait of the yaw_joints variant."""
+    period: float
+    swing_share: float
+    order: Tuple[str, ...]
+    lift: float
+    stand_radius: float
+    stand_height: float
+    shift: float
+    yaw_limit: float
+    heading_gain: float
+    max_heading_rate: float
+    max_speed: float
+    course_gain: float
+    max_course_correction: float
+    course_window: float
+
+
+def _parse_order(gait, legs):
+    order = tuple(str(v) for v in gait.list('order'))
+    if sorted(order) != sorted(legs):
+        raise GurdyError('%s.order: must name every leg once, got %r' % (gait.where, list(order)))
+    share = gait.number('swing_share', positive=True)
+    if share * len(order) > 1.0 + 1e-9:
+        raise GurdyError('%s.swing_share: at most 1/%d (one leg in the air at a time), got %r'
+                         % (gait.where, len(order), share))
+    return order, share
+
+
+def _parse_yaw_gait(top, legs):
+    if 'yaw_gait' not in top.data:
+        return None, None
+    gait = top.sub('yaw_gait')
+    order, share = _parse_order(gait, legs)
+    return str(top.get('yaw_joint')), YawGaitConfig(
+        period=gait.number('period', positive=True), swing_share=share, order=order,
+        lift=gait.number('lift'), stand_radius=gait.number('stand_radius', positive=True),
+        stand_height=gait.number('stand_height', positive=True),
+        shift=gait.number('shift'), yaw_limit=gait.number('yaw_limit', positive=True),
+        heading_gain=gait.number('heading_gain'),
+        max_heading_rate=gait.number('max_heading_rate', positive=True),
+        max_speed=gait.number('max_speed', positive=True),
+        course_gain=gait.number('course_gain'),
+        max_course_correction=gait.number('max_course_correction', positive=True),
+        course_window=gait.number('course_window', positive=True))
 
 
 def parse_walk_config(data, source='<dict>'):
@@ -48,13 +102,8 @@ def parse_walk_config(data, source='<dict>'):
     if not isinstance(legs.data, dict) or len(legs.data) < 3:
         raise GurdyError('%s: expected three or more legs' % legs.where)
     kin, gait, lim = top.sub('kinematics'), top.sub('gait'), top.sub('limits')
-    order = tuple(str(v) for v in gait.list('order'))
-    if sorted(order) != sorted(legs.data):
-        raise GurdyError('%s.order: must name every leg once, got %r' % (gait.where, list(order)))
-    share = gait.number('swing_share', positive=True)
-    if share * len(order) > 1.0 + 1e-9:
-        raise GurdyError('%s.swing_share: at most 1/%d (one leg in the air at a time), got %r'
-                         % (gait.where, len(order), share))
+    order, share = _parse_order(gait, legs.data)
+    yaw_joint, yaw_gait = _parse_yaw_gait(top, legs.data)
     cfg = WalkConfig(
         legs={str(k): math.radians(legs.number(k)) for k in legs.data},
         upper_joint=str(top.get('upper_joint')), lower_joint=str(top.get('lower_joint')),
@@ -66,7 +115,7 @@ def parse_walk_config(data, source='<dict>'):
         lift=gait.number('lift'), stride=gait.number('stride'),
         max_speed=lim.number('max_speed', positive=True),
         max_yaw_rate=lim.number('max_yaw_rate', positive=True),
-        timeout=lim.number('timeout', positive=True))
+        timeout=lim.number('timeout', positive=True), yaw_joint=yaw_joint, yaw_gait=yaw_gait)
     leg_ik(cfg, cfg.stand_radius, cfg.stand_height)       # the stand pose must be reachable
     return cfg
 
@@ -89,6 +138,19 @@ def leg_ik(cfg, radius, depth):
     alpha = math.atan2(cfg.lower * math.sin(bend), cfg.upper + cfg.lower * math.cos(bend))
     theta1 = phi + alpha                                     # upper leg from down, outward
     return -theta1, -bend
+
+
+def wave_phase(period, swing_share, order, leg, time):
+    """(in_swing, progress 0..1 within the swing or the stance) of `leg` at `time` in a wave
+    gait: leg k of `order` starts its swing at k / len(order) of each `period`."""
+    phi = (time / period - order.index(leg) / len(order)) % 1.0
+    if phi < swing_share:
+        return True, phi / swing_share
+    return False, (phi - swing_share) / (1.0 - swing_share)
+
+
+def _wrap(angle):
+    return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
 class WalkGait:
@@ -117,10 +179,7 @@ class WalkGait:
     def leg_phase(self, leg, time):
         """(in_swing, progress 0..1 within the swing or the stance) of `leg` at `time`."""
         c = self.config
-        phi = (time / c.period - c.order.index(leg) / len(c.order)) % 1.0
-        if phi < c.swing_share:
-            return True, phi / c.swing_share
-        return False, (phi - c.swing_share) / (1.0 - c.swing_share)
+        return wave_phase(c.period, c.swing_share, c.order, leg, time)
 
     def foot(self, leg, time, vx, vy):
         """(radius, depth) of `leg`'s foot at `time` walking at (vx, vy) (clamped)."""
@@ -143,3 +202,160 @@ class WalkGait:
             upper, lower = self.config.joints(leg)
             out[upper], out[lower] = leg_ik(self.config, *self.foot(leg, time, vx, vy))
         return out
+
+
+class YawWalkGait(WalkGait):
+    """The 2-D wave gait of the yaw_joints variant (config yaw_gait).
+
+    Each foot has a neutral spot (stand_radius along its leg's direction, base_link frame). In
+    stance (1 - swing_share of the period, Ts s) every foot on the ground moves at the body's
+    velocity reversed, -v, and turns about the body centre at -wz: the feet stay put on the
+    ground and the body moves at v, wz. In swing the foot lifts and goes forward over the same
+    stride (v Ts, turned by wz Ts) in swing_share of the period. Feet (x, y, depth) become yaw +
+    hip + knee angles: the yaw turns the leg's plane at the hip onto the foot, the two-link IK
+    reaches out along it.
+    """
+
+    def __init__(self, config: WalkConfig):
+        if config.yaw_gait is None:
+            raise GurdyError('the walk config has no yaw_gait section (needed with yaw joints)')
+        super().__init__(config)
+        self.yaw = config.yaw_gait
+
+    def clamp(self, vx, vy, wz):
+        """The command within the limits (direction kept; yaw_gait.max_speed)."""
+        speed, top = math.hypot(vx, vy), self.yaw.max_speed
+        if speed > top:
+            vx, vy = vx * top / speed, vy * top / speed
+        c = self.config
+        return vx, vy, max(-c.max_yaw_rate, min(c.max_yaw_rate, wz))
+
+    def stand(self) -> Dict[str, float]:
+        c = self.config
+        hip, knee = leg_ik(c, self.yaw.stand_radius, self.yaw.stand_height)
+        out = {}
+        for leg in c.legs:
+            upper, lower = c.joints(leg)
+            out[upper], out[lower], out[c.yaw_joint_of(leg)] = hip, knee, 0.0
+        return out
+
+    def stance_time(self):
+        return self.yaw.period * (1.0 - self.yaw.swing_share)
+
+    def foot(self, leg, time, vx, vy, wz=0.0):
+        """(x, y, depth) of `leg`'s foot in base_link at `time` for body velocity (vx, vy, wz)."""
+        c, g = self.config, self.yaw
+        swing, s = wave_phase(g.period, g.swing_share, g.order, leg, time)
+        k = s - 0.5 if swing else 0.5 - s        # stride share ahead of the neutral spot
+        ts = self.stance_time()
+        a, r = c.legs[leg] + wz * ts * k, g.stand_radius
+        sx, sy = self.body_shift(time)
+        x, y = r * math.cos(a) + vx * ts * k + sx, r * math.sin(a) + vy * ts * k + sy
+        moving = vx != 0 or vy != 0 or wz != 0
+        lift = g.lift * math.sin(math.pi * s) if swing and moving else 0.0
+        return x, y, g.stand_height - lift
+
+    def body_shift(self, time):
+        """(x, y) added to every foot: `shift` m towards the leg in the air (the body moves away
+        from it, over the other two feet), eased from one swinging leg to the next."""
+        g, legs = self.yaw, self.config.legs
+        if g.shift == 0:
+            return 0.0, 0.0
+        n = len(g.order)
+        phi = (time / g.period) % 1.0 * n
+        k = int(phi) % n
+        u = (phi - int(phi)) * n / n                   # 0..1 within leg k's slot
+        share = g.swing_share * n                      # swing share of the slot
+        w = 0.0 if u <= share else 0.5 - 0.5 * math.cos(math.pi * (u - share) / (1.0 - share))
+        a, b = legs[g.order[k]], legs[g.order[(k + 1) % n]]
+        return (g.shift * ((1 - w) * math.cos(a) + w * math.cos(b)),
+                g.shift * ((1 - w) * math.sin(a) + w * math.sin(b)))
+
+    def leg_angles(self, leg, x, y, depth):
+        """(yaw, hip, knee) putting `leg`'s foot at (x, y, depth) in base_link."""
+        c = self.config
+        d = c.legs[leg]
+        hx, hy = x - c.hip_radius * math.cos(d), y - c.hip_radius * math.sin(d)
+        # beyond the yaw joint's range: the leg stops at its limit (as the controller would)
+        limit = self.yaw.yaw_limit
+        yaw = max(-limit, min(limit, _wrap(math.atan2(hy, hx) - d)))
+        # beyond reach (a long stride plus the body shift): the foot as far out as the leg goes
+        z = depth + c.hip_z
+        reach = math.sqrt(max(0.0, (REACH_SHARE * (c.upper + c.lower)) ** 2 - z * z))
+        hip, knee = leg_ik(c, c.hip_radius + min(reach, math.hypot(hx, hy)), depth)
+        return yaw, hip, knee
+
+    def targets(self, time, vx, vy, wz=0.0) -> Dict[str, float]:
+        vx, vy, wz = self.clamp(vx, vy, wz)
+        if vx == 0 and vy == 0 and wz == 0:
+            return self.stand()
+        out = {}
+        for leg in self.config.legs:
+            upper, lower = self.config.joints(leg)
+            yaw, out[upper], out[lower] = self.leg_angles(leg, *self.foot(leg, time, vx, vy, wz))
+            out[self.config.yaw_joint_of(leg)] = yaw
+        return out
+
+
+class HeadingHold:
+    """Closed-loop heading (time injected): the body's yaw (odom / IMU) should follow the
+    integral of the commanded yaw rate from when walking started; the returned yaw rate command
+    adds heading_gain * error (at most max_heading_rate)."""
+
+    def __init__(self, gain, max_rate):
+        self.gain, self.max_rate = gain, max_rate
+        self.reference = None
+        self.last_time = None
+
+    def reset(self):
+        self.reference = self.last_time = None
+
+    def rate(self, time, yaw, wz):
+        if yaw is None or self.gain == 0:
+            return wz
+        if self.reference is None:
+            self.reference, self.last_time = yaw, time
+        self.reference = _wrap(self.reference + wz * max(0.0, time - self.last_time))
+        self.last_time = time
+        extra = self.gain * _wrap(self.reference - yaw)
+        return wz + max(-self.max_rate, min(self.max_rate, extra))
+
+
+class CourseHold:
+    """Closed-loop course (time injected): the direction the body actually travels (base
+    position over the last `window` s, in the body's frame) against the commanded direction; the
+    commanded direction is turned by the integral of the error (gain 1/s, at most max_correction
+    rad), which takes out the gait's steady sideways bias."""
+
+    def __init__(self, gain, max_correction, window):
+        self.gain, self.max_correction, self.window = gain, max_correction, window
+        self.reset()
+
+    def reset(self):
+        self.samples, self.correction, self.last_time = [], 0.0, None
+
+    def command(self, time, x, y, yaw, vx, vy):
+        """(vx, vy) to send for the commanded (vx, vy) (body frame) given the base pose."""
+        if self.gain == 0 or (vx == 0 and vy == 0) or x is None:
+            return vx, vy
+        self.samples.append((time, x, y))
+        while self.samples and self.samples[0][0] < time - self.window:
+            self.samples.pop(0)
+        t0, x0, y0 = self.samples[0]
+        dt = 0.0 if self.last_time is None else max(0.0, time - self.last_time)
+        self.last_time = time
+        if time - t0 >= 0.5 * self.window and math.hypot(x - x0, y - y0) > 1e-4:
+            error = _wrap(math.atan2(y - y0, x - x0) - yaw - math.atan2(vy, vx))
+            limit = self.max_correction
+            self.correction = max(-limit, min(limit, self.correction - self.gain * error * dt))
+        c, s = math.cos(self.correction), math.sin(self.correction)
+        return c * vx - s * vy, s * vx + c * vy
+
+
+def gait_for_joints(config: WalkConfig, joint_names):
+    """YawWalkGait when the robot has every leg's yaw joint (and the config a yaw_gait), else
+    the base WalkGait."""
+    names = set(joint_names)
+    if config.yaw_gait is not None and all(config.yaw_joint_of(leg) in names for leg in config.legs):
+        return YawWalkGait(config)
+    return WalkGait(config)

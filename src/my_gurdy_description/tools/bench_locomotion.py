@@ -20,7 +20,7 @@ def main(argv=None):
     logging.basicConfig(level=logging.ERROR)
     falls = bench_fall.run_bench(8 if args.quick else 20)
     print('\n'.join(bench_fall.report(falls, 10.0)))
-    walks = bench_walk.run_bench(10.0 if args.quick else 30.0)
+    walks, _ = bench_walk.run_bench(10.0 if args.quick else 30.0)
     print('\n'.join(bench_walk.report(walks)))
     print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS,
                                                                   'walk_paths.png')))
