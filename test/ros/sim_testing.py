@@ -120,3 +120,42 @@ def tilt_deg(q):
 
 def model_state(name='gurdy'):
     return gazebo('get_model_state', gsrv.GetModelState)(name, '')
+
+
+def run_command_script(ns, seconds=1.5):
+    """Paused: reset the simulation, send two commands; then run `seconds` of sim time and
+    return {stamp ns: positions} of ns/joint_states (the world is left paused)."""
+    pause, unpause = gazebo('pause_physics'), gazebo('unpause_physics')
+    pause()
+    gazebo('reset_simulation')()
+    pubs = command_publishers(['head_upperlegM1_joint', 'upperlegM1_lowerlegM1_joint'], ns=ns)
+    pubs['head_upperlegM1_joint'].publish(-1.2)
+    pubs['upperlegM1_lowerlegM1_joint'].publish(-1.0)
+    time.sleep(0.5)   # delivered while paused
+    rec = Recorder(ns + '/joint_states', JointState)
+    rec.wait_connected()
+    unpause()
+    deadline = time.time() + WALL_TIMEOUT
+    while time.time() < deadline:
+        msgs = list(rec.msgs)
+        if msgs and msgs[-1].header.stamp.to_sec() >= seconds:
+            break
+        time.sleep(0.01)
+    pause()
+    rec.unregister()
+    for p in pubs.values():
+        p.unregister()
+    return {m.header.stamp.to_nsec(): tuple(m.position) for m in rec.msgs
+            if m.header.stamp.to_sec() <= seconds}
+
+
+def assert_same_script_same_joint_states(test, ns):
+    """The same command script, run twice from a reset, gives bit-identical joint_states."""
+    a = run_command_script(ns)
+    b = run_command_script(ns)
+    common = sorted(set(a) & set(b))
+    test.assertGreater(len(common), 60)   # 50 Hz over 1.5 s, both runs
+    test.assertGreater(abs(a[common[-1]][0] - a[common[0]][0]), 0.5)  # it really moved
+    for stamp in common:
+        test.assertEqual(a[stamp], b[stamp], 'differs at t=%.3f' % (stamp * 1e-9))
+    gazebo('unpause_physics')()

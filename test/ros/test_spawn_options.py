@@ -86,39 +86,8 @@ class SpawnOptions(unittest.TestCase):
         self.assertNotEqual(g1_after.set_point, -1.0)
         self.assertGreater(st.model_state('g2').pose.position.x, 0.4)
 
-    def run_script(self, ns):
-        """Paused: reset, send commands; then run 1.5 s of sim and record joint_states."""
-        pause, unpause = st.gazebo('pause_physics'), st.gazebo('unpause_physics')
-        pause()
-        st.gazebo('reset_simulation')()
-        pubs = st.command_publishers(['head_upperlegM1_joint', 'upperlegM1_lowerlegM1_joint'], ns=ns)
-        pubs['head_upperlegM1_joint'].publish(-1.2)
-        pubs['upperlegM1_lowerlegM1_joint'].publish(-1.0)
-        time.sleep(0.5)   # delivered while paused
-        rec = st.Recorder(ns + '/joint_states', JointState)
-        unpause()
-        deadline = time.time() + 60
-        while time.time() < deadline:
-            msgs = list(rec.msgs)
-            if msgs and msgs[-1].header.stamp.to_sec() >= 1.5:
-                break
-            time.sleep(0.01)
-        pause()
-        rec.unregister()
-        for p in pubs.values():
-            p.unregister()
-        return {m.header.stamp.to_nsec(): tuple(m.position) for m in rec.msgs
-                if m.header.stamp.to_sec() <= 1.5}
-
     def test_4_same_script_same_joint_states(self):
-        a = self.run_script('/g1')
-        b = self.run_script('/g1')
-        common = sorted(set(a) & set(b))
-        self.assertGreater(len(common), 60)   # 50 Hz over 1.5 s, both runs
-        self.assertGreater(abs(a[common[-1]][0] - a[common[0]][0]), 0.5)  # it really moved
-        for stamp in common:
-            self.assertEqual(a[stamp], b[stamp], 'differs at t=%.3f' % (stamp * 1e-9))
-        st.gazebo('unpause_physics')()
+        st.assert_same_script_same_joint_states(self, '/g1')
 
     def test_5_unpause_wait_and_bond(self):
         from gazebo_msgs.srv import GetWorldProperties
