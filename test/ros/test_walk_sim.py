@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""gurdy_walker with the real simulation (gurdy_walk.launch yaw_joints:=true, fast mode): after
+the stand, linear.x 0.05 m/s for 6 s sim moves /gurdy/odom >= 0.10 m along the start heading
+(+x of base_link at the start) within 15 deg (bench_walk --yaw-joints, 0 deg: 0.0425 m/s, -1.5
+deg over 30 s; ROS-free, 0.05 m/s for 6 s: 0.205 m, -7.2 deg); then a zero command stops it,
+and after walking again a cmd_vel that stops arriving stops it (the walker's timeout): the base
+moves < 5 mm in the 2 s after the stop has settled."""
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+
+import sim_testing as st
+
+SPEED = 0.05
+WALK = 6.0              # s sim
+MIN_DISTANCE = 0.10     # m
+HEADING_TOLERANCE = 15.0  # deg (issue 6)
+STILL = 0.005           # m
+
+
+def yaw_of(q):
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+class WalkSim(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('walk_check')
+        cls.odom = st.Recorder('/gurdy/odom', Odometry)
+        cls.cmd = rospy.Publisher('/gurdy/cmd_vel', Twist, queue_size=1)
+        cls.odom.wait()
+        deadline = time.time() + st.WALL_TIMEOUT
+        while cls.cmd.get_num_connections() == 0 and time.time() < deadline:
+            time.sleep(0.05)
+        st.wait_sim(2.0)            # the walker's stand pose, settled
+
+    def pose(self):
+        m = self.odom.last()
+        p = m.pose.pose.position
+        return p.x, p.y, yaw_of(m.pose.pose.orientation)
+
+    def send_for(self, vx, seconds):
+        msg = Twist()
+        msg.linear.x = vx
+        start = st.sim_now()
+        while st.sim_now() < start + seconds:
+            self.cmd.publish(msg)
+            st.wait_sim(0.1)
+
+    def assert_still(self, what):
+        st.wait_sim(1.0)            # the stand pose reached
+        x0, y0, _ = self.pose()
+        st.wait_sim(2.0)
+        x1, y1, _ = self.pose()
+        moved = math.hypot(x1 - x0, y1 - y0)
+        self.assertLess(moved, STILL, '%s: base moved %.4f m in 2 s after stopping' % (what, moved))
+
+    def test_walks_forward_then_stops(self):
+        x0, y0, yaw0 = self.pose()
+        self.send_for(SPEED, WALK)
+        x1, y1, _ = self.pose()
+        distance = math.hypot(x1 - x0, y1 - y0)
+        error = math.degrees((math.atan2(y1 - y0, x1 - x0) - yaw0 + math.pi) % (2 * math.pi)
+                             - math.pi)
+        rospy.loginfo('walk_sim: %.3f m in %.0f s sim, heading error %+.1f deg', distance, WALK,
+                      error)
+        self.assertGreaterEqual(distance, MIN_DISTANCE, 'walked only %.3f m' % distance)
+        self.assertLessEqual(abs(error), HEADING_TOLERANCE,
+                             'heading error %+.1f deg (walked %.3f m)' % (error, distance))
+        self.send_for(0.0, 0.5)                # zero command
+        self.assert_still('zero cmd_vel')
+        self.send_for(SPEED, 2.0)
+        x2, y2, _ = self.pose()
+        st.wait_sim(0.5)                       # cmd_vel stops arriving: the walker's timeout
+        self.assert_still('absent cmd_vel')
+        x3, y3, _ = self.pose()
+        self.assertGreater(math.hypot(x3 - x1, y3 - y1), 0.02, 'did not walk again')
+
+
+if __name__ == '__main__':
+    rostest.rosrun('my_gurdy_description', 'walk_sim', WalkSim)
