@@ -91,7 +91,9 @@ def test_demo_arguments_go_to_the_mover_and_bad_input_is_refused():
     assert args.real_time and args.size == (160, 120)
     assert mover == ['--hops', '3', '--mode', 'hop', '--wait-timeout', '60']
     args, mover = demo.parse_args(['--wait-timeout', '5'])
-    assert not args.real_time and mover == ['--wait-timeout', '5']
+    assert args.real_time and mover == ['--wait-timeout', '5']       # real time by default
+    args, _ = demo.parse_args(['--fast'])
+    assert not args.real_time
     for bad, message in ((['--size', 'big'], 'WxH'), (['--fps', '0'], 'fps'),
                          (['--loop'], 'never ends'), (['--fast', '--real-time'], 'not allowed')):
         with pytest.raises(GurdyError, match=message):

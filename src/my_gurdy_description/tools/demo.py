@@ -3,8 +3,8 @@
     python3 -m my_gurdy_description.tools.demo [--fast | --real-time] [--out DIR] [--fps F]
         [--speed S] [--no-pictures] [--from-recording JSON] [gurdy_joint_mover options]
 
-A private ROS master, spawn_gurdy.launch (real_time_factor 0 with --fast, the default; 1 with
---real-time; its output in OUT/demo_sim.log), then the joint mover in this process (any
+A private ROS master, spawn_gurdy.launch (real_time_factor 1 with --real-time, the default, as
+Gazebo runs; 0 with --fast; its output in OUT/demo_sim.log), then the joint mover in this process (any
 gurdy_joint_mover option: --mode, --hops, --angle-change, --seed, ...; default init + 15 hops),
 recording joint_states, the base pose (/gurdy/odom, 50 Hz sim; see --poses) and every command.
 It prints a line per move (wall clock, sim time), then the summary (moves, time per move, upright
@@ -45,10 +45,11 @@ def build_parser():
                        'gurdy_joint_mover --help), e.g. --mode hop --hops 15 --angle-change 0.4 --seed 3.')
     speed = p.add_mutually_exclusive_group()
     speed.add_argument('--fast', dest='real_time', action='store_false',
-                       help='simulate as fast as possible (real_time_factor 0; the default)')
+                       help='simulate as fast as possible (real_time_factor 0; move times then '
+                       'include the mover\'s own reaction in sim time)')
     speed.add_argument('--real-time', dest='real_time', action='store_true',
-                       help='simulate at real time (real_time_factor 1)')
-    p.set_defaults(real_time=False)
+                       help='simulate at real time (real_time_factor 1; the default)')
+    p.set_defaults(real_time=True)
     p.add_argument('--out', default=DEFAULT_OUT, metavar='DIR', help='where the files go (%(default)s)')
     p.add_argument('--urdf', default=DEFAULT_URDF, metavar='URDF', help='model for the pictures')
     p.add_argument('--fps', type=float, default=20.0, help='GIF frames per second (20)')
