@@ -35,9 +35,9 @@ from .pacing import Pacer, Throttle
 
 # /clock is due every step (or at pub_clock_frequency), but is sent at most once per this much
 # wall time: every node with use_sim_time subscribes to it, and each subscriber costs a socket
-# write (~50-100 us on this machine). Real time: ~every step. Fast mode: 200 per wall second,
-# i.e. sim time seen in ~0.1 s increments at 25x.
-CLOCK_WALL_PERIOD = {'real_time': 0.0008, 'fast': 0.005}   # s
+# write (~50-100 us on this machine). Real time: ~every step. Fast mode: 500 per wall second,
+# i.e. sim time seen in ~0.04 s increments at 20x.
+CLOCK_WALL_PERIOD = {'real_time': 0.0008, 'fast': 0.002}   # s
 FAST_BATCH = 20             # fast mode: steps per lock hold, between two yields to services
 
 
