@@ -208,9 +208,11 @@ class YawWalkGait(WalkGait):
     """The 2-D wave gait of the yaw_joints variant (config yaw_gait).
 
     Each foot has a neutral spot (stand_radius along its leg's direction, base_link frame). In
-    stance (1 - swing_share of the period, Ts s) every foot on the ground moves at the body's
-    velocity reversed, -v, and turns about the body centre at -wz: the feet stay put on the
-    ground and the body moves at v, wz. In swing the foot lifts and goes forward over the same
+    stance (1 - swing_share of the period, Ts s) every foot on the ground moves as a ground
+    point seen from a body moving at (v, wz): -v - wz x p (about the body's instantaneous centre
+    of rotation; a turn on the spot rotates the feet about the body centre): the feet stay put
+    and the body moves. Before a foot lifts, all feet move `shift` towards it (the body away
+    from it, over the other two), so the lifted foot carries and drags less. In swing the foot lifts and goes forward over the same
     stride (v Ts, turned by wz Ts) in swing_share of the period. Feet (x, y, depth) become yaw +
     hip + knee angles: the yaw turns the leg's plane at the hip onto the foot, the two-link IK
     reaches out along it.
@@ -248,9 +250,17 @@ class YawWalkGait(WalkGait):
         swing, s = wave_phase(g.period, g.swing_share, g.order, leg, time)
         k = s - 0.5 if swing else 0.5 - s        # stride share ahead of the neutral spot
         ts = self.stance_time()
-        a, r = c.legs[leg] + wz * ts * k, g.stand_radius
+        d, r = c.legs[leg], g.stand_radius
+        nx, ny = r * math.cos(d), r * math.sin(d)
+        if abs(wz * ts) < 1e-9:
+            x, y = nx + vx * ts * k, ny + vy * ts * k
+        else:       # about the body's instantaneous centre of rotation: a rigid planar motion
+            cx, cy = -vy / wz, vx / wz
+            ca, sa = math.cos(wz * ts * k), math.sin(wz * ts * k)
+            x = cx + ca * (nx - cx) - sa * (ny - cy)
+            y = cy + sa * (nx - cx) + ca * (ny - cy)
         sx, sy = self.body_shift(time)
-        x, y = r * math.cos(a) + vx * ts * k + sx, r * math.sin(a) + vy * ts * k + sy
+        x, y = x + sx, y + sy
         moving = vx != 0 or vy != 0 or wz != 0
         lift = g.lift * math.sin(math.pi * s) if swing and moving else 0.0
         return x, y, g.stand_height - lift

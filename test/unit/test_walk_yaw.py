@@ -1,0 +1,161 @@
+"""gait/walk.py, the yaw_joints variant: YawWalkGait (foot placement in 2-D: yaw + hip + knee IK,
+stance feet moving together at the body's velocity reversed, turning about the body centre, one
+foot in the air at a time), the gait chosen from the robot's joints, and the heading / course
+loops."""
+import math
+
+import pytest
+
+from my_gurdy_description.gait import walk
+from test_walk import fk
+
+CFG = walk.load_walk_config()
+GAIT = walk.YawWalkGait(CFG)
+YAW_JOINTS = [CFG.yaw_joint_of(leg) for leg in CFG.legs]
+BASE_JOINTS = [j for leg in CFG.legs for j in CFG.joints(leg)]
+
+
+def foot_from_angles(leg, yaw, hip, knee):
+    """base_link (x, y, depth) of a foot from its joint angles (forward kinematics)."""
+    radius, depth = fk(CFG, hip, knee)
+    d = CFG.legs[leg]
+    hx, hy = CFG.hip_radius * math.cos(d), CFG.hip_radius * math.sin(d)
+    reach = radius - CFG.hip_radius
+    return hx + reach * math.cos(d + yaw), hy + reach * math.sin(d + yaw), depth
+
+
+def feet(time, vx, vy, wz=0.0):
+    targets = GAIT.targets(time, vx, vy, wz)
+    out = {}
+    for leg in CFG.legs:
+        upper, lower = CFG.joints(leg)
+        out[leg] = foot_from_angles(leg, targets[CFG.yaw_joint_of(leg)], targets[upper],
+                                    targets[lower])
+    return out
+
+
+def test_gait_follows_the_robot_joints():
+    assert isinstance(walk.gait_for_joints(CFG, BASE_JOINTS + YAW_JOINTS), walk.YawWalkGait)
+    base = walk.gait_for_joints(CFG, BASE_JOINTS)
+    assert type(base) is walk.WalkGait
+    assert len(base.stand()) == 6 and len(GAIT.stand()) == 9
+
+
+@pytest.mark.parametrize('leg', sorted(CFG.legs))
+@pytest.mark.parametrize('x,y', [(0.0, 0.0), (0.02, -0.01), (-0.015, 0.02)])
+def test_leg_angles_round_trip(leg, x, y):
+    d = CFG.legs[leg]
+    r = CFG.yaw_gait.stand_radius
+    target = (r * math.cos(d) + x, r * math.sin(d) + y, CFG.yaw_gait.stand_height)
+    assert foot_from_angles(leg, *GAIT.leg_angles(leg, *target)) == pytest.approx(target, abs=1e-9)
+
+
+def test_one_foot_in_the_air_at_a_time():
+    g = CFG.yaw_gait
+    for k in range(200):
+        t = 2 * g.period * k / 200
+        lifted = [leg for leg, (_, _, depth) in feet(t, 0.05, 0.0).items()
+                  if depth < g.stand_height - 1e-6]
+        assert len(lifted) <= 1
+
+
+def stance_samples(vx, vy, wz, samples=60):
+    """(leg, t) of every foot on the ground at `samples` times of a period (and still at t+dt)."""
+    g = CFG.yaw_gait
+    for k in range(samples):
+        t = g.period * k / samples
+        for leg in CFG.legs:
+            if not any(walk.wave_phase(g.period, g.swing_share, g.order, leg, u)[0]
+                       for u in (t, t + 1e-4)):
+                yield leg, t
+
+
+def within_reach(leg, x, y, depth):
+    d = CFG.legs[leg]
+    hx, hy = x - CFG.hip_radius * math.cos(d), y - CFG.hip_radius * math.sin(d)
+    z = depth + CFG.hip_z
+    return math.hypot(hx, hy) <= math.sqrt((walk.REACH_SHARE * (CFG.upper + CFG.lower)) ** 2 - z * z)
+
+
+@pytest.mark.parametrize('vx,vy,wz', [(0.03, 0.0, 0.0), (-0.02, 0.025, 0.0), (0.0, 0.0, 0.4),
+                                      (0.02, 0.0, -0.3), (0.0, -0.03, 0.2)])
+def test_stance_feet_stay_put_on_the_ground(vx, vy, wz):
+    """Over a short step every foot on the ground moves, in base_link, as a world-fixed point
+    does when the body moves at (vx, vy, wz): -v - wz x p (the body shift is common to all feet
+    and does not move the body in the world here, so it is taken out). Checked where the foot
+    is within the leg's reach (the planner stops it at the reach otherwise: counted)."""
+    g, dt = CFG.yaw_gait, 1e-4
+    reach_limited = []
+    for leg, t in stance_samples(vx, vy, wz):
+        a, b = feet(t, vx, vy, wz), feet(t + dt, vx, vy, wz)
+        (s0x, s0y), (s1x, s1y) = GAIT.body_shift(t), GAIT.body_shift(t + dt)
+        if not all(within_reach(leg, *GAIT.foot(leg, u, vx, vy, wz)) for u in (t, t + dt)):
+            reach_limited.append(t)
+            continue
+        (x0, y0, z0), (x1, y1, z1) = a[leg], b[leg]
+        px, py = x0 - s0x, y0 - s0y
+        assert z0 == pytest.approx(g.stand_height) and z1 == pytest.approx(g.stand_height)
+        assert ((x1 - s1x) - px) / dt == pytest.approx(-vx + wz * py, abs=1e-3)
+        assert ((y1 - s1y) - py) / dt == pytest.approx(-vy - wz * px, abs=1e-3)
+    # the foot that has just landed, `shift` further out than its neutral spot (the body was
+    # away from it), starts its stance at the leg's reach for a moment
+    assert len(reach_limited) <= 2, reach_limited
+
+
+@pytest.mark.parametrize('direction', range(0, 360, 45))
+def test_at_max_speed_few_stance_feet_are_beyond_reach(direction):
+    """At yaw_gait.max_speed the stride (speed x stance time) plus the body shift takes a
+    stance foot beyond the leg's reach (the foot then stops at the reach, and slips) in at most
+    3 % of the stance samples (measured: 1.4-2.4 %)."""
+    a, top = math.radians(direction), CFG.yaw_gait.max_speed
+    vx, vy = top * math.cos(a), top * math.sin(a)
+    samples = list(stance_samples(vx, vy, 0.0, 100))
+    out = sum(not within_reach(leg, *GAIT.foot(leg, t, vx, vy)) for leg, t in samples)
+    assert out / len(samples) <= 0.03
+
+
+def test_stand_and_zero_command():
+    stand = GAIT.stand()
+    assert GAIT.targets(0.3, 0.0, 0.0, 0.0) == stand
+    assert all(stand[j] == 0.0 for j in YAW_JOINTS)
+    # the turn command alone moves the legs
+    assert GAIT.targets(0.3, 0.0, 0.0, 0.3) != stand
+
+
+def test_commands_are_clamped():
+    vx, vy, wz = GAIT.clamp(1.0, 0.0, 9.0)
+    assert (vx, vy, wz) == (pytest.approx(CFG.yaw_gait.max_speed), 0.0, CFG.max_yaw_rate)
+
+
+def test_heading_hold_turns_back_to_the_start_heading():
+    hold = walk.HeadingHold(1.0, 0.5)
+    assert hold.rate(0.0, 0.2, 0.0) == 0.0                     # the reference is set here
+    assert hold.rate(1.0, 0.3, 0.0) == pytest.approx(-0.1)     # yawed left: turn right
+    assert hold.rate(2.0, 1.5, 0.0) == pytest.approx(-0.5)     # capped
+    # a commanded turn moves the reference: following it exactly needs no correction
+    hold.reset()
+    hold.rate(0.0, 0.0, 0.2)
+    assert hold.rate(1.0, 0.2, 0.2) == pytest.approx(0.2)
+
+
+def test_course_hold_cancels_a_sideways_bias():
+    """A body that travels 10 deg right of the command gets a command turned left until it
+    travels as commanded."""
+    course = walk.CourseHold(0.3, 0.6, 2.0)
+    x = y = 0.0
+    bias = math.radians(-10)
+    cmd = (0.05, 0.0)
+    for k in range(1000):
+        t = 0.02 * k
+        cmd = course.command(t, x, y, 0.0, 0.05, 0.0)
+        heading = math.atan2(cmd[1], cmd[0]) + bias
+        x += 0.02 * 0.05 * math.cos(heading)
+        y += 0.02 * 0.05 * math.sin(heading)
+    assert math.atan2(cmd[1], cmd[0]) == pytest.approx(-bias, abs=math.radians(1))
+    assert math.hypot(*cmd) == pytest.approx(0.05)
+
+
+def test_no_yaw_gait_section_is_a_clear_error():
+    import dataclasses
+    with pytest.raises(walk.GurdyError, match='yaw_gait'):
+        walk.YawWalkGait(dataclasses.replace(CFG, yaw_gait=None))
