@@ -15,6 +15,7 @@
   <arg name="control_config" default="$(find my_gurdy_description)/config/control/jump.yaml" doc="controllers and gains for jumping"/>
   <arg name="jump_config" default="$(find my_gurdy_description)/config/gait/jump.yaml" doc="the jump phases (targets and durations)"/>
   <arg name="jumps" default="0" doc="number of jumps (0 = keep jumping)"/>
+  <arg name="group" default="legs_controller" doc="the JointGroupPositionController of control_config the jumper commands (empty: the six per-joint controllers)"/>
 
   <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
     <arg name="paused" value="$(arg paused)"/>
@@ -33,5 +34,6 @@
     <param name="namespace" value="/$(arg namespace)"/>
     <param name="config" value="$(arg jump_config)"/>
     <param name="jumps" value="$(arg jumps)"/>
+    <param name="group" value="$(arg group)"/>
   </node>
 </launch>

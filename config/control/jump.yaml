@@ -8,27 +8,22 @@ gurdy:
   joint_state_controller:
     type: joint_state_controller/JointStateController
     publish_rate: 50
-  head_upperlegM1_joint_position_controller:
-    type: effort_controllers/JointPositionController
-    joint: head_upperlegM1_joint
-    pid: {p: 10.0, i: 0.0, d: 0.0}
-  head_upperlegM2_joint_position_controller:
-    type: effort_controllers/JointPositionController
-    joint: head_upperlegM2_joint
-    pid: {p: 10.0, i: 0.0, d: 0.0}
-  head_upperlegM3_joint_position_controller:
-    type: effort_controllers/JointPositionController
-    joint: head_upperlegM3_joint
-    pid: {p: 10.0, i: 0.0, d: 0.0}
-  upperlegM1_lowerlegM1_joint_position_controller:
-    type: effort_controllers/JointPositionController
-    joint: upperlegM1_lowerlegM1_joint
-    pid: {p: 10.0, i: 0.0, d: 0.0}
-  upperlegM2_lowerlegM2_joint_position_controller:
-    type: effort_controllers/JointPositionController
-    joint: upperlegM2_lowerlegM2_joint
-    pid: {p: 10.0, i: 0.0, d: 0.0}
-  upperlegM3_lowerlegM3_joint_position_controller:
-    type: effort_controllers/JointPositionController
-    joint: upperlegM3_lowerlegM3_joint
-    pid: {p: 10.0, i: 0.0, d: 0.0}
+  # One group controller for the six leg joints (upstream's JointGroupPositionController): the
+  # jumper's targets change in the same control step for every joint. Six separate command topics
+  # arrive a few ms apart, and that asymmetry tips the jump over (bench_jump --jitter 0.002:
+  # 2/10 upright, against 10/10 together).
+  legs_controller:
+    type: effort_controllers/JointGroupPositionController
+    joints: [head_upperlegM1_joint, head_upperlegM2_joint, head_upperlegM3_joint, upperlegM1_lowerlegM1_joint, upperlegM2_lowerlegM2_joint, upperlegM3_lowerlegM3_joint]
+    head_upperlegM1_joint:
+      pid: {p: 10.0, i: 0.0, d: 0.0}
+    head_upperlegM2_joint:
+      pid: {p: 10.0, i: 0.0, d: 0.0}
+    head_upperlegM3_joint:
+      pid: {p: 10.0, i: 0.0, d: 0.0}
+    upperlegM1_lowerlegM1_joint:
+      pid: {p: 10.0, i: 0.0, d: 0.0}
+    upperlegM2_lowerlegM2_joint:
+      pid: {p: 10.0, i: 0.0, d: 0.0}
+    upperlegM3_lowerlegM3_joint:
+      pid: {p: 10.0, i: 0.0, d: 0.0}

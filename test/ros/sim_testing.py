@@ -1,5 +1,6 @@
 """Helpers shared by the rostest nodes: wait for topics, sample messages, call /gazebo services."""
 import math
+import os
 import threading
 import time
 
@@ -11,6 +12,8 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Empty
 
 WALL_TIMEOUT = 60.0
+ARTIFACTS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))),
+                         'build', 'artifacts')
 JOINTS = ['head_upperlegM%d_joint' % n for n in (1, 2, 3)] + \
     ['upperlegM%d_lowerlegM%d_joint' % (n, n) for n in (1, 2, 3)]
 

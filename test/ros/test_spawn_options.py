@@ -78,7 +78,7 @@ class SpawnOptions(unittest.TestCase):
         g1_before = rospy.wait_for_message('/g1/' + hip, JointControllerState, timeout=30)
         pubs = st.command_publishers(['head_upperlegM2_joint'], ns='/g2')
         pubs['head_upperlegM2_joint'].publish(-1.0)
-        st.wait_joints_at({'head_upperlegM2_joint': -1.0}, ns='/g2')
+        st.wait_joints_at({'head_upperlegM2_joint': -1.0}, sim_timeout=2.0, ns='/g2')
         g1_after = rospy.wait_for_message('/g1/' + hip, JointControllerState, timeout=30)
         g2_state = rospy.wait_for_message('/g2/' + hip, JointControllerState, timeout=30)
         self.assertEqual(g2_state.set_point, -1.0)

@@ -26,7 +26,7 @@ class Variants(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('test_variants_sim')
         st.Recorder('/gurdy/joint_states', JointState).wait(5)
-        cls.pubs = st.command_publishers(YAW + FEET + [PAN, TILT])
+        cls.pubs = st.command_publishers(YAW + FEET + [PAN, TILT] + st.JOINTS)
 
     def hold(self, targets, tolerance, sim_timeout=0.5):
         for joint, value in targets.items():
@@ -36,6 +36,8 @@ class Variants(unittest.TestCase):
         pos, _ = st.joint_positions()
         for joint, value in targets.items():
             self.assertAlmostEqual(pos[joint], value, delta=tolerance, msg=joint)
+        self.assertLess(st.tilt_deg(st.model_state().pose.orientation), 30.0,
+                        'Gurdy fell over moving %s' % ', '.join(targets))
 
     def test_1_joint_states_has_every_joint(self):
         pos, msg = st.joint_positions()
@@ -48,8 +50,14 @@ class Variants(unittest.TestCase):
         self.hold({j: -0.3 for j in YAW}, 0.1)
 
     def test_3_prismatic_feet_move_and_hold(self):
-        self.hold({j: 0.015 for j in FEET}, 0.003)
-        self.hold({j: 0.0 for j in FEET}, 0.003)
+        # from the course's init pose (crouched, stable): on straight legs one foot a little
+        # ahead of the others tips Gurdy over
+        hips = {j: -1.55 for j in st.JOINTS if j.startswith('head_')}
+        self.hold({**hips, **{j: 0.0 for j in st.JOINTS if j not in hips}}, 0.1)
+        self.hold({j: -1.55 for j in st.JOINTS}, 0.1)
+        # (feet lift the whole robot: 1 s, not the course joints' 0.5 s)
+        self.hold({j: 0.015 for j in FEET}, 0.003, sim_timeout=1.0)
+        self.hold({j: 0.0 for j in FEET}, 0.003, sim_timeout=1.0)
 
     def test_4_camera_arm_moves_and_holds(self):
         self.hold({PAN: 1.0, TILT: 0.6}, 0.05)
@@ -57,13 +65,18 @@ class Variants(unittest.TestCase):
     def test_5_camera_sees_ground_and_follows_arm_and_robot(self):
         self.hold({PAN: 0.0, TILT: 0.5}, 0.05)
         first, msg = image()
+        import PIL.Image, os
+        out = os.path.join(st.ARTIFACTS, 'variants_camera.png')
+        PIL.Image.fromarray(first).save(out)     # what the camera saw, for a person
+        tilt = st.tilt_deg(st.model_state().pose.orientation)
         self.assertEqual((msg.width, msg.height, msg.encoding), (160, 120, 'rgb8'))
         info = rospy.wait_for_message('/gurdy/camera/camera_info', CameraInfo, timeout=30)
         self.assertAlmostEqual(info.K[0], 160 / (2 * np.tan(1.3962634 / 2)), places=3)
         # not blank; the lower half (tilted down) is ground, unlike the empty background
         self.assertGreater(first.std(), 10)
         lower = first[first.shape[0] // 2:]
-        self.assertGreater(np.mean(np.any(lower != 255, axis=2)), 0.5)
+        self.assertGreater(np.mean(np.any(lower != 255, axis=2)), 0.5,
+                           'ground in the lower half (robot tilt %.1f deg; picture %s)' % (tilt, out))
         self.hold({PAN: 1.5}, 0.05)
         panned, _ = image()
         self.assertGreater(np.mean(np.abs(panned.astype(int) - first.astype(int))), 2.0)

@@ -4,6 +4,7 @@ import math
 import pytest
 
 from my_gurdy_description.control.controllers import (
+    EffortJointGroupPositionController,
     EffortJointEffortController, EffortJointPositionController, JointStateController,
     PositionJointPositionController)
 from fake_hw import FakeRobotHW
@@ -199,3 +200,25 @@ def test_joint_state_alphabetical_with_state():
 def test_joint_state_publish_rate_required():
     with pytest.raises(GurdyError, match="^Parameter 'publish_rate' not set$"):
         JointStateController().init('jsc', {}, robot())
+
+
+def test_group_position_controller_sets_every_target_in_the_same_update():
+    hw = robot()
+    c = EffortJointGroupPositionController()
+    c.init('g', {'joints': ['hip', 'knee'], 'hip': {'pid': PID}, 'knee': {'pid': {'p': 2.0}}},
+           hw, '/gurdy/g')
+    hw.joint('hip').position, hw.joint('knee').position = -0.5, 0.3
+    c.starting(0.0)
+    c.update(0.001, DT)
+    assert (hw.joint('hip').command, hw.joint('knee').command) == (0.0, 0.0)   # holds
+    assert c.set_command([-3.0, 1.3])
+    c.update(0.002, DT)
+    assert hw.joint('hip').command == pytest.approx(3.0 * (-1.55 + 0.5))       # clamped
+    assert hw.joint('knee').command == pytest.approx(2.0 * (1.3 - 0.3))
+    assert not c.set_command([0.0])                       # wrong size: refused, nothing changed
+    assert not c.set_command([0.0, float('nan')])
+    c.update(0.003, DT)
+    assert hw.joint('hip').command == pytest.approx(3.0 * (-1.55 + 0.5))
+    assert c.claimed_resources == [('hardware_interface::EffortJointInterface', ['hip', 'knee'])]
+    with pytest.raises(GurdyError, match='List of joint names is empty'):
+        EffortJointGroupPositionController().init('g', {'joints': []}, hw, '/gurdy/g')

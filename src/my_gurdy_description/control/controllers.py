@@ -7,6 +7,8 @@ threads may call them while the control loop runs.
 
 Types (upstream names):
   effort_controllers/JointPositionController   PID on position error -> joint effort
+  effort_controllers/JointGroupPositionController  the same for a group of joints, one command
+                                               (all targets change in the same control update)
   effort_controllers/JointEffortController      forwards the command as effort
   position_controllers/JointPositionController  forwards the command as a position target
   joint_state_controller/JointStateController   samples every joint at publish_rate (sim time)
@@ -273,6 +275,51 @@ class JointStateController(Controller):
                                 [j.velocity for j in joints], [j.effort for j in joints])
 
 
+class EffortJointGroupPositionController(Controller):
+    """effort_controllers/JointGroupPositionController (ros_controllers noetic).
+
+    Params: joints (list), <joint>/pid/{p, i, d, i_clamp...} per joint. One command (a list with
+    a position per joint, in `joints` order) sets every target at once; a command of the wrong
+    length is refused ("Dimension of command does not match number of joints! Not
+    executing!"). Targets are clamped to the URDF limits; the error and PID are those of
+    effort_controllers/JointPositionController; starting() holds the current positions."""
+    TYPE = 'effort_controllers/JointGroupPositionController'
+    INTERFACE = INTERFACE_NAMES['effort']
+    WRONG_SIZE = 'Dimension of command does not match number of joints! Not executing!'
+
+    def _init(self, params, namespace, hw):
+        names = params.get('joints')
+        if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
+            raise GurdyError('List of joint names is empty. (namespace: %s)' % namespace)
+        self.members = []
+        for name in names:
+            member = EffortJointPositionController()
+            member.init(name, {'joint': name, 'pid': (params.get(name) or {}).get('pid')}, hw,
+                        '%s/%s' % (namespace, name))
+            self.members.append(member)
+        self.resources = list(names)
+        self.wrong_size = 0
+
+    def set_command(self, positions):
+        """All targets at once; False (nothing changed) for a wrong length or a non-finite value."""
+        if len(positions) != len(self.members):
+            self.wrong_size += 1
+            return False
+        if any(self._reject(v) for v in positions):
+            return False
+        for member, value in zip(self.members, positions):
+            member.set_command(value)
+        return True
+
+    def starting(self, time):
+        for member in self.members:
+            member.starting(time)
+
+    def update(self, time, period):
+        for member in self.members:
+            member.update(time, period)
+
+
 CONTROLLER_TYPES = {c.TYPE: c for c in (
-    EffortJointPositionController, EffortJointEffortController,
-    PositionJointPositionController, JointStateController)}
+    EffortJointPositionController, EffortJointGroupPositionController,
+    EffortJointEffortController, PositionJointPositionController, JointStateController)}

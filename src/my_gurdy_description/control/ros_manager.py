@@ -19,11 +19,12 @@ from controller_manager_msgs.srv import (
     UnloadController, UnloadControllerResponse)
 from dynamic_reconfigure.server import Server
 from sensor_msgs.msg import JointState
-from std_msgs.msg import Float64
+from std_msgs.msg import Float64, Float64MultiArray
 
 from ..errors import GurdyError
 from ..ros_util import sim_publisher
-from .controllers import (EffortJointPositionController, ForwardCommandController,
+from .controllers import (EffortJointGroupPositionController, EffortJointPositionController,
+                          ForwardCommandController,
                           JointStateController, to_nsec)
 from .manager import ControllerManager
 
@@ -96,6 +97,21 @@ def _command_subscriber(controller, set_command):
     return rospy.Subscriber(topic, Float64, callback, queue_size=1)
 
 
+def _attach_group_position(controller, io, _root):
+    topic = controller.namespace + '/command'
+    last_warn = [-WARN_PERIOD]
+
+    def callback(msg):
+        if not controller.set_command(list(msg.data)):
+            now = _time.monotonic()
+            if now - last_warn[0] >= WARN_PERIOD:
+                last_warn[0] = now
+                rospy.logerr('%s: %s' % (topic, controller.WRONG_SIZE
+                                         if len(msg.data) != len(controller.members)
+                                         else 'ignoring a command with a non-finite value'))
+    io.subscribers.append(rospy.Subscriber(topic, Float64MultiArray, callback, queue_size=1))
+
+
 def _attach_effort_position(controller, io, _root):
     io.subscribers.append(_command_subscriber(controller, controller.set_command))
     pub = sim_publisher(controller.namespace + '/state', JointControllerState)
@@ -131,6 +147,7 @@ def _attach_joint_state(controller, io, root):
 
 
 ATTACH = ((EffortJointPositionController, _attach_effort_position),
+          (EffortJointGroupPositionController, _attach_group_position),
           (ForwardCommandController, _attach_forward),
           (JointStateController, _attach_joint_state))
 

@@ -6,11 +6,12 @@ apex (> 0: airborne), tilt in the air and after landing, whether it landed uprig
 at the end of the landing phase), the fastest joint, the worst tracking error at the end of the
 rest (controllers tracking again), NaN anywhere.
 
-    python3 -m my_gurdy_description.tools.bench_jump [--jumps 10] [--limits jump|course]
+    python3 -m my_gurdy_description.tools.bench_jump [--jumps 10] [--limits jump|course] [--jitter S]
 """
 import argparse
 import logging
 import math
+import random
 import os
 import sys
 from typing import List, NamedTuple
@@ -48,7 +49,11 @@ def controller_gains(path):
     """{joint: pid dict} of the position controllers in a controller YAML (namespace gurdy)."""
     with open(path) as f:
         section = yaml.safe_load(f)['gurdy']
-    return {c['joint']: dict(c['pid']) for c in section.values() if 'joint' in c}
+    gains = {c['joint']: dict(c['pid']) for c in section.values() if 'joint' in c}
+    for c in section.values():      # JointGroupPositionController: joints + <joint>/pid
+        for joint in c.get('joints', []):
+            gains[joint] = dict(c[joint]['pid'])
+    return gains
 
 
 def make_rig(limits='jump'):
@@ -66,7 +71,27 @@ def foot_bottom(rig):
     return min(rig.robot.link_state('footM%d_link' % n)[0][2] for n in (1, 2, 3)) - FOOT_RADIUS
 
 
-def run_jumps(jumps=10, config=None, limits='jump') -> List[JumpResult]:
+class JitteredCommands:
+    """Targets reach each joint up to `jitter` s late (seeded), as six ROS topics do: a new
+    phase's targets are applied joint by joint at random delays, like separate messages."""
+
+    def __init__(self, rig, jitter, seed=0):
+        self.rig, self.jitter, self.rng = rig, jitter, random.Random(seed)
+        self.last, self.pending = None, {}
+
+    def command(self, targets, t):
+        if targets != self.last:
+            self.last = dict(targets)
+            for joint, value in targets.items():
+                self.pending[joint] = (t + self.rng.uniform(0.0, self.jitter), value)
+        due = {j: v for j, (when, v) in self.pending.items() if when <= t + 1e-12}
+        for joint in due:
+            del self.pending[joint]
+        if due:
+            self.rig.command(due)
+
+
+def run_jumps(jumps=10, config=None, limits='jump', jitter=0.0, seed=0) -> List[JumpResult]:
     config = config or load_jump_config()
     seq = JumpSequence(config)
     rig = make_rig(limits)
@@ -74,6 +99,7 @@ def run_jumps(jumps=10, config=None, limits='jump') -> List[JumpResult]:
     push = seq.phase_start(config.phases[1].name)
     land = seq.phase_start(config.phases[-1].name)
     results = []
+    sender = JitteredCommands(rig, jitter, seed)
     try:
         rig.command(seq.at(0.0)[2])
         rig.run(0.5)
@@ -84,7 +110,7 @@ def run_jumps(jumps=10, config=None, limits='jump') -> List[JumpResult]:
             t = 0.0
             while t < config.cycle() - 1e-9:
                 _, phase, targets = seq.at(t0 + t)
-                rig.command(targets)
+                sender.command(targets, t0 + t)
                 if z0 is None and t >= push - 1e-9:
                     z0 = rig.robot.base_pose()[0][2]
                 rig.sim.step(1)
@@ -141,9 +167,12 @@ def main(argv=None):
     parser.add_argument('--jumps', type=int, default=10)
     parser.add_argument('--limits', choices=('jump', 'course'), default='jump',
                         help="course: the base model's limits and gains (to show why jump:=true)")
+    parser.add_argument('--jitter', type=float, default=0.0,
+                        help='s: each joint gets a new phase target up to this late (six separate '
+                        'command topics; 0 = one group command, as gurdy_jump.launch sends)')
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
-    print('\n'.join(report(run_jumps(args.jumps, limits=args.limits))))
+    print('\n'.join(report(run_jumps(args.jumps, limits=args.limits, jitter=args.jitter))))
     return 0
 
 
