@@ -66,6 +66,7 @@ class SpawnerTest(unittest.TestCase):
         p = spawner('--namespace', NS, JSC, HIP)
         try:
             wait_states({JSC: 'running', HIP: 'running'}, 'after spawning')
+            time.sleep(1.0)
             p.send_signal(signal.SIGINT)
             out, _ = p.communicate(timeout=WALL)
         finally:
@@ -78,7 +79,8 @@ class SpawnerTest(unittest.TestCase):
         p = spawner('--stopped', '--namespace', NS, HIP)
         try:
             wait_states({HIP: 'initialized'}, 'with --stopped')
-            p.send_signal(signal.SIGINT)
+            time.sleep(1.0)   # let it finish starting up (SIGINT while a service call is under
+            p.send_signal(signal.SIGINT)   # way can leave rospy hanging in its shutdown)
             p.communicate(timeout=WALL)
         finally:
             if p.poll() is None:
