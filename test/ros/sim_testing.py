@@ -100,9 +100,22 @@ def command_publishers(joints, ns='/gurdy'):
     return pubs
 
 
-def wait_joints_at(targets, tolerance=0.1, sim_timeout=0.5, ns='/gurdy'):
-    """Sim seconds until every joint is within tolerance of its target (AssertionError if never)."""
-    start = None
+def send_paused(pubs, targets):
+    """Pause, publish the targets, let them arrive, unpause: the commands take effect at a known
+    sim time (returned), whatever the test's own latency."""
+    from gazebo_msgs.srv import GetWorldProperties
+    gazebo('pause_physics')()
+    for joint, value in targets.items():
+        pubs[joint].publish(value)
+    time.sleep(0.3)
+    start = gazebo('get_world_properties', GetWorldProperties)().sim_time
+    gazebo('unpause_physics')()
+    return start
+
+
+def wait_joints_at(targets, tolerance=0.1, sim_timeout=0.5, ns='/gurdy', start=None):
+    """Sim seconds until every joint is within tolerance of its target (AssertionError if never),
+    from `start` (sim s) or else from the first joint_states seen."""
     deadline = time.time() + WALL_TIMEOUT
     while time.time() < deadline:
         pos, msg = joint_positions(ns)

@@ -81,21 +81,19 @@ class SpawnGurdy(unittest.TestCase):
 
     def test_06_command_moves_and_holds(self):
         pubs = st.command_publishers(JOINTS)
-        pubs['head_upperlegM1_joint'].publish(-1.0)
-        took = st.wait_joints_at({'head_upperlegM1_joint': -1.0}, sim_timeout=0.5)
+        # each step sent while paused, so the 0.5 s sim counts from when it takes effect
+        start = st.send_paused(pubs, {'head_upperlegM1_joint': -1.0})
+        took = st.wait_joints_at({'head_upperlegM1_joint': -1.0}, sim_timeout=0.5, start=start)
         self.assertLessEqual(took, 0.5)
         st.wait_sim(1.0)
         pos, _ = st.joint_positions()
         self.assertAlmostEqual(pos['head_upperlegM1_joint'], -1.0, delta=0.1)
         # the course's init pose: all upper legs to -1.55, then lower legs to -1.55
-        for j in UPPER:
-            pubs[j].publish(-1.55)
-        for j in LOWER:
-            pubs[j].publish(0.0)
-        st.wait_joints_at({**{j: -1.55 for j in UPPER}, **{j: 0.0 for j in LOWER}}, sim_timeout=0.5)
-        for j in LOWER:
-            pubs[j].publish(-1.55)
-        st.wait_joints_at({j: -1.55 for j in JOINTS}, sim_timeout=0.5)
+        init_upper = {**{j: -1.55 for j in UPPER}, **{j: 0.0 for j in LOWER}}
+        start = st.send_paused(pubs, init_upper)
+        st.wait_joints_at(init_upper, sim_timeout=0.5, start=start)
+        start = st.send_paused(pubs, {j: -1.55 for j in LOWER})
+        st.wait_joints_at({j: -1.55 for j in JOINTS}, sim_timeout=0.5, start=start)
 
     def test_07_commands_clamped_to_limits(self):
         pubs = st.command_publishers(JOINTS)
