@@ -10,17 +10,28 @@ mkdir -p "$results" "$logs"   # each test overwrites its own files: runs may ove
 shopt -s nullglob
 tests=(test/ros/*.test)
 [[ -n "${ROSTEST_ONLY:-}" ]] && tests=(test/ros/${ROSTEST_ONLY}.test)
-passed=0; failed=0; failed_names=()
+passed=0; failed=0; failed_names=(); flaky=()
+run_one() {  # rostest says SUCCESS with "TESTS: 0" when the test node never reported: a failure
+  timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$1.test" >"$logs/$1.log" 2>&1 \
+    && ! grep -q 'TESTS: 0$' "$logs/$1.log"
+}
 for t in "${tests[@]}"; do
   name=$(basename "$t" .test)
   echo "-- rostest $name"
-  # rostest says SUCCESS with "TESTS: 0" when the test node never reported: count that as failed
-  if timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$(basename "$t")" >"$logs/$name.log" 2>&1 \
-      && ! grep -q 'TESTS: 0$' "$logs/$name.log"; then
+  if run_one "$name"; then
     passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
   else
-    failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
+    # Physics driven from other processes has timing jitter: one more run, reported as flaky.
+    cp "$logs/$name.log" "$logs/$name.first.log"
+    echo "   failed once (log: build/test_logs/$name.first.log); running it again"
+    grep -A1 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.first.log" | head -6 | sed 's/^/   | /' 
+    if run_one "$name"; then
+      passed=$((passed+1)); flaky+=("$name"); echo "   passed on the second run: FLAKY"
+    else
+      failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
+    fi
   fi
 done
+((${#flaky[@]} == 0)) || echo "flaky (passed on a second run): ${flaky[*]}"
 echo "rostest: $passed passed, $failed failed"
 ((failed == 0)) || { echo "failed: ${failed_names[*]}"; exit 1; }

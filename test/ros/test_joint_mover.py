@@ -78,7 +78,10 @@ class JointMover(unittest.TestCase):
         self.assertIn('[2/2] init_lower: NOT ARRIVED after 1.5', out)
         self.assertIn('upperlegM2_lowerlegM2_joint off by ', out)
         self.assertIn('summary: moves: 2 done, 1 arrived, 1 timed out', out)
-        self.assertNotIn('upperlegM1_lowerlegM1_joint off by', out)
+        # the stuck knee is named first (worst first); a leg it leaves carrying more weight
+        # may be named after it
+        report = out.split('init_lower: NOT ARRIVED', 1)[1]
+        self.assertRegex(report, r'^[^:]*: upperlegM2_lowerlegM2_joint off by ')
 
     def test_nothing_publishing_joint_states(self):
         rc, out = mover('--namespace', '/nobody/gurdy', '--wait-timeout', '6')
