@@ -32,3 +32,8 @@ run:                          # defaults of the command line options
   timeout: 5.0                # sim s per move before it is reported as not arrived
   check_rate: 50.0            # Hz; arrival checks (joint_states come at 50 Hz)
   resend_rate: 5.0            # Hz; targets republished while waiting (the course's check_rate)
+  # s; an arrived move hands over at the first multiple of this after its arrival, as the
+  # course's script, which checks every 0.2 s: the robot settles that long before the next move.
+  # Measured (make demo --seed 1..6, 15 hops): with 0 (hand over at once) c >= 0.6 stayed upright
+  # only 79 % of the time; the arrival time reported stays the real one.
+  move_period: 0.2

@@ -131,3 +131,27 @@ def test_summary_with_a_timeout():
     lines = summary.lines()
     assert lines[0] == 'moves: 2 done, 1 arrived, 1 timed out'
     assert lines[-1].startswith('timed out: two: NOT ARRIVED after 1.000 s') and 'b off by 1.000 rad' in lines[-1]
+
+
+def test_move_period_hands_over_on_the_next_tick_but_reports_the_arrival():
+    from my_gurdy_description.gait.mover import Move
+    from my_gurdy_description.gait.runner import run_move
+    clock = {'t': 0.0}
+    sent = []
+
+    def sleep(dt):
+        clock['t'] += dt
+
+    def positions():                      # the joint gets there 0.13 s after the first send
+        return {'j': -1.0 if clock['t'] >= 0.13 else 0.0}
+    move = Move('m', {'j': -1.0})
+    result = run_move(move, positions, sent.append, lambda: clock['t'], sleep, timeout=2.0,
+                      check_period=0.01, move_period=0.2)
+    assert result.arrived
+    assert abs(result.duration - 0.13) < 0.011           # the real arrival time
+    assert abs(clock['t'] - 0.2) < 1e-6                   # handed over on the 0.2 s tick
+    assert all(s == {'j': -1.0} for s in sent)
+    clock['t'] = 0.0
+    run_move(move, positions, sent.append, lambda: clock['t'], sleep, timeout=2.0,
+             check_period=0.01)
+    assert abs(clock['t'] - 0.13) < 0.011                 # without it: at once

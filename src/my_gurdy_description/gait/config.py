@@ -38,6 +38,7 @@ class RunConfig:
     timeout: float
     check_rate: float
     resend_rate: float
+    move_period: float = 0.0   # s; 0 = the next move starts as soon as this one arrived
 
 
 @dataclass(frozen=True)
@@ -140,7 +141,8 @@ def parse_gait_config(data, source='<dict>'):
         hop=HopConfig(hop.number('basic_angle'), c_range, hop.count('hops'), phases),
         random_moves=top.sub('random').count('moves'),
         run=RunConfig(run.number('tolerance', positive=True), run.number('timeout', positive=True),
-                      run.number('check_rate', positive=True), run.number('resend_rate', positive=True)),
+                      run.number('check_rate', positive=True), run.number('resend_rate', positive=True),
+                      run.number('move_period', 0.0)),
         source=source)
 
 

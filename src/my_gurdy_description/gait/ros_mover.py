@@ -258,7 +258,8 @@ class JointMoverNode:
                 move, self.read_positions, self.send, self.now, self.clock.sleep,
                 timeout=self.timeout, tolerance=self.tolerance,
                 check_period=1.0 / self.run_cfg.check_rate,
-                resend_period=1.0 / self.run_cfg.resend_rate))
+                resend_period=1.0 / self.run_cfg.resend_rate,
+                move_period=self.run_cfg.move_period))
             log = rospy.loginfo if result.arrived else rospy.logerr
             log('[%d/%d] %s', i, len(moves), result.describe())
 

@@ -67,11 +67,37 @@ def joint_errors(targets, readings):
 
 
 def run_move(move, read_positions, send, now, sleep, timeout, tolerance=0.1,
-             check_period=0.02, resend_period=0.2):
+             check_period=0.02, resend_period=0.2, move_period=0.0):
     """Send `move`'s targets and wait until every joint reading is within `tolerance` (rad, modulo
     2 pi) of its target or `timeout` s have passed; targets are resent every `resend_period` s.
+    With `move_period` > 0 an arrived move returns only at the first multiple of it after the
+    arrival (the course's script checks every 0.2 s, so its robot settles that long before the
+    next move); the result keeps the arrival time.
 
     read_positions() -> {joint: rad}; send(targets); now() -> s; sleep(s)."""
+    if move_period < 0 or not math.isfinite(move_period):
+        raise GurdyError('move_period must be >= 0, got %r' % (move_period,))
+    result = _wait_arrival(move, read_positions, send, now, sleep, timeout, tolerance,
+                           check_period, resend_period)
+    if result.arrived and move_period > 0:
+        ticks = math.floor(result.duration / move_period + 1e-9) + 1
+        _hold(move, send, now, sleep, ticks * move_period - result.duration, resend_period)
+    return result
+
+
+def _hold(move, send, now, sleep, seconds, resend_period):
+    """Keep sending the targets (every resend_period) for `seconds` more (a clock reset ends it)."""
+    start = now()
+    while True:
+        t = now()
+        if t - start >= seconds - 1e-9 or t < start:
+            return
+        send(dict(move.targets))
+        sleep(min(resend_period, seconds - (t - start)))
+
+
+def _wait_arrival(move, read_positions, send, now, sleep, timeout, tolerance, check_period,
+                  resend_period):
     for label, value in (('timeout', timeout), ('tolerance', tolerance),
                          ('check_period', check_period), ('resend_period', resend_period)):
         if not (math.isfinite(value) and value > 0):
