@@ -1,9 +1,9 @@
 """gait/fall.py: classifier from synthetic IMU orientations (bands, hysteresis, hold time), the
 recovery state machine (steps in time, odd leg rotation, retries, cooldown) and config errors."""
-import copy
 import math
 
 import pytest
+from config_edit import with_value
 
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
@@ -147,10 +147,5 @@ def test_unknown_state_is_an_error():
     (('recovery', 'max_attempts'), 0, 'max_attempts'),
 ])
 def test_config_errors_name_the_key(path, value, message):
-    data = copy.deepcopy(DATA)
-    node = data
-    for key in path[:-1]:
-        node = node[key]
-    node[path[-1]] = value
     with pytest.raises(GurdyError, match=message):
-        fall.parse_fall_config(data, 'fall.yaml')
+        fall.parse_fall_config(with_value(DATA, path, value), 'fall.yaml')

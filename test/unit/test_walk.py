@@ -1,9 +1,9 @@
 """gait/walk.py: config errors, IK (stand pose = the course's -1.55 / -1.55, round trip), the
 wave gait's phase logic (one leg in the air at a time, in order), strides from the direction."""
-import copy
 import math
 
 import pytest
+from config_edit import with_value
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait import walk
@@ -68,10 +68,5 @@ def test_strides_follow_the_direction_and_zero_stands():
     (('limits', 'timeout'), 0, 'must be > 0'),
 ])
 def test_config_errors(path, value, message):
-    data = copy.deepcopy(DATA)
-    node = data
-    for key in path[:-1]:
-        node = node[key]
-    node[path[-1]] = value
     with pytest.raises(GurdyError, match=message):
-        walk.parse_walk_config(data, 'walk.yaml')
+        walk.parse_walk_config(with_value(DATA, path, value), 'walk.yaml')

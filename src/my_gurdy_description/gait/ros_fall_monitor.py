@@ -16,6 +16,7 @@ from sensor_msgs.msg import Imu
 from std_msgs.msg import Bool, Float64, String
 
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.ros_util import run_timer_node
 from my_gurdy_description.gait.fall import FALL_YAML, FallClassifier, RecoveryMachine, load_fall_config
 
 
@@ -73,17 +74,7 @@ class FallMonitor:
 
 
 def main():
-    rospy.init_node('gurdy_fall_monitor')
-    try:
-        config = load_fall_config(rospy.get_param('~config', str(FALL_YAML)))
-        rate = float(rospy.get_param('~rate', 50.0))
-        if not rate > 0:
-            raise GurdyError('~rate must be > 0, got %r' % rate)
-        monitor = FallMonitor(rospy.get_param('~namespace', '/gurdy'), config,
-                              bool(rospy.get_param('~recover', True)))
-    except GurdyError as exc:
-        rospy.logerr('gurdy_fall_monitor: %s', exc)
-        return 1
-    rospy.Timer(rospy.Duration(1.0 / rate), monitor.tick)
-    rospy.spin()
-    return 0
+    return run_timer_node('gurdy_fall_monitor', lambda: FallMonitor(
+        rospy.get_param('~namespace', '/gurdy'),
+        load_fall_config(rospy.get_param('~config', str(FALL_YAML))),
+        bool(rospy.get_param('~recover', True))))

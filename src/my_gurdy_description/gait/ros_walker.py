@@ -21,7 +21,7 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, Float64
 
 from my_gurdy_description.description.urdf_model import parse_urdf
-from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.ros_util import run_timer_node
 from my_gurdy_description.gait.walk import (WALK_YAML, CourseHold, HeadingHold, YawWalkGait,
                                             gait_for_joints, load_walk_config)
 
@@ -122,16 +122,6 @@ def robot_joints(param='robot_description'):
 
 
 def main():
-    rospy.init_node('gurdy_walker')
-    try:
-        config = load_walk_config(rospy.get_param('~config', str(WALK_YAML)))
-        rate = float(rospy.get_param('~rate', 50.0))
-        if not rate > 0:
-            raise GurdyError('~rate must be > 0, got %r' % rate)
-        walker = Walker(rospy.get_param('~namespace', '/gurdy'), config, robot_joints())
-    except GurdyError as exc:
-        rospy.logerr('gurdy_walker: %s', exc)
-        return 1
-    rospy.Timer(rospy.Duration(1.0 / rate), walker.tick)
-    rospy.spin()
-    return 0
+    return run_timer_node('gurdy_walker', lambda: Walker(
+        rospy.get_param('~namespace', '/gurdy'),
+        load_walk_config(rospy.get_param('~config', str(WALK_YAML))), robot_joints()))
