@@ -1,7 +1,10 @@
 <?xml version="1.0"?>
 <!-- Gurdy walking on /gurdy/cmd_vel (issue 6): spawn_gurdy.launch (args passed through), the
      walker (gait/walk.py, config/gait/walk.yaml) and the fall monitor (config/gait/fall.yaml),
-     which pauses the walker through /gurdy/recovering while it gets Gurdy back on its feet. -->
+     which pauses the walker through /gurdy/recovering while it gets Gurdy back on its feet.
+     The walking model is the yaw_joints variant by default (as gurdy_jump.launch has its jump
+     model): the base model's legs swing only in their own planes and its wave gait does not
+     walk where commanded (tools/bench_walk.py measures both); yaw_joints:=false gives it. -->
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
   <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>
@@ -11,7 +14,7 @@
   <arg name="y" default="0.0" doc="spawn position y (m)"/>
   <arg name="z" default="0.14" doc="spawn height (m)"/>
   <arg name="yaw" default="0.0" doc="spawn heading (rad)"/>
-  <arg name="yaw_joints" default="false" doc="variant: a yaw joint per leg"/>
+  <arg name="yaw_joints" default="true" doc="variant: a yaw joint per leg (the walking model; false = the base model, which walks only roughly)"/>
   <arg name="camera_arm" default="false" doc="variant: pan-tilt camera arm"/>
   <arg name="prismatic_feet" default="false" doc="variant: prismatic feet"/>
   <arg name="walk_config" default="$(find my_gurdy_description)/config/gait/walk.yaml" doc="gait parameters and limits"/>

@@ -146,3 +146,12 @@ def test_urdf_visualize_defaults_to_the_xacro_and_gui_false_is_plain_jsp():
     nodes = {(n.package, n.type) for n in config.nodes}
     assert ('joint_state_publisher', 'joint_state_publisher') in nodes
     assert (PACKAGE, 'joint_state_publisher_gui') not in nodes
+
+
+def test_gurdy_walk_starts_the_walking_model_by_default():
+    walking = parse_urdf(load(os.path.join(LAUNCH, 'gurdy_walk.launch')).params['/robot_description'].value)
+    yaw = ['head_upperlegM%d_yaw_joint' % n for n in (1, 2, 3)]
+    assert set(yaw) <= set(walking.movable_joints()), 'yaw_joints:=true by default'
+    base = parse_urdf(load(os.path.join(LAUNCH, 'gurdy_walk.launch'), 'yaw_joints:=false')
+                      .params['/robot_description'].value)
+    assert sorted(base.movable_joints()) == sorted(REVOLUTE)

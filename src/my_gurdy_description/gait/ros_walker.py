@@ -41,8 +41,12 @@ class Walker:
             self.hold = HeadingHold(g.heading_gain, g.max_heading_rate)
             self.course = CourseHold(g.course_gain, g.max_course_correction, g.course_window)
             rospy.Subscriber(ns + '/odom', Odometry, self._on_odom, queue_size=1)
-        rospy.loginfo('gurdy_walker: %s', 'yaw-joint 2-D gait (turns, closed-loop heading on '
-                      'odom)' if self.turns else 'base wave gait (no turning)')
+        if self.turns:
+            rospy.loginfo('gurdy_walker: yaw-joint 2-D gait (turns, closed-loop heading on odom)')
+        else:
+            rospy.logwarn('gurdy_walker: base model: its legs swing only in their own planes, so the '
+                          'wave gait moves it only roughly where commanded and cannot turn '
+                          '(tools/bench_walk.py); the yaw_joints variant walks and turns')
         self.lock = threading.Lock()
         self.cmd, self.cmd_time = (0.0, 0.0, 0.0), None
         self.recovering = False

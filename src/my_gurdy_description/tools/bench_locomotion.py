@@ -1,6 +1,7 @@
 """Issue 6's benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
-(tools/bench_fall.py), walking in 8 directions (tools/bench_walk.py) and 10 jumps on the jump
-model (tools/bench_jump.py).
+(tools/bench_fall.py), walking in 8 directions and turning with yaw joints (the model
+gurdy_walk.launch starts), then the base model's walking for comparison (tools/bench_walk.py), and
+10 jumps on the jump model (tools/bench_jump.py).
 
     python3 -m my_gurdy_description.tools.bench_locomotion [--quick]
 """
@@ -20,10 +21,12 @@ def main(argv=None):
     logging.basicConfig(level=logging.ERROR)
     falls = bench_fall.run_bench(8 if args.quick else 20)
     print('\n'.join(bench_fall.report(falls, 10.0)))
-    walks, _ = bench_walk.run_bench(10.0 if args.quick else 30.0)
-    print('\n'.join(bench_walk.report(walks)))
-    print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS,
-                                                                  'walk_paths.png')))
+    seconds = 10.0 if args.quick else 30.0
+    for yaw_joints, name in ((True, 'walk_paths_yaw.png'), (False, 'walk_paths.png')):
+        print('walking, %s:' % ('yaw_joints:=true' if yaw_joints else 'base model'))
+        walks, turns = bench_walk.run_bench(seconds, yaw_joints=yaw_joints)
+        print('\n'.join(bench_walk.summary(walks, turns)))
+        print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS, name)))
     print('\n'.join(bench_jump.report(bench_jump.run_jumps(10))))
     return 0
 

@@ -156,6 +156,14 @@ def report(results, speed_goal=0.03, heading_goal=15.0, turning=None):
     return lines
 
 
+def summary(walks, turns):
+    """The report lines of a run: turns first (yaw gait), then the directions."""
+    if not turns:
+        return report(walks)
+    turn_lines = report_turns(turns)
+    return turn_lines[:-1] + report(walks, turning=turn_lines[-1].split(': ', 1)[1])
+
+
 def plot_paths(results, path, title='wave gait'):
     import matplotlib
     matplotlib.use('Agg')
@@ -189,12 +197,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
     walks, turns = run_bench(10.0 if args.quick else args.seconds, yaw_joints=args.yaw_joints)
-    turning = None
-    if turns:
-        turn_lines = report_turns(turns)
-        print('\n'.join(turn_lines[:-1]))
-        turning = turn_lines[-1].split(': ', 1)[1]
-    print('\n'.join(report(walks, turning=turning)))
+    print('\n'.join(summary(walks, turns)))
     plot = args.plot or os.path.join(
         ARTIFACTS, 'walk_paths_yaw.png' if args.yaw_joints else 'walk_paths.png')
     print('paths: %s' % plot_paths(walks, plot, '2-D wave gait (yaw joints)' if args.yaw_joints
