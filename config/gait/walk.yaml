@@ -24,6 +24,19 @@ limits:
   max_speed: 0.05             # m/s (commanded; what is reached: tools/bench_walk.py): commands above are scaled down to this
   max_yaw_rate: 0.5           # rad/s
   timeout: 0.5                # s sim without cmd_vel -> stop (stand)
+# The base model turning on the spot (gait/spin.py): the wave gait above with the same radial
+# stride for every leg; the swing wave running clockwise round the body (M1 at -150 deg, then M3
+# at +90, then M2 at -30) turns it counter-clockwise, the reverse order clockwise (foot slip; the
+# rate depends on stride and period, not monotonically: tools/bench_walk.py). The rate is
+# closed-loop on the odom yaw: turn while the body lags the commanded heading by > band, stand
+# while it is ahead; the commanded heading leads by at most max_lead.
+turn:
+  stride: 0.04                # m; open loop at period 0.45, 0.038..0.045 turn +0.67..+1.04 and
+                              # -0.49..-0.73 rad/s; 0.03, or period 0.5, does not turn clockwise
+  period: 0.45                # s
+  ccw_order: [M1, M3, M2]
+  band: 0.05                  # rad
+  max_lead: 0.3               # rad
 # The yaw_joints variant (xacro yaw_joints:=true): head_upperlegM{n}_yaw_joint turns each leg's plane
 # about the head's Z at the hip, so every foot is placed in 2-D (gait/walk.py YawWalkGait: yaw + hip +
 # knee IK). Wave gait: one foot at a time lifts and swings forward along the commanded motion, the

@@ -9,6 +9,8 @@ the start; also the yaw drift. Plot of the paths: build/artifacts/walk_paths.png
 --yaw-joints: the yaw_joints variant (xacro yaw_joints:=true) with the 2-D gait (YawWalkGait)
 and its closed-loop heading on the base yaw (what the walker reads from /gurdy/odom), plus
 turning on the spot at +-max_yaw_rate (commanded vs achieved yaw rate).
+Without it, the base model: its wave gait, and turning on the spot with gait/spin.py's SpinGait
+closed-loop on the base yaw (TurnHold).
 """
 import argparse
 import logging
@@ -19,6 +21,7 @@ from typing import List, NamedTuple
 
 from .. import sim_math
 from ..description.generate import run_xacro
+from ..gait.spin import SpinTurner, load_turn_config
 from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
 from ..sim.rig import PACKAGE_ROOT, GurdyRig
 
@@ -91,11 +94,17 @@ def walk(rig, gait, direction_deg, seconds, speed, hold=None, course=None):
 
 
 def turn(rig, gait, rate, seconds):
+    """Turning on the spot at `rate` with the yaw gait, or with SpinTurner on the base model."""
     _settle(rig, gait)
     (x0, y0, _), _ = rig.robot.base_pose()
     last, total, tilt, t = _yaw(rig), 0.0, 0.0, 0.0
+    turner = None if isinstance(gait, YawWalkGait) else SpinTurner(
+        gait.config, load_turn_config(gait.config.legs), gait.stand)
     for _ in range(int(round(seconds / TICK))):
-        rig.command(gait.targets(t, 0.0, 0.0, rate))
+        if turner:
+            rig.command(turner.targets(t, last, rate))
+        else:
+            rig.command(gait.targets(t, 0.0, 0.0, rate))
         rig.run(TICK)
         t += TICK
         yaw = _yaw(rig)
@@ -113,7 +122,7 @@ def make_rig(yaw_joints=False):
 
 
 def run_bench(seconds=30.0, directions=8, config=None, yaw_joints=False):
-    """([WalkResult] per direction, [TurnResult] (yaw_joints only))."""
+    """([WalkResult] per direction, [TurnResult] at +- max_yaw_rate)."""
     config = config or load_walk_config()
     rig = make_rig(yaw_joints)
     gait = YawWalkGait(config) if yaw_joints else WalkGait(config)
@@ -127,8 +136,7 @@ def run_bench(seconds=30.0, directions=8, config=None, yaw_joints=False):
     try:
         walks = [walk(rig, gait, 360.0 * i / directions, seconds, speed, hold, course)
                  for i in range(directions)]
-        turns = ([turn(rig, gait, sign * config.max_yaw_rate, seconds) for sign in (1, -1)]
-                 if yaw_joints else [])
+        turns = [turn(rig, gait, sign * config.max_yaw_rate, seconds) for sign in (1, -1)]
         return walks, turns
     finally:
         rig.close()
@@ -158,8 +166,6 @@ def report(results, speed_goal=0.03, heading_goal=15.0, turning=None):
 
 def summary(walks, turns):
     """The report lines of a run: turns first (yaw gait), then the directions."""
-    if not turns:
-        return report(walks)
     turn_lines = report_turns(turns)
     return turn_lines[:-1] + report(walks, turning=turn_lines[-1].split(': ', 1)[1])
 
