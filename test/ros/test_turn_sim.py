@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""gurdy_walker turning on the spot in the real simulation (gurdy_walk.launch): angular.z
++~rate then -~rate on /gurdy/cmd_vel, each for ~seconds s sim; /gurdy/odom's yaw turns in the
+commanded sense by at least ~min_share of rate x seconds, the base stays within ~max_drift m,
+and a zero command stops the turning. The base model turns with gait/spin.py (closed-loop on
+odom; bench_walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+
+import sim_testing as st
+
+
+def yaw_of(q):
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+class TurnSim(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('turn_check')
+        cls.rate = float(rospy.get_param('~rate', 0.3))
+        cls.seconds = float(rospy.get_param('~seconds', 6.0))
+        cls.min_share = float(rospy.get_param('~min_share', 0.5))
+        cls.max_drift = float(rospy.get_param('~max_drift', 0.08))
+        cls.odom = st.Recorder('/gurdy/odom', Odometry)
+        cls.cmd = rospy.Publisher('/gurdy/cmd_vel', Twist, queue_size=1)
+        cls.odom.wait()
+        deadline = time.time() + st.WALL_TIMEOUT
+        while cls.cmd.get_num_connections() == 0 and time.time() < deadline:
+            time.sleep(0.05)
+        st.wait_sim(2.0)
+
+    def state(self):
+        m = self.odom.last()
+        return m.pose.pose.position, yaw_of(m.pose.pose.orientation)
+
+    def turn_for(self, wz, seconds):
+        """Unwrapped yaw change (rad) while sending angular.z = wz for `seconds` s sim."""
+        msg = Twist()
+        msg.angular.z = wz
+        _, last = self.state()
+        total, start = 0.0, st.sim_now()
+        while st.sim_now() < start + seconds:
+            self.cmd.publish(msg)
+            st.wait_sim(0.05)
+            _, yaw = self.state()
+            total += math.remainder(yaw - last, 2 * math.pi)
+            last = yaw
+        return total
+
+    def test_turns_both_ways_then_stops(self):
+        p0, _ = self.state()
+        for sense in (1, -1):
+            turned = self.turn_for(sense * self.rate, self.seconds)
+            rospy.loginfo('turn_sim: angular.z %+.2f for %.0f s sim: turned %+.2f rad', sense * self.rate,
+                          self.seconds, turned)
+            self.assertGreaterEqual(sense * turned, self.min_share * self.rate * self.seconds,
+                                    'angular.z %+.2f for %.0f s turned only %+.2f rad'
+                                    % (sense * self.rate, self.seconds, turned))
+        p1, _ = self.state()
+        drift = math.hypot(p1.x - p0.x, p1.y - p0.y)
+        self.assertLess(drift, self.max_drift, 'the base drifted %.3f m while turning' % drift)
+        self.turn_for(0.0, 1.5)                         # zero command: stand
+        still = self.turn_for(0.0, 2.0)
+        self.assertLess(abs(still), 0.03, 'still turning (%.3f rad in 2 s) after a zero command' % still)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('my_gurdy_description', 'turn_sim', TurnSim)
