@@ -16,7 +16,7 @@ from typing import Dict, Tuple
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import _Reader, read_yaml
 from my_gurdy_description.gait.angles import TWO_PI
-from my_gurdy_description.gait.walk import WALK_YAML, WalkConfig, leg_ik, wave_phase
+from my_gurdy_description.gait.walk import WALK_YAML, WalkConfig, leg_ik, radial_foot, wave_phase
 
 
 @dataclass(frozen=True)
@@ -55,11 +55,9 @@ class SpinGait:
 
     def foot(self, leg, time, sense):
         """(radius, depth) of `leg`'s foot at `time` turning in `sense` (+1 / -1)."""
-        c, a = self.config, self.turn.stride
+        c = self.config
         swing, s = wave_phase(self.turn.period, c.swing_share, self.order(sense), leg, time)
-        if swing:       # from inward to outward, lifted on a sine arc
-            return c.stand_radius + a * (s - 0.5), c.stand_height - c.lift * math.sin(math.pi * s)
-        return c.stand_radius + a * (0.5 - s), c.stand_height
+        return radial_foot(c, swing, s, self.turn.stride)
 
     def targets(self, time, sense) -> Dict[str, float]:
         out = {}

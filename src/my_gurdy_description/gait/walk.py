@@ -149,6 +149,16 @@ def wave_phase(period, swing_share, order, leg, time):
     return False, (phi - swing_share) / (1.0 - swing_share)
 
 
+def radial_foot(cfg, swing, s, stride):
+    """(radius, depth) of a foot striding `stride` m along its leg's plane at progress `s` of its
+    swing (from inward, -stride/2, to outward, lifted on a sine arc) or of its stance (back
+    inward at constant speed, pushing the body); stride 0 stands."""
+    if swing:
+        lift = cfg.lift * math.sin(math.pi * s) if stride else 0.0
+        return cfg.stand_radius + stride * (s - 0.5), cfg.stand_height - lift
+    return cfg.stand_radius + stride * (0.5 - s), cfg.stand_height
+
+
 def _wrap(angle):
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
@@ -187,11 +197,7 @@ class WalkGait:
         speed = math.hypot(vx, vy)
         a = 0.0 if speed == 0 else c.stride * min(1.0, speed / c.max_speed) * math.cos(
             math.atan2(vy, vx) - c.legs[leg])
-        swing, s = self.leg_phase(leg, time)
-        if swing:       # from inward (-a/2) to outward (+a/2), lifted on a sine arc
-            return (c.stand_radius + a * (s - 0.5) if a else c.stand_radius,
-                    c.stand_height - c.lift * math.sin(math.pi * s) * (1 if a else 0))
-        return c.stand_radius + a * (0.5 - s), c.stand_height
+        return radial_foot(c, *self.leg_phase(leg, time), a)
 
     def targets(self, time, vx, vy, wz=0.0) -> Dict[str, float]:
         vx, vy, _ = self.clamp(vx, vy, wz)
