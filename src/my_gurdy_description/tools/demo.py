@@ -15,11 +15,11 @@ Exit 1 when a move did not arrive, Gurdy ended upside down, or anything failed.
 """
 import argparse
 import os
-import subprocess
 import sys
 import time
 
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.tools import launching
 from my_gurdy_description.record.recording import MoveRecord, Recording
 from my_gurdy_description.record.stats import run_stats
 
@@ -27,7 +27,6 @@ PACKAGE_ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '.
 DEFAULT_OUT = os.path.join(PACKAGE_ROOT, 'build', 'artifacts')
 DEFAULT_URDF = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
 LOG_FORMAT = '[${severity}] [${walltime:%H:%M:%S}${time:}] ${message}'   # [INFO] [wall, sim]
-READY_TIMEOUT = 120.0       # wall s for the simulation to publish joint_states
 LEAD = 0.3                  # sim s recorded before the first move
 TAIL = 0.5                  # sim s recorded after the last move (the robot settles)
 FILES = {'gif': 'demo_hop.gif', 'still': 'demo_still.png', 'plot': 'demo_joints.png',
@@ -88,43 +87,8 @@ def say(text):
 
 # ----------------------------------------------------------------------------------- simulation
 def start_simulation(real_time, log_path):
-    command = ['roslaunch', 'my_gurdy_description', 'spawn_gurdy.launch', 'gui:=false',
-               'real_time_factor:=%s' % ('1.0' if real_time else '0')]
-    say('starting the simulation: %s (output in %s)' % (' '.join(command), log_path))
-    log = open(log_path, 'w')
-    try:
-        return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-    finally:
-        log.close()
-
-
-def wait_sim_time_param(proc, log_path, timeout=READY_TIMEOUT):
-    """Wait until the launch has set /use_sim_time (a node started before it runs on wall time)."""
-    import rosgraph
-    master, started = rosgraph.Master('/gurdy_demo'), time.monotonic()
-    while not master.hasParam('/use_sim_time'):
-        if proc.poll() is not None:
-            raise GurdyError('the simulation exited with code %d; see %s' % (proc.returncode, log_path))
-        if time.monotonic() - started > timeout:
-            raise GurdyError('/use_sim_time not set within %.0f s; see %s' % (timeout, log_path))
-        time.sleep(0.1)
-
-
-def wait_ready(proc, log_path, timeout=READY_TIMEOUT):
-    """Wait until /gurdy/joint_states comes (the robot is spawned, its controllers run)."""
-    import rospy
-    from sensor_msgs.msg import JointState
-    started = time.monotonic()
-    while time.monotonic() - started < timeout:
-        if proc.poll() is not None:
-            raise GurdyError('the simulation exited with code %d; see %s' % (proc.returncode, log_path))
-        try:
-            rospy.wait_for_message('/gurdy/joint_states', JointState, timeout=1.0)
-            say('Gurdy is spawned and its controllers run (%.1f s wall)' % (time.monotonic() - started))
-            return
-        except rospy.ROSException:
-            continue
-    raise GurdyError('no /gurdy/joint_states within %.0f s; see %s' % (timeout, log_path))
+    return launching.start_launch('spawn_gurdy.launch', [
+        'gui:=false', 'real_time_factor:=%s' % ('1.0' if real_time else '0')], log_path, say)
 
 
 # ----------------------------------------------------------------------------------- session
@@ -178,9 +142,9 @@ def run_session(mover_argv, real_time, log_path, poses):
         say('private ROS master at %s' % uri)
         sim = start_simulation(real_time, log_path)
         try:
-            wait_sim_time_param(sim, log_path)
+            launching.wait_sim_time_param(sim, log_path)
             rospy.init_node('gurdy_demo', disable_signals=True)     # now on sim time
-            wait_ready(sim, log_path)
+            launching.wait_ready(sim, log_path, say=say)
             mover = recording_mover(mover_args, poses)
             mover.recorder.start()
             _let_sim_run(LEAD)                   # the GIF starts a little before the first move
