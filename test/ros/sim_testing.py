@@ -175,3 +175,22 @@ def assert_same_script_same_joint_states(test, ns):
     for stamp in common:
         test.assertEqual(a[stamp], b[stamp], 'differs at t=%.3f' % (stamp * 1e-9))
     gazebo('unpause_physics')()
+
+
+def walker_session(ns='/gurdy'):
+    """(odom Recorder, cmd_vel publisher) once odom arrives and the walker subscribes cmd_vel,
+    after 2 s sim for the walker's stand pose to settle."""
+    from geometry_msgs.msg import Twist
+    from nav_msgs.msg import Odometry
+    odom = Recorder(ns + '/odom', Odometry)
+    cmd = rospy.Publisher(ns + '/cmd_vel', Twist, queue_size=1)
+    odom.wait()
+    deadline = time.time() + WALL_TIMEOUT
+    while cmd.get_num_connections() == 0 and time.time() < deadline:
+        time.sleep(0.05)
+    wait_sim(2.0)
+    return odom, cmd
+
+
+def yaw_of(q):
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))

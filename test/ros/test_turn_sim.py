@@ -5,19 +5,13 @@ commanded sense by at least ~min_share of rate x seconds, the base stays within 
 and a zero command stops the turning. The base model turns with gait/spin.py (closed-loop on
 odom; bench_walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
 import math
-import time
 import unittest
 
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
 
 import sim_testing as st
-
-
-def yaw_of(q):
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
 
 class TurnSim(unittest.TestCase):
@@ -29,17 +23,11 @@ class TurnSim(unittest.TestCase):
         cls.seconds = float(rospy.get_param('~seconds', 6.0))
         cls.min_share = float(rospy.get_param('~min_share', 0.5))
         cls.max_drift = float(rospy.get_param('~max_drift', 0.08))
-        cls.odom = st.Recorder('/gurdy/odom', Odometry)
-        cls.cmd = rospy.Publisher('/gurdy/cmd_vel', Twist, queue_size=1)
-        cls.odom.wait()
-        deadline = time.time() + st.WALL_TIMEOUT
-        while cls.cmd.get_num_connections() == 0 and time.time() < deadline:
-            time.sleep(0.05)
-        st.wait_sim(2.0)
+        cls.odom, cls.cmd = st.walker_session()
 
     def state(self):
         m = self.odom.last()
-        return m.pose.pose.position, yaw_of(m.pose.pose.orientation)
+        return m.pose.pose.position, st.yaw_of(m.pose.pose.orientation)
 
     def turn_for(self, wz, seconds):
         """Unwrapped yaw change (rad) while sending angular.z = wz for `seconds` s sim."""

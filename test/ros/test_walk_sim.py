@@ -6,13 +6,11 @@ deg over 30 s; ROS-free, 0.05 m/s for 6 s: 0.205 m, -7.2 deg); then a zero comma
 and after walking again a cmd_vel that stops arriving stops it (the walker's timeout): the base
 moves < 5 mm in the 2 s after the stop has settled."""
 import math
-import time
 import unittest
 
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
 
 import sim_testing as st
 
@@ -23,27 +21,17 @@ HEADING_TOLERANCE = 15.0  # deg (issue 6)
 STILL = 0.005           # m
 
 
-def yaw_of(q):
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
-
-
 class WalkSim(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
         rospy.init_node('walk_check')
-        cls.odom = st.Recorder('/gurdy/odom', Odometry)
-        cls.cmd = rospy.Publisher('/gurdy/cmd_vel', Twist, queue_size=1)
-        cls.odom.wait()
-        deadline = time.time() + st.WALL_TIMEOUT
-        while cls.cmd.get_num_connections() == 0 and time.time() < deadline:
-            time.sleep(0.05)
-        st.wait_sim(2.0)            # the walker's stand pose, settled
+        cls.odom, cls.cmd = st.walker_session()
 
     def pose(self):
         m = self.odom.last()
         p = m.pose.pose.position
-        return p.x, p.y, yaw_of(m.pose.pose.orientation)
+        return p.x, p.y, st.yaw_of(m.pose.pose.orientation)
 
     def send_for(self, vx, seconds):
         msg = Twist()
