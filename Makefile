@@ -37,10 +37,12 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
-## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6)
+## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6): ROS-free,
+## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.bench $(ARGS)
 	@$(ENV) python3 -m my_gurdy_description.tools.bench_locomotion $(LOCOMOTION_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.tools.bench_walk_ros $(WALK_ROS_ARGS)
 
 clean:
 	rm -rf build
