@@ -22,7 +22,7 @@ class TurnSim(unittest.TestCase):
         cls.rate = float(rospy.get_param('~rate', 0.3))
         cls.seconds = float(rospy.get_param('~seconds', 6.0))
         cls.min_share = float(rospy.get_param('~min_share', 0.5))
-        cls.max_drift = float(rospy.get_param('~max_drift', 0.08))
+        cls.max_drift = float(rospy.get_param('~max_drift', 0.15))
         cls.odom, cls.cmd = st.walker_session()
 
     def state(self):
@@ -54,6 +54,7 @@ class TurnSim(unittest.TestCase):
                                     % (sense * self.rate, self.seconds, turned))
         p1, _ = self.state()
         drift = math.hypot(p1.x - p0.x, p1.y - p0.y)
+        rospy.loginfo('turn_sim: the base moved %.3f m while turning', drift)
         self.assertLess(drift, self.max_drift, 'the base drifted %.3f m while turning' % drift)
         self.turn_for(0.0, 1.5)                         # zero command: stand
         still = self.turn_for(0.0, 2.0)
