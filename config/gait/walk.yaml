@@ -43,8 +43,18 @@ turn:
 # stance feet move back together (and rotate about the body centre for angular.z): no foot slip.
 yaw_joint: 'head_upperlegM{n}_yaw_joint'
 yaw_gait:
-  period: 1.0                 # s per cycle: every leg swings once
-  swing_share: 0.3            # share of a leg's cycle in the air
+  # Walking. All feet are down for (1/3 - swing_share) of the period between two swings, while
+  # the body shifts from one lifted leg to the next (`shift` below): at 1.0 / 0.3 that is 0.033 s,
+  # the body is still moving towards the two stance feet at ~0.4 m/s when the next foot lifts and
+  # now and then tips over them (2 of 48 30-s walks: 16 directions x 3 gait phases); 0.9 / 0.27
+  # (0.057 s) tipped none. Slower stepping walks slower (1.0 / 0.25: 0.028 m/s at worst), a
+  # shorter swing with faster stepping (0.85 / 0.25) walked +x 15-20 deg to the left in its first
+  # 6 s (rostest walk_sim)
+  period: 0.9                 # s per cycle: every leg swings once
+  swing_share: 0.27           # share of a leg's cycle in the air
+  # the swing wave runs clockwise round the body. It yaws the body clockwise a little (the
+  # heading loop's integral takes that out); the reverse order walks no better in any of the 8
+  # directions (tools/bench_walk.py, within the spread over gait phases)
   order: [M1, M3, M2]
   lift: 0.02                  # foot lift in swing
   # taller than the base stand: the hips stop at the horizontal (-1.55), so with the course's
@@ -53,12 +63,26 @@ yaw_gait:
   stand_radius: 0.085
   stand_height: 0.09
   # m: every foot moved towards the leg in the air (the body away from it, over the other two
-  # feet) so the lifted foot carries less and drags less; above ~0.025 Gurdy tips over
+  # feet) so the lifted foot carries less and drags less. Less walks slower, more tips over
+  # (0.0225: 1 of 48 walks)
   shift: 0.02
+  # Turning on the spot (no linear velocity): the swing wave runs round the body in the turn's
+  # sense (clockwise: ccw_order reversed after its first leg, M1, M3, M2); against it the turn
+  # is slow (+0.2 rad/s at +0.5 commanded). The walking period / swing share turn clockwise at
+  # only 0.14..0.22 rad/s. With the wave in the turn's sense the two stance feet are 0.0035 m
+  # nearer the body centre than walking on average, so the walking shift tips Gurdy over them
+  # (0.02: 7 of 24 turns from different gait phases fell, 0.0185: 4, 0.0175: none)
+  turn:
+    period: 1.0
+    swing_share: 0.3
+    ccw_order: [M1, M2, M3]
+    shift: 0.0175
   yaw_limit: 0.8              # rad, the yaw joints' URDF limit
-  heading_gain: 1.0           # 1/s: closed-loop heading (odom/IMU yaw) -> extra yaw rate command
+  # 1/s: closed-loop heading (odom/IMU yaw) -> extra yaw rate command, PI: the integral gain is
+  # heading_gain^2 / 4 (critically damped; gait/walk.py HeadingHold)
+  heading_gain: 1.0
   max_heading_rate: 0.5       # rad/s: at most this much yaw rate from the heading loop
-  max_speed: 0.06             # m/s commanded at most (stride = speed x stance time)
+  max_speed: 0.065            # m/s commanded at most (stride = speed x stance time)
   # closed-loop course on the odom position: the commanded direction turns by the integral of the
   # travelled-vs-commanded direction error (the gait's sideways bias)
   course_gain: 0.3            # 1/s

@@ -61,11 +61,11 @@ def test_one_foot_in_the_air_at_a_time():
 
 def stance_samples(vx, vy, wz, samples=60):
     """(leg, t) of every foot on the ground at `samples` times of a period (and still at t+dt)."""
-    g = CFG.yaw_gait
+    step = GAIT.stepping(vx, vy, wz)
     for k in range(samples):
-        t = g.period * k / samples
+        t = step.period * k / samples
         for leg in CFG.legs:
-            if not any(walk.wave_phase(g.period, g.swing_share, g.order, leg, u)[0]
+            if not any(walk.wave_phase(step.period, step.swing_share, step.order, leg, u)[0]
                        for u in (t, t + 1e-4)):
                 yield leg, t
 
@@ -88,7 +88,7 @@ def test_stance_feet_stay_put_on_the_ground(vx, vy, wz):
     reach_limited = []
     for leg, t in stance_samples(vx, vy, wz):
         a, b = feet(t, vx, vy, wz), feet(t + dt, vx, vy, wz)
-        (s0x, s0y), (s1x, s1y) = GAIT.body_shift(t), GAIT.body_shift(t + dt)
+        (s0x, s0y), (s1x, s1y) = GAIT.body_shift(t, vx, vy, wz), GAIT.body_shift(t + dt, vx, vy, wz)
         if not all(within_reach(leg, *GAIT.foot(leg, u, vx, vy, wz)) for u in (t, t + dt)):
             reach_limited.append(t)
             continue
@@ -98,7 +98,8 @@ def test_stance_feet_stay_put_on_the_ground(vx, vy, wz):
         assert ((x1 - s1x) - px) / dt == pytest.approx(-vx + wz * py, abs=1e-3)
         assert ((y1 - s1y) - py) / dt == pytest.approx(-vy - wz * px, abs=1e-3)
     # the foot that has just landed, `shift` further out than its neutral spot (the body was
-    # away from it), starts its stance at the leg's reach for a moment
+    # away from it), starts its stance at the leg's reach for a moment (until the body has
+    # shifted away from the next leg: (1/3 - swing_share) of the period)
     assert len(reach_limited) <= 2, reach_limited
 
 
@@ -106,12 +107,13 @@ def test_stance_feet_stay_put_on_the_ground(vx, vy, wz):
 def test_at_max_speed_few_stance_feet_are_beyond_reach(direction):
     """At yaw_gait.max_speed the stride (speed x stance time) plus the body shift takes a
     stance foot beyond the leg's reach (the foot then stops at the reach, and slips) in at most
-    3 % of the stance samples (measured: 1.4-2.4 %)."""
+    4 % of the stance samples (measured: 2.3-3.2 %; the foot that has just landed, until the
+    body has shifted away from the next leg)."""
     a, top = math.radians(direction), CFG.yaw_gait.max_speed
     vx, vy = top * math.cos(a), top * math.sin(a)
     samples = list(stance_samples(vx, vy, 0.0, 100))
     out = sum(not within_reach(leg, *GAIT.foot(leg, t, vx, vy)) for leg, t in samples)
-    assert out / len(samples) <= 0.03
+    assert out / len(samples) <= 0.04
 
 
 def test_stand_and_zero_command():
@@ -125,6 +127,77 @@ def test_stand_and_zero_command():
 def test_commands_are_clamped():
     vx, vy, wz = GAIT.clamp(1.0, 0.0, 9.0)
     assert (vx, vy, wz) == (pytest.approx(CFG.yaw_gait.max_speed), 0.0, CFG.max_yaw_rate)
+
+
+@pytest.mark.parametrize('wz', [0.3, -0.3])
+def test_turning_on_the_spot_steps_as_yaw_gait_turn(wz):
+    """Turning on the spot: yaw_gait.turn's period and shift, the swing wave running round the
+    body in the turn's sense (the legs' directions step by +120 deg counter-clockwise, -120 deg
+    clockwise), one leg in the air at a time; walking, even while turning, steps as walking."""
+    g, turn = CFG.yaw_gait, CFG.yaw_gait.turn
+    step = GAIT.stepping(0.0, 0.0, wz)
+    assert (step.period, step.swing_share, step.shift) == (turn.period, turn.swing_share, turn.shift)
+    assert sorted(step.order) == sorted(CFG.legs) and step.order[0] == turn.order[0]
+    for a, b in zip(step.order, step.order[1:] + step.order[:1]):
+        step_deg = math.degrees(walk._wrap(CFG.legs[b] - CFG.legs[a]))
+        assert step_deg == pytest.approx(120.0 if wz > 0 else -120.0)
+    assert GAIT.stepping(0.03, 0.0, wz) == (g.period, g.swing_share, g.order, g.shift)
+    assert GAIT.stepping() == GAIT.stepping(0.03, 0.0, wz)
+    lifted = []
+    for k in range(300):
+        t = turn.period * k / 300
+        up = [leg for leg, (_, _, depth) in feet(t, 0.0, 0.0, wz).items()
+              if depth < g.stand_height - 1e-6]
+        assert len(up) <= 1
+        if up and (not lifted or lifted[-1] != up[0]):
+            lifted.append(up[0])
+    assert tuple(lifted) == step.order
+
+
+@pytest.mark.parametrize('vx,wz', [(0.0, 0.4), (0.03, 0.0), (0.03, 0.4)])
+def test_body_shift_towards_the_lifted_leg(vx, wz):
+    step = GAIT.stepping(vx, 0.0, wz)
+    for k in range(50):
+        t = step.period * k / 50
+        assert math.hypot(*GAIT.body_shift(t, vx, 0.0, wz)) <= step.shift + 1e-12
+    # mid-swing of the first leg the feet are `shift` towards it
+    d = CFG.legs[step.order[0]]
+    assert GAIT.body_shift(0.5 * step.swing_share * step.period, vx, 0.0, wz) == pytest.approx(
+        (step.shift * math.cos(d), step.shift * math.sin(d)))
+
+
+@pytest.mark.parametrize('key,value,message', [
+    ('ccw_order', ['M1', 'M2', 'M2'], 'ccw_order: must name every leg once'),
+    ('swing_share', 0.4, 'at most 1/3'),
+])
+def test_turn_config_errors(key, value, message):
+    import copy
+    from my_gurdy_description.gait.config import read_yaml
+    data = copy.deepcopy(read_yaml(walk.WALK_YAML))
+    data['yaw_gait']['turn'][key] = value
+    with pytest.raises(walk.GurdyError, match=message):
+        walk.parse_walk_config(data, 'walk.yaml')
+
+
+def test_heading_hold_integral_takes_out_a_steady_yaw_drift():
+    """A body that yaws at -0.08 rad/s by itself and turns at only 40 % of the commanded rate:
+    the proportional loop alone settles 0.2 rad off, the PI loop (integral gain = gain^2 / 4 by
+    default) comes back to the start heading."""
+    def settle(hold):
+        yaw = 0.0
+        for k in range(3000):
+            rate = hold.rate(0.02 * k, yaw, 0.0)
+            yaw += 0.02 * (0.4 * rate - 0.08)
+        return yaw
+    assert walk.HeadingHold(1.0, 0.5).integral_gain == pytest.approx(0.25)
+    assert settle(walk.HeadingHold(1.0, 0.5, integral_gain=0.0)) == pytest.approx(-0.2, abs=1e-3)
+    assert settle(walk.HeadingHold(1.0, 0.5)) == pytest.approx(0.0, abs=1e-3)
+    # the integral is bounded by max_rate: a drift the loop cannot match leaves it there
+    hold = walk.HeadingHold(1.0, 0.5)
+    hold.rate(0.0, 0.0, 0.0)
+    for k in range(1, 2000):
+        assert hold.rate(0.02 * k, -1.0, 0.0) == pytest.approx(0.5)
+    assert hold.integral == pytest.approx(0.5)
 
 
 def test_heading_hold_turns_back_to_the_start_heading():

@@ -9,7 +9,7 @@ commanded speed over max_speed: legs ahead reach out and pull, legs behind push.
 """
 import math
 from dataclasses import dataclass
-from typing import Dict, Optional, Tuple
+from typing import Dict, NamedTuple, Optional, Tuple
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import CONFIG_DIR, _Reader, read_yaml
@@ -65,6 +65,15 @@ class YawGaitConfig:
     course_gain: float
     max_course_correction: float
     course_window: float
+    turn: 'Stepping'                    # turning on the spot (order: counter-clockwise)
+
+
+class Stepping(NamedTuple):
+    """The stepping of the yaw gait in one mode (walking, turning on the spot)."""
+    period: float
+    swing_share: float
+    order: Tuple[str, ...]
+    shift: float
 
 
 def _parse_order(gait, legs):
@@ -83,6 +92,15 @@ def _parse_yaw_gait(top, legs):
         return None, None
     gait = top.sub('yaw_gait')
     order, share = _parse_order(gait, legs)
+    turn = gait.sub('turn')
+    turn_order = tuple(str(v) for v in turn.list('ccw_order'))
+    if sorted(turn_order) != sorted(legs):
+        raise GurdyError('%s.ccw_order: must name every leg once, got %r'
+                         % (turn.where, list(turn_order)))
+    turn_share = turn.number('swing_share', positive=True)
+    if turn_share * len(turn_order) > 1.0 + 1e-9:
+        raise GurdyError('%s.swing_share: at most 1/%d (one leg in the air at a time), got %r'
+                         % (turn.where, len(turn_order), turn_share))
     return str(top.get('yaw_joint')), YawGaitConfig(
         period=gait.number('period', positive=True), swing_share=share, order=order,
         lift=gait.number('lift'), stand_radius=gait.number('stand_radius', positive=True),
@@ -93,7 +111,9 @@ def _parse_yaw_gait(top, legs):
         max_speed=gait.number('max_speed', positive=True),
         course_gain=gait.number('course_gain'),
         max_course_correction=gait.number('max_course_correction', positive=True),
-        course_window=gait.number('course_window', positive=True))
+        course_window=gait.number('course_window', positive=True),
+        turn=Stepping(turn.number('period', positive=True), turn_share, turn_order,
+                      turn.number('shift')))
 
 
 def parse_walk_config(data, source='<dict>'):
@@ -218,10 +238,17 @@ class YawWalkGait(WalkGait):
     point seen from a body moving at (v, wz): -v - wz x p (about the body's instantaneous centre
     of rotation; a turn on the spot rotates the feet about the body centre): the feet stay put
     and the body moves. Before a foot lifts, all feet move `shift` towards it (the body away
-    from it, over the other two), so the lifted foot carries and drags less. In swing the foot lifts and goes forward over the same
-    stride (v Ts, turned by wz Ts) in swing_share of the period. Feet (x, y, depth) become yaw +
-    hip + knee angles: the yaw turns the leg's plane at the hip onto the foot, the two-link IK
-    reaches out along it.
+    from it, over the other two), so the lifted foot carries and drags less. In swing the foot
+    lifts and goes forward over the same stride (v Ts, turned by wz Ts) in swing_share of the
+    period. Feet (x, y, depth) become yaw + hip + knee angles: the yaw turns the leg's plane at
+    the hip onto the foot, the two-link IK reaches out along it.
+
+    Turning on the spot (no linear velocity) it steps as yaw_gait.turn says (stepping()): its
+    own period, swing share and shift, the legs swinging in turn.ccw_order for a
+    counter-clockwise turn and in the reverse sense round the body (same first leg) for a
+    clockwise one: with the swing wave against the turn the stance feet keep the body further
+    from the line of the two feet on the ground, the lifted foot carries more and drags, and the
+    turn is slow (tools/bench_walk.py).
     """
 
     def __init__(self, config: WalkConfig):
@@ -247,15 +274,27 @@ class YawWalkGait(WalkGait):
             out[upper], out[lower], out[c.yaw_joint_of(leg)] = hip, knee, 0.0
         return out
 
-    def stance_time(self):
-        return self.yaw.period * (1.0 - self.yaw.swing_share)
+    def stepping(self, vx=0.0, vy=0.0, wz=0.0) -> Stepping:
+        """Period, swing share, swing order and body shift for the command: the walking ones,
+        or turning on the spot (no linear velocity) yaw_gait.turn's, its order reversed round the
+        body after the first leg for a clockwise turn."""
+        g = self.yaw
+        if vx != 0 or vy != 0 or wz == 0:
+            return Stepping(g.period, g.swing_share, g.order, g.shift)
+        turn = g.turn
+        return turn if wz > 0 else turn._replace(order=turn.order[:1] + turn.order[:0:-1])
+
+    def stance_time(self, vx=0.0, vy=0.0, wz=0.0):
+        step = self.stepping(vx, vy, wz)
+        return step.period * (1.0 - step.swing_share)
 
     def foot(self, leg, time, vx, vy, wz=0.0):
         """(x, y, depth) of `leg`'s foot in base_link at `time` for body velocity (vx, vy, wz)."""
         c, g = self.config, self.yaw
-        swing, s = wave_phase(g.period, g.swing_share, g.order, leg, time)
+        step = self.stepping(vx, vy, wz)
+        swing, s = wave_phase(step.period, step.swing_share, step.order, leg, time)
         k = s - 0.5 if swing else 0.5 - s        # stride share ahead of the neutral spot
-        ts = self.stance_time()
+        ts = step.period * (1.0 - step.swing_share)
         d, r = c.legs[leg], g.stand_radius
         nx, ny = r * math.cos(d), r * math.sin(d)
         if abs(wz * ts) < 1e-9:
@@ -265,27 +304,29 @@ class YawWalkGait(WalkGait):
             ca, sa = math.cos(wz * ts * k), math.sin(wz * ts * k)
             x = cx + ca * (nx - cx) - sa * (ny - cy)
             y = cy + sa * (nx - cx) + ca * (ny - cy)
-        sx, sy = self.body_shift(time)
+        sx, sy = self.body_shift(time, vx, vy, wz)
         x, y = x + sx, y + sy
         moving = vx != 0 or vy != 0 or wz != 0
         lift = g.lift * math.sin(math.pi * s) if swing and moving else 0.0
         return x, y, g.stand_height - lift
 
-    def body_shift(self, time):
-        """(x, y) added to every foot: `shift` m towards the leg in the air (the body moves away
-        from it, over the other two feet), eased from one swinging leg to the next."""
-        g, legs = self.yaw, self.config.legs
-        if g.shift == 0:
+    def body_shift(self, time, vx=0.0, vy=0.0, wz=0.0):
+        """(x, y) added to every foot for the command (vx, vy, wz): the stepping's `shift` m
+        towards the leg in the air (the body moves away from it, over the other two feet), eased
+        from one swinging leg to the next while all feet are down."""
+        legs = self.config.legs
+        period, swing_share, order, shift = self.stepping(vx, vy, wz)
+        if shift == 0:
             return 0.0, 0.0
-        n = len(g.order)
-        phi = (time / g.period) % 1.0 * n
+        n = len(order)
+        phi = (time / period) % 1.0 * n
         k = int(phi) % n
-        u = (phi - int(phi)) * n / n                   # 0..1 within leg k's slot
-        share = g.swing_share * n                      # swing share of the slot
+        u = phi - int(phi)                             # 0..1 within leg k's slot
+        share = swing_share * n                        # swing share of the slot
         w = 0.0 if u <= share else 0.5 - 0.5 * math.cos(math.pi * (u - share) / (1.0 - share))
-        a, b = legs[g.order[k]], legs[g.order[(k + 1) % n]]
-        return (g.shift * ((1 - w) * math.cos(a) + w * math.cos(b)),
-                g.shift * ((1 - w) * math.sin(a) + w * math.sin(b)))
+        a, b = legs[order[k]], legs[order[(k + 1) % n]]
+        return (shift * ((1 - w) * math.cos(a) + w * math.cos(b)),
+                shift * ((1 - w) * math.sin(a) + w * math.sin(b)))
 
     def leg_angles(self, leg, x, y, depth):
         """(yaw, hip, knee) putting `leg`'s foot at (x, y, depth) in base_link."""
@@ -316,25 +357,38 @@ class YawWalkGait(WalkGait):
 class HeadingHold:
     """Closed-loop heading (time injected): the body's yaw (odom / IMU) should follow the
     integral of the commanded yaw rate from when walking started; the returned yaw rate command
-    adds heading_gain * error (at most max_heading_rate)."""
+    adds a PI correction of the error, at most max_heading_rate: heading_gain * error plus the
+    integral of integral_gain * error (itself at most max_heading_rate).
 
-    def __init__(self, gain, max_rate):
+    The integral takes out the steady yaw error a proportional loop leaves: the walking wave
+    yaws the body one way and the gait turns weakly against its swing wave, so with the gain
+    alone the heading settled 10-27 deg off. integral_gain defaults to gain ** 2 / 4, which makes
+    the loop on the yaw (an integrator of the commanded rate) critically damped.
+    """
+
+    def __init__(self, gain, max_rate, integral_gain=None):
         self.gain, self.max_rate = gain, max_rate
-        self.reference = None
-        self.last_time = None
+        self.integral_gain = gain * gain / 4.0 if integral_gain is None else integral_gain
+        self.reset()
 
     def reset(self):
         self.reference = self.last_time = None
+        self.integral, self.error = 0.0, 0.0
 
     def rate(self, time, yaw, wz):
         if yaw is None or self.gain == 0:
             return wz
         if self.reference is None:
             self.reference, self.last_time = yaw, time
-        self.reference = _wrap(self.reference + wz * max(0.0, time - self.last_time))
+        dt = max(0.0, time - self.last_time)
+        self.reference = _wrap(self.reference + wz * dt)
         self.last_time = time
-        extra = self.gain * _wrap(self.reference - yaw)
-        return wz + max(-self.max_rate, min(self.max_rate, extra))
+        # the integral of the error up to the previous call (rectangles), then this error
+        limit = self.max_rate
+        self.integral = max(-limit, min(limit, self.integral + self.integral_gain * self.error * dt))
+        self.error = _wrap(self.reference - yaw)
+        extra = self.gain * self.error + self.integral
+        return wz + max(-limit, min(limit, extra))
 
 
 class CourseHold:
