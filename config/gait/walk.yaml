@@ -33,7 +33,8 @@ limits:
 turn:
   stride: 0.04                # m; open loop at period 0.45, 0.038..0.045 turn +0.67..+1.04 and
                               # -0.49..-0.73 rad/s; 0.03, or period 0.5, does not turn clockwise
-  period: 0.45                # s
+  period: 0.42                # s; closed loop at +-0.3 rad/s for 6 s from 4 start phases, the
+                              # slowest turn clockwise: 1.57 rad (0.45: 1.16), counter-clockwise 1.73
   ccw_order: [M1, M3, M2]
   band: 0.05                  # rad
   max_lead: 0.3               # rad

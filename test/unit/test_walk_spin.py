@@ -73,6 +73,14 @@ def test_turn_hold_lead_is_capped():
     assert hold.update(10.2, 0.45, 0.5) == 0
 
 
+def test_turn_hold_starts_afresh_when_the_sense_changes():
+    hold = spin.TurnHold(band=0.05, max_lead=0.3)
+    hold.update(0.0, 0.0, 0.5)
+    assert hold.update(1.0, 0.0, 0.5) == 1            # 0.3 behind counter-clockwise
+    assert hold.update(1.02, 0.0, -0.5) == 0          # clockwise now: a new reference, no lead
+    assert hold.lead == 0.0
+
+
 def test_turn_hold_without_yaw_stands():
     assert spin.TurnHold(0.05, 0.3).update(1.0, None, 0.5) == 0
 

@@ -77,7 +77,7 @@ class TurnHold:
         self.reset()
 
     def reset(self):
-        self.lead = self.last_time = self.last_yaw = None
+        self.lead = self.last_time = self.last_yaw = self.sense = None
         self.turning = False
 
     def update(self, time, yaw, wz):
@@ -85,6 +85,9 @@ class TurnHold:
             self.reset()
             return 0
         sense = 1 if wz > 0 else -1
+        if self.lead is not None and sense != self.sense:
+            self.reset()                                          # a new turn the other way
+        self.sense = sense
         if self.lead is None:
             self.lead, self.last_time, self.last_yaw = 0.0, time, yaw
         turned = math.remainder(yaw - self.last_yaw, TWO_PI)     # small per update: no wrap issue
