@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
-"""gurdy_walker with the real simulation (gurdy_walk.launch yaw_joints:=true, fast mode): after
-the stand, linear.x 0.05 m/s for 6 s sim moves /gurdy/odom >= 0.10 m along the start heading
-(+x of base_link at the start) within 15 deg (bench_walk --yaw-joints, 0 deg: 0.0425 m/s, -1.5
-deg over 30 s; ROS-free, 0.05 m/s for 6 s: 0.205 m, -7.2 deg); then a zero command stops it,
+"""gurdy_walker with the real simulation (gurdy_walk.launch yaw_joints:=true, real time): after
+the stand, linear.x 0.05 m/s for 10 s sim moves /gurdy/odom >= 0.12 m along the start heading
+(+x of base_link at the start) within 15 deg (bench_walk --yaw-joints, 0 deg: 0.037 m/s, +0.0
+deg over 30 s; this test: 0.225-0.349 m, -7.0..+3.0 deg in 3 runs. 6 s was too short: the start
+from the stand and the course loop's 2 s window gave -16.4 deg once); then a zero command stops it,
 and after walking again a cmd_vel that stops arriving stops it (the walker's timeout): the base
 moves < 5 mm in the 2 s after the stop has settled."""
 import math
@@ -15,8 +16,8 @@ from geometry_msgs.msg import Twist
 import sim_testing as st
 
 SPEED = 0.05
-WALK = 6.0              # s sim
-MIN_DISTANCE = 0.10     # m
+WALK = 10.0             # s sim
+MIN_DISTANCE = 0.12     # m
 HEADING_TOLERANCE = 15.0  # deg (issue 6)
 STILL = 0.005           # m
 
