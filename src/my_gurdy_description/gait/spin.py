@@ -13,10 +13,10 @@ import math
 from dataclasses import dataclass
 from typing import Dict, Tuple
 
-from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import _Reader, read_yaml
 from my_gurdy_description.gait.angles import TWO_PI
-from my_gurdy_description.gait.walk import WALK_YAML, WalkConfig, leg_ik, radial_foot, wave_phase
+from my_gurdy_description.gait.walk import (WALK_YAML, WalkConfig, leg_ik, leg_order, radial_foot,
+                                            wave_phase)
 
 
 @dataclass(frozen=True)
@@ -30,9 +30,7 @@ class TurnConfig:
 
 def parse_turn_config(data, legs, source='<dict>'):
     turn = _Reader(data, source).sub('turn')
-    order = tuple(str(v) for v in turn.list('ccw_order'))
-    if sorted(order) != sorted(legs):
-        raise GurdyError('%s.ccw_order: must name every leg once, got %r' % (turn.where, list(order)))
+    order = leg_order(turn, legs, 'ccw_order')
     return TurnConfig(stride=turn.number('stride', positive=True),
                       period=turn.number('period', positive=True), ccw_order=order,
                       band=turn.number('band', positive=True),

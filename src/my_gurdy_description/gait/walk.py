@@ -76,10 +76,18 @@ class Stepping(NamedTuple):
     shift: float
 
 
-def _parse_order(gait, legs):
-    order = tuple(str(v) for v in gait.list('order'))
+def leg_order(section, legs, key='order'):
+    """section[key] as a tuple of leg names, GurdyError unless it names every leg once."""
+    order = tuple(str(v) for v in section.list(key))
     if sorted(order) != sorted(legs):
-        raise GurdyError('%s.order: must name every leg once, got %r' % (gait.where, list(order)))
+        raise GurdyError('%s.%s: must name every leg once, got %r'
+                         % (section.where, key, list(order)))
+    return order
+
+
+def _parse_order(gait, legs, key='order'):
+    """(swing order, swing share) of a gait section: one leg in the air at a time."""
+    order = leg_order(gait, legs, key)
     share = gait.number('swing_share', positive=True)
     if share * len(order) > 1.0 + 1e-9:
         raise GurdyError('%s.swing_share: at most 1/%d (one leg in the air at a time), got %r'
@@ -93,14 +101,7 @@ def _parse_yaw_gait(top, legs):
     gait = top.sub('yaw_gait')
     order, share = _parse_order(gait, legs)
     turn = gait.sub('turn')
-    turn_order = tuple(str(v) for v in turn.list('ccw_order'))
-    if sorted(turn_order) != sorted(legs):
-        raise GurdyError('%s.ccw_order: must name every leg once, got %r'
-                         % (turn.where, list(turn_order)))
-    turn_share = turn.number('swing_share', positive=True)
-    if turn_share * len(turn_order) > 1.0 + 1e-9:
-        raise GurdyError('%s.swing_share: at most 1/%d (one leg in the air at a time), got %r'
-                         % (turn.where, len(turn_order), turn_share))
+    turn_order, turn_share = _parse_order(turn, legs, 'ccw_order')
     return str(top.get('yaw_joint')), YawGaitConfig(
         period=gait.number('period', positive=True), swing_share=share, order=order,
         lift=gait.number('lift'), stand_radius=gait.number('stand_radius', positive=True),
