@@ -24,6 +24,7 @@ from ..description.generate import run_xacro
 from ..gait.spin import SpinTurner, load_turn_config
 from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
 from ..sim.rig import PACKAGE_ROOT, GurdyRig
+from . import figures
 
 TICK = 0.02
 XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
@@ -156,11 +157,11 @@ def report(results, speed_goal=0.03, heading_goal=15.0, turning=None):
                                     r.max_tilt) for r in results]
     ok = sum(r.speed >= speed_goal and abs(r.heading_error) <= heading_goal for r in results)
     lines.append('walk: %d/%d directions meet >= %.2f m/s and <= %.0f deg heading error; speed '
-                 'min %.4f mean %.4f m/s; |heading error| max %.1f deg; turning: %s' % (
+                 'min %.4f mean %.4f m/s; |heading error| max %.1f deg%s' % (
                      ok, len(results), speed_goal, heading_goal, min(r.speed for r in results),
                      sum(r.speed for r in results) / len(results),
                      max(abs(r.heading_error) for r in results),
-                     turning or 'not produced by this gait (angular.z warned once)'))
+                     '; turning: %s' % turning if turning else ''))
     return lines
 
 
@@ -171,9 +172,7 @@ def summary(walks, turns):
 
 
 def plot_paths(results, path, title='wave gait'):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = figures.pyplot()
     fig, ax = plt.subplots(figsize=(5, 5))
     for r in results:
         xs, ys = zip(*r.path)
@@ -186,10 +185,7 @@ def plot_paths(results, path, title='wave gait'):
     ax.set_ylabel('y (m)')
     ax.set_title('Gurdy %s: paths (lines) vs commanded directions (arrows)' % title, fontsize=9)
     ax.legend(fontsize=7)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return os.path.normpath(path)
+    return figures.save(fig, path)
 
 
 def main(argv=None):

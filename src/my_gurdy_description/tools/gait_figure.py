@@ -11,6 +11,7 @@ import os
 import sys
 
 from ..gait.walk import YawWalkGait, load_walk_config, wave_phase
+from . import figures
 from .bench_walk import ARTIFACTS
 
 SAMPLES = 300
@@ -31,9 +32,7 @@ def _runs(ts, flags):
 
 
 def draw(direction_deg, out):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    plt = figures.pyplot()
     cfg = load_walk_config()
     gait, g = YawWalkGait(cfg), cfg.yaw_gait
     a = math.radians(direction_deg)
@@ -69,10 +68,7 @@ def draw(direction_deg, out):
                      'leg lifts the body shifts %.0f mm away from it' % (', '.join(g.order),
                                                                        1000 * g.shift), fontsize=9)
     fig.tight_layout()
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return os.path.normpath(out)
+    return figures.save(fig, out)
 
 
 def main(argv=None):
