@@ -30,7 +30,7 @@ limits:
 # rate depends on stride and period, not monotonically: tools/bench_walk.py). The rate is
 # closed-loop on the odom yaw: turn while the body lags the commanded heading by > band, stand
 # while it is ahead; the commanded heading leads by at most max_lead.
-turn:
+base_turn:
   stride: 0.04                # m; open loop at period 0.45, 0.038..0.045 turn +0.67..+1.04 and
                               # -0.49..-0.73 rad/s; 0.03, or period 0.5, does not turn clockwise
   period: 0.42                # s; closed loop at +-0.3 rad/s for 6 s from 4 start phases, the

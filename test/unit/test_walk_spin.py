@@ -97,9 +97,9 @@ def test_spin_turner_clock_runs_only_while_turning():
 
 
 @pytest.mark.parametrize('path,value,message', [
-    (('turn', 'ccw_order'), ['M1', 'M2'], 'every leg once'),
-    (('turn', 'stride'), 0, 'must be > 0'),
-    (('turn', 'band'), -0.1, 'must be > 0'),
+    (('base_turn', 'ccw_order'), ['M1', 'M2'], 'every leg once'),
+    (('base_turn', 'stride'), 0, 'must be > 0'),
+    (('base_turn', 'band'), -0.1, 'must be > 0'),
 ])
 def test_config_errors(path, value, message):
     with pytest.raises(GurdyError, match=message):
@@ -108,8 +108,8 @@ def test_config_errors(path, value, message):
 
 def test_missing_turn_section_is_named():
     data = copy.deepcopy(DATA)
-    del data['turn']
-    with pytest.raises(GurdyError, match='turn'):
+    del data['base_turn']
+    with pytest.raises(GurdyError, match='base_turn'):
         spin.parse_turn_config(data, CFG.legs, 'walk.yaml')
 
 

@@ -1,4 +1,4 @@
-"""Turning the base model on the spot, ROS-free (time injected): config/gait/walk.yaml `turn`.
+"""Turning the base model on the spot, ROS-free (time injected): config/gait/walk.yaml `base_turn`.
 
 The base model's legs swing only in their own planes, yet its wave gait turns the body: with
 every foot striding radially by the same amount, the wave of swinging legs running round the body
@@ -29,7 +29,7 @@ class TurnConfig:
 
 
 def parse_turn_config(data, legs, source='<dict>'):
-    turn = _Reader(data, source).sub('turn')
+    turn = _Reader(data, source).sub('base_turn')
     order = leg_order(turn, legs, 'ccw_order')
     return TurnConfig(stride=turn.number('stride', positive=True),
                       period=turn.number('period', positive=True), ccw_order=order,
