@@ -153,14 +153,20 @@ class EffortJointPositionController(Controller):
 
     def set_command(self, position, velocity=None):
         """Position target (and optional velocity target); NaN/inf ignored -> False."""
-        if self._reject(position) or (velocity is not None and self._reject(velocity)):
+        command = self.make_command(position, velocity)
+        if command is None:
             return False
+        self._command = command
+        return True
+
+    def make_command(self, position, velocity=None):
+        """The command tuple set_command would store, or None for a NaN/inf value."""
+        if self._reject(position) or (velocity is not None and self._reject(velocity)):
+            return None
         position = self.enforce_joint_limits(float(position))
         if velocity is None:
-            self._command = (position, 0.0, False)
-        else:
-            self._command = (position, float(velocity), True)
-        return True
+            return (position, 0.0, False)
+        return (position, float(velocity), True)
 
     @property
     def command(self):
@@ -171,7 +177,13 @@ class EffortJointPositionController(Controller):
         self.pid.reset()
 
     def update(self, time, period):
-        position, velocity, has_velocity = self._command
+        self.update_with(self._command, time, period)
+
+    def update_with(self, command, time, period):
+        """update() with `command` (a (position, velocity, has_velocity) tuple), which becomes
+        this controller's command: a group controller hands each member its share this way."""
+        self._command = command
+        position, velocity, has_velocity = command
         joint = self.joint
         current = joint.position
         kind = self._kind
@@ -299,25 +311,34 @@ class EffortJointGroupPositionController(Controller):
             self.members.append(member)
         self.resources = list(names)
         self.wrong_size = 0
+        self._commands = tuple(m._command for m in self.members)
 
     def set_command(self, positions):
-        """All targets at once; False (nothing changed) for a wrong length or a non-finite value."""
+        """All targets at once; False (nothing changed) for a wrong length or a non-finite value.
+        The whole command is one tuple, swapped in with one assignment (upstream's realtime
+        buffer): an update running meanwhile sees either the previous command or this one."""
         if len(positions) != len(self.members):
             self.wrong_size += 1
             return False
         if any(self._reject(v) for v in positions):
             return False
-        for member, value in zip(self.members, positions):
-            member.set_command(value)
+        self._commands = tuple(m.make_command(v) for m, v in zip(self.members, positions))
         return True
+
+    @property
+    def commands(self):
+        """The current targets, in `joints` order."""
+        return [c[0] for c in self._commands]
 
     def starting(self, time):
         for member in self.members:
             member.starting(time)
+        self._commands = tuple(m._command for m in self.members)
 
     def update(self, time, period):
-        for member in self.members:
-            member.update(time, period)
+        commands = self._commands
+        for member, command in zip(self.members, commands):
+            member.update_with(command, time, period)
 
 
 CONTROLLER_TYPES = {c.TYPE: c for c in (
