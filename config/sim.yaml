@@ -68,8 +68,16 @@ joints:
 
 limits:
   friction_cap: 10.0          # pybullet caps the combined friction at 10 (btManifoldResult)
-  # pybullet clamps joint speeds at 100 rad/s by default; Gazebo does not clamp.
+  # pybullet clamps joint speeds at 100 rad/s by default; Gazebo does not clamp. pybullet applies
+  # this clamp to every velocity coordinate of a body, the floating base's linear (m/s) and angular
+  # (rad/s) ones included, so it is also the bound of a speed set_model_state accepts.
   max_joint_velocity: 1000.0  # rad/s
+  # Bounds of what the state-setting services (spawn poses, set_model_state,
+  # set_model_configuration) accept; beyond them they answer success false and change nothing.
+  # A joint with limits is set only within them. Positions: 100 km keeps a double's resolution
+  # at 1.5e-11 m; at 1e12 m it is 1e-4 m and a robot standing there jitters through the ground.
+  max_position: 1.0e+5        # m, each coordinate of a pose
+  max_continuous_position: 1.0e+4   # rad, a continuous joint (no limits)
 
 # tuning: the course's hop (init, then 15 hops) with the course's controllers, 22 sessions
 # (c = 0.2 .. 0.7 in 11 steps x the two hop patterns), arrival checks every 0.2 s as the course's

@@ -55,6 +55,7 @@ class GazeboServer:
             rospy.set_param('/use_sim_time', True)
         self.world = World(time_step=self.time_step, gui=bool(rospy.get_param('~gui', False)))
         self.sim = Simulation(self.world)
+        self.world.subscribe(self._on_world_event)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
         self.closed = False
@@ -191,8 +192,10 @@ class GazeboServer:
                 return gsrv.SetModelStateResponse(False, 'SetModelState: %s' % e)
             pos, q = sim_math.compose_pose(fpos, fq, pos, q)
             lin, ang = sim_math.rotate(fq, lin), sim_math.rotate(fq, ang)
-        robot.set_base_pose(pos, q)
-        robot.set_base_twist(lin, ang)
+        try:
+            robot.set_base_state(pos, q, lin, ang)
+        except GurdyError as e:
+            return gsrv.SetModelStateResponse(False, 'SetModelState: %s (nothing set)' % e)
         return gsrv.SetModelStateResponse(True, 'SetModelState: set model state done')
 
     def set_model_configuration(self, req):
@@ -209,7 +212,8 @@ class GazeboServer:
         try:
             robot.set_joint_positions(dict(zip(req.joint_names, req.joint_positions)))
         except GurdyError as e:
-            return gsrv.SetModelConfigurationResponse(False, 'SetModelConfiguration: %s' % e)
+            return gsrv.SetModelConfigurationResponse(
+                False, 'SetModelConfiguration: %s (no joint set)' % e)
         for name, value in zip(req.joint_names, req.joint_positions):
             if name in robot.hw.joints:
                 robot.hw.joints[name].hold_position = value
@@ -217,6 +221,11 @@ class GazeboServer:
         for plugin in self.plugins.get(req.model_name, []):
             plugin.joints_set(self.world.time, req.joint_names)
         return gsrv.SetModelConfigurationResponse(True, 'SetModelConfiguration: success')
+
+    def _on_world_event(self, event, robot):
+        if event == 'restore':    # the guard put it back: its controllers hold the positions
+            for plugin in self.plugins.get(robot.name, []):
+                plugin.joints_set(self.world.time, list(robot.joints))
 
     def get_world_properties(self, req):
         resp = gsrv.GetWorldPropertiesResponse()

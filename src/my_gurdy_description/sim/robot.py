@@ -33,6 +33,9 @@ from .urdf_loader import check_total_mass, written
 
 LOG = logging.getLogger(__name__)
 IDENTITY_Q = (0.0, 0.0, 0.0, 1.0)
+# A set joint position may lie this share of the joint's range (at least 1 rad or m: so 1e-9 of
+# it) outside the limits: float noise of a position read back from joint_states.
+LIMIT_TOLERANCE = 1e-9
 ZERO3 = (0.0, 0.0, 0.0)
 
 
@@ -69,6 +72,38 @@ def normalize_pose(pose):
     if n < 1e-9:
         raise GurdyError('pose quaternion has zero length: %r' % (rot,))
     return xyz, tuple(v / n for v in rot)
+
+
+def check_pose(pose, params):
+    """normalize_pose, then GurdyError for a coordinate beyond limits.max_position."""
+    xyz, q = normalize_pose(pose)
+    bound = params['limits']['max_position']
+    for axis, v in zip('xyz', xyz):
+        if abs(v) > bound:
+            raise GurdyError("position %s = %g m is beyond the simulator's bound +-%g m"
+                             % (axis, v, bound))
+    return xyz, q
+
+
+def check_twist(linear, angular, params):
+    """(linear, angular) as float tuples; GurdyError unless finite and every component within
+    limits.max_joint_velocity (pybullet clamps each velocity coordinate of a body there, the
+    floating base's included: a faster speed would silently not be the one set)."""
+    try:
+        lin, ang = tuple(map(float, linear)), tuple(map(float, angular))
+    except (TypeError, ValueError):
+        raise GurdyError('twist must be numbers, got %r %r' % (linear, angular)) from None
+    if len(lin) != 3 or len(ang) != 3:
+        raise GurdyError('twist must have 3 + 3 components, got %r %r' % (linear, angular))
+    if not all(math.isfinite(v) for v in lin + ang):
+        raise GurdyError('twist must be finite, got %r %r' % (linear, angular))
+    bound = params['limits']['max_joint_velocity']
+    for what, unit, vec in (('linear', 'm/s', lin), ('angular', 'rad/s', ang)):
+        for axis, v in zip('xyz', vec):
+            if abs(v) > bound:
+                raise GurdyError("%s velocity %s = %g %s is beyond the simulator's bound +-%g %s"
+                                 % (what, axis, v, unit, bound, unit))
+    return lin, ang
 
 
 class PybulletHW(RobotHW):
@@ -204,18 +239,23 @@ class Robot:
             self.namespace = parsed.gazebo.control.robot_namespace
         else:
             self.namespace = name
-        self.spawn_pose = normalize_pose(spawn_pose)
+        self.spawn_pose = check_pose(spawn_pose, world.params)
         self.warnings = list(parsed.warnings)
         self.body_id = None
         self.load()
-        known = set(self.joint_index)
-        unknown = [j for j in spawn_joints if j not in known]
-        if unknown:
+        try:
+            known = set(self.joint_index)
+            unknown = [j for j in spawn_joints if j not in known]
+            if unknown:
+                raise GurdyError("model '%s' has no joint %s"
+                                 % (name, ', '.join(map(repr, unknown))))
+            self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step)
+            self.joints = self.hw.joints
+            self.spawn_joints = {j: self.check_joint_position(j, v)
+                                 for j, v in spawn_joints.items()}
+        except GurdyError:
             self.remove()
-            raise GurdyError("model '%s' has no joint %s" % (name, ', '.join(map(repr, unknown))))
-        self.spawn_joints = {j: float(v) for j, v in spawn_joints.items()}
-        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step)
-        self.joints = self.hw.joints
+            raise
         self.reset_to_spawn()
 
     # ---------------------------------------------------------------------------- loading
@@ -365,22 +405,37 @@ class Robot:
         return _sub(lin, _cross(ang, self._inertial_offset(q_link))), tuple(ang)
 
     def set_base_pose(self, position, orientation):
-        """Teleport the root link frame (orientation: quaternion xyzw or rpy)."""
-        pos, q = normalize_pose((position, orientation))
+        """Teleport the root link frame (orientation: quaternion xyzw or rpy); GurdyError (and
+        nothing changed) beyond the bounds of check_pose."""
+        self._apply_pose(*check_pose((position, orientation), self.world.params))
+        self.world.state_set(self)
+
+    def _apply_pose(self, pos, q):
         if not self._inertial_identity:
             pos = _add(pos, self._inertial_offset(q))
             q = sim_math.quaternion_multiply(q, self._inertial_q)
         p.resetBasePositionAndOrientation(self.body_id, pos, q, physicsClientId=self.client)
 
     def set_base_twist(self, linear, angular):
-        """Set the root link frame's world linear and angular velocity."""
-        lin, ang = tuple(map(float, linear)), tuple(map(float, angular))
-        if not all(math.isfinite(v) for v in lin + ang):
-            raise GurdyError('twist must be finite, got %r %r' % (linear, angular))
+        """Set the root link frame's world linear and angular velocity; GurdyError (and nothing
+        changed) beyond the bounds of check_twist."""
+        self._apply_twist(*check_twist(linear, angular, self.world.params))
+        self.world.state_set(self)
+
+    def _apply_twist(self, lin, ang):
         if not self._inertial_identity:
             _, q_link = self.base_pose()
             lin = _add(lin, _cross(ang, self._inertial_offset(q_link)))
         p.resetBaseVelocity(self.body_id, lin, ang, physicsClientId=self.client)
+
+    def set_base_state(self, position, orientation, linear, angular):
+        """Pose and twist together (gazebo set_model_state): both are checked before either is
+        applied, so a refused twist leaves the pose alone too."""
+        pose = check_pose((position, orientation), self.world.params)
+        twist = check_twist(linear, angular, self.world.params)
+        self._apply_pose(*pose)
+        self._apply_twist(*twist)
+        self.world.state_set(self)
 
     def link_state(self, link):
         """(position, quaternion, linear velocity, angular velocity) of a link frame's origin,
@@ -415,22 +470,44 @@ class Robot:
 
     # ------------------------------------------------------------------------------ setters
     def set_joint_positions(self, positions):
-        """Teleport joints (gazebo set_model_configuration): velocities become 0."""
+        """Teleport joints (gazebo set_model_configuration): velocities become 0. GurdyError,
+        and no joint moved, for an unknown joint or a position outside the joint's limits
+        (continuous joints: beyond +-limits.max_continuous_position)."""
         items = []
         for name, value in positions.items():
             if name not in self.joint_index:
                 raise GurdyError("model '%s' has no joint '%s'" % (self.name, name))
-            value = float(value)
-            if not math.isfinite(value):
-                raise GurdyError("joint '%s' position must be finite, got %r" % (name, value))
-            items.append((self.joint_index[name], value))
+            items.append((self.joint_index[name], self.check_joint_position(name, value)))
         for index, value in items:
             p.resetJointState(self.body_id, index, value, 0.0, physicsClientId=self.client)
         self.hw.read()
+        self.world.state_set(self)
+
+    def check_joint_position(self, name, value):
+        """`value` as a float if joint `name` can be set there, else GurdyError saying why."""
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            raise GurdyError("joint '%s' position must be a number, got %r" % (name, value)) \
+                from None
+        if not math.isfinite(value):
+            raise GurdyError("joint '%s' position must be finite, got %r" % (name, value))
+        joint = self.hw.joints[name]
+        if joint.has_position_limits:
+            tol = LIMIT_TOLERANCE * max(1.0, joint.upper - joint.lower)
+            if not joint.lower - tol <= value <= joint.upper + tol:
+                raise GurdyError("joint '%s' position %g is outside its limits [%g, %g]"
+                                 % (name, value, joint.lower, joint.upper))
+        else:
+            bound = self.world.params['limits']['max_continuous_position']
+            if abs(value) > bound:
+                raise GurdyError("joint '%s' position %g is beyond the simulator's bound "
+                                 "+-%g rad" % (name, value, bound))
+        return value
 
     def reset_to_spawn(self):
         """Spawn pose, zero velocities, spawn joint positions (0 for the others)."""
-        self.set_base_pose(*self.spawn_pose)
+        self._apply_pose(*self.spawn_pose)
         p.resetBaseVelocity(self.body_id, ZERO3, ZERO3, physicsClientId=self.client)
         for j in self.moving_joints:
             p.resetJointState(self.body_id, self.joint_index[j], self.spawn_joints.get(j, 0.0),

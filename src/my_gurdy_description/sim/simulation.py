@@ -3,8 +3,9 @@
 One `step()` is, for every registered robot (as gazebo_ros_control's Update + the physics):
     if a control hook is due:  hw.read(); fn(time, period) for each due hook
     hw.write()                 (every step: efforts apply for one physics step, as ODE forces)
-then one physics step, then every due sensor hook: fn(time, reading) with the state after the
-step, stamped with the new time.
+then one physics step, the non-finite state guard (sim/guard.py: a model whose state turned
+NaN/inf is put back to its last finite state), then every due sensor hook: fn(time, reading)
+with the state after the step, stamped with the new time.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
@@ -15,6 +16,7 @@ node paces this loop against the wall clock; here it runs as fast as it can.
 import math
 
 from ..errors import GurdyError
+from .guard import FiniteGuard
 
 
 def steps_per_period(period, time_step, what):
@@ -72,6 +74,7 @@ class Simulation:
         self._entry_list = []
         self._sensors = []
         world.subscribe(self._on_world_event)
+        self.guard = FiniteGuard(world)
 
     # ------------------------------------------------------------------------ registration
     def add_robot(self, robot):
@@ -136,6 +139,7 @@ class Simulation:
         """Run n lockstep iterations (read -> control -> write -> physics -> sensors)."""
         world = self.world
         dt = world.time_step
+        guard_check = self.guard.check
         for _ in range(n):
             k = world.steps
             t = k * dt
@@ -152,6 +156,7 @@ class Simulation:
                             hook.next_step += hook.every
                 entry.hw.write()
             world.step()
+            guard_check()
             if self._sensors:
                 k += 1
                 for hook in self._sensors:

@@ -5,7 +5,9 @@ sub-stepping; `reset_simulation()` rebuilds the pybullet world from scratch (gro
 model in spawn order, at its spawn state) so that the trajectory after a reset is bit-identical to
 the one after a fresh start (an in-place reset would keep bullet's warm-started contact cache).
 
-Events: `subscribe(fn)` registers `fn(event, robot)` called with 'spawn', 'delete' (robot given),
+Events: `subscribe(fn)` registers `fn(event, robot)` called with 'spawn', 'delete', 'set_state' (a
+service set the robot's pose, twist or joints), 'restore' (the stepping loop's guard put a robot
+whose state went non-finite back to its last finite state; see sim/guard.py) (robot given), and
 'reset_simulation' and 'reset_world' (robot None), so `Simulation` keeps its schedules in step.
 """
 import logging
@@ -127,6 +129,14 @@ class World:
         self.models[name] = robot
         self._emit('spawn', robot)
         return robot
+
+    def state_set(self, robot):
+        """Robot's setters call this after changing its state."""
+        self._emit('set_state', robot)
+
+    def state_restored(self, robot):
+        """The guard calls this after putting a non-finite robot back (sim/guard.py)."""
+        self._emit('restore', robot)
 
     def model(self, name) -> Robot:
         try:

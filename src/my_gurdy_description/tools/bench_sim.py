@@ -9,6 +9,9 @@ pybullet.saveState/restoreState before each timing):
           p.stepSimulation(): bit-for-bit the loop's trajectory, without any Python control
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
+  guard   the loop's non-finite state guard (sim/guard.py) alone: its per-step test plus its
+          state keeping (every SNAPSHOT_EVERY steps), per robot and step, and as a share of a
+          loop step
 Prints steps/s, sim seconds per wall second and the ratios loop/raw and loop/replay.
 """
 import argparse
@@ -18,6 +21,7 @@ import time
 
 import pybullet as p
 
+from ..sim.guard import SNAPSHOT_EVERY
 from ..sim.rig import GurdyRig
 
 
@@ -70,7 +74,20 @@ def measure(steps=20000, repeat=3, settle=1.0):
 
         t_raw, t_replay, t_loop = (_best(raw, repeat), _best(replay, repeat),
                                    _best(loop, repeat))
+        guard = rig.sim.guard
+        if rig.world.steps % SNAPSHOT_EVERY == 0:
+            rig.sim.step(1)                  # a step at which check() only tests
+
+        def checks():
+            for _ in range(steps):
+                guard.check()
+
+        def keeps():
+            for _ in range(steps // SNAPSHOT_EVERY):
+                guard.keep(rig.robot)
+        t_guard = _best(checks, repeat) + _best(keeps, repeat)
         return {'raw': steps / t_raw, 'replay': steps / t_replay, 'loop': steps / t_loop,
+                'guard_us': t_guard / steps * 1e6, 'guard_share': t_guard / t_loop,
                 'time_step': dt}
     finally:
         rig.close()
@@ -88,6 +105,8 @@ def main(argv=None):
         print('%-7s %8.0f steps/s  %6.1f x real time' % (key, r[key], r[key] * dt))
     print('loop / raw    = %.2f' % (r['loop'] / r['raw']))
     print('loop / replay = %.2f' % (r['loop'] / r['replay']))
+    print('guard   %.2f us per robot and step = %.1f %% of a loop step'
+          % (r['guard_us'], 100 * r['guard_share']))
     return 0
 
 

@@ -1,0 +1,189 @@
+"""State-setting validation (poses, twists, joint positions) and the stepping loop's guard
+against non-finite physics state, on the real pybullet world (no ROS)."""
+import logging
+import math
+
+import pybullet as p
+import pytest
+
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.sim.guard import SNAPSHOT_EVERY
+from my_gurdy_description.sim.rig import COURSE_FIXTURE, DEFAULT_SPAWN_Z
+from my_gurdy_description.sim.simulation import Simulation
+from my_gurdy_description.sim.world import World
+
+with open(COURSE_FIXTURE) as f:
+    GURDY = f.read()
+HIP = 'head_upperlegM1_joint'          # limits [-1.55, 0]
+
+
+def spawn(world, name='gurdy', x=0.0, **kw):
+    return world.spawn(name, GURDY, pose=((x, 0.0, DEFAULT_SPAWN_Z), (0.0, 0.0, 0.0)), **kw)
+
+
+def state(robot):
+    return robot.base_pose(), robot.base_twist(), robot.joint_positions()
+
+
+@pytest.fixture
+def world():
+    w = World()
+    yield w
+    w.close()
+
+
+@pytest.mark.parametrize('linear, angular, message', [
+    ((1e300, 0, 0), (0, 0, 0), r"linear velocity x = 1e\+300 m/s is beyond the simulator's "
+                               r"bound \+-1000 m/s"),
+    ((0, 0, -1001), (0, 0, 0), 'linear velocity z = -1001 m/s is beyond'),
+    ((0, 0, 0), (0, 2e3, 0), 'angular velocity y = 2000 rad/s is beyond'),
+    ((math.inf, 0, 0), (0, 0, 0), 'twist must be finite'),
+])
+def test_a_refused_twist_changes_nothing(world, linear, angular, message):
+    robot = spawn(world)
+    before = state(robot)
+    with pytest.raises(GurdyError, match=message):
+        robot.set_base_state((1.0, 2.0, 0.5), (0, 0, 0, 1), linear, angular)
+    assert state(robot) == before          # the pose was not applied either
+    with pytest.raises(GurdyError, match=message):
+        robot.set_base_twist(linear, angular)
+    assert state(robot) == before
+
+
+def test_a_twist_at_the_bound_is_applied_as_set(world):
+    robot = spawn(world)
+    robot.set_base_state((0.0, 0.0, 500.0), (0, 0, 0, 1), (1000.0, 0, 0), (0, 0, -1000.0))
+    lin, ang = robot.base_twist()
+    assert lin[0] == pytest.approx(1000.0) and ang[2] == pytest.approx(-1000.0)
+
+
+def test_a_pose_beyond_the_bound_is_refused(world):
+    robot = spawn(world)
+    before = state(robot)
+    with pytest.raises(GurdyError, match=r"position x = 1e\+12 m is beyond the simulator's "
+                                         r"bound \+-100000 m"):
+        robot.set_base_pose((1e12, 0, 0.2), (0, 0, 0))
+    assert state(robot) == before
+    with pytest.raises(GurdyError, match='position z = -200000 m is beyond'):
+        spawn(world, 'g2', joint_positions=None).set_base_pose((0, 0, -2e5), (0, 0, 0))
+    with pytest.raises(GurdyError, match='position y = 1e\\+06 m is beyond'):
+        world.spawn('g3', GURDY, pose=((0, 1e6, 0.2), (0, 0, 0)))
+    assert 'g3' not in world.models
+
+
+def test_joint_positions_outside_the_limits_are_refused(world):
+    robot = spawn(world)
+    before = robot.joint_positions()
+    with pytest.raises(GurdyError, match=r"joint 'head_upperlegM1_joint' position 100 is "
+                                         r"outside its limits \[-1.55, 0\]"):
+        robot.set_joint_positions({'upperlegM1_lowerlegM1_joint': -1.0, HIP: 100.0})
+    assert robot.joint_positions() == before      # not even the valid one moved
+    with pytest.raises(GurdyError, match='must be finite'):
+        robot.set_joint_positions({HIP: math.nan})
+    robot.set_joint_positions({HIP: -1.55})         # the limit itself is fine
+    assert robot.joint_positions()[HIP] == pytest.approx(-1.55)
+    with pytest.raises(GurdyError, match="position 0.5 is outside its limits"):
+        spawn(world, 'g2', x=1.0, joint_positions={HIP: 0.5})
+    assert 'g2' not in world.models
+
+
+def test_setters_emit_set_state(world):
+    robot = spawn(world)
+    events = []
+    world.subscribe(lambda event, r: events.append((event, r and r.name)))
+    robot.set_base_pose((0, 0, 0.2), (0, 0, 0))
+    robot.set_base_state((0, 0, 0.2), (0, 0, 0, 1), (0, 0, 0), (0, 0, 0))
+    robot.set_joint_positions({HIP: -0.5})
+    assert events == [('set_state', 'gurdy')] * 3
+
+
+# ------------------------------------------------------------------------------------ the guard
+def blow_up(robot, joint=HIP):
+    """What an absurd effort does in one step: a joint velocity beyond any double's range."""
+    p.resetJointState(robot.body_id, robot.joint_index[joint], 0.0, 1e300,
+                      physicsClientId=robot.client)
+
+
+def finite(robot):
+    (pos, q), (lin, ang) = robot.base_pose(), robot.base_twist()
+    return all(math.isfinite(v) for v in pos + q + lin + ang + tuple(
+        robot.joint_positions().values()))
+
+
+def test_the_guard_restores_only_the_broken_model(world, caplog):
+    sim = Simulation(world)
+    a, b = spawn(world, 'a'), spawn(world, 'b', x=1.0)
+    sim.add_robot(a)
+    sim.add_robot(b)
+    events = []
+    world.subscribe(lambda event, r: events.append((event, r and r.name)))
+    sim.step(120)                     # kept states at steps 50 and 100
+    sim.step(10)
+    b_before = state(b)
+    blow_up(a)
+    with caplog.at_level(logging.ERROR):
+        sim.step(1)
+    assert finite(a) and sim.guard.restores == 1
+    assert events == [('restore', 'a')]
+    text = caplog.text
+    assert "model 'a': non-finite physics state at t = 0.131 s (base_link, " in text
+    assert 'head_upperlegM1_joint' in text and 'restored to its state at t = 0.100 s' in text
+    # b ran on untouched: one step, as in a world where nothing happened to a
+    ref_world = World()
+    try:
+        ref_sim = Simulation(ref_world)
+        ra, rb = spawn(ref_world, 'a'), spawn(ref_world, 'b', x=1.0)
+        ref_sim.add_robot(ra)
+        ref_sim.add_robot(rb)
+        ref_sim.step(131)
+        assert abs(b.base_pose()[0][2] - rb.base_pose()[0][2]) < 1e-6
+    finally:
+        ref_world.close()
+    assert b_before != state(b)       # and it moved on (the world stepped)
+    sim.step(500)
+    assert finite(a) and finite(b) and sim.guard.restores == 1
+
+
+def test_the_guard_restores_the_state_kept_last(world):
+    sim = Simulation(world)
+    robot = spawn(world)
+    sim.add_robot(robot)
+    sim.step(SNAPSHOT_EVERY * 2)      # a state kept at this step
+    kept = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=world.client)
+    blow_up(robot)
+    # restore happens after the step that produced the NaN: the robot is exactly where it was
+    world.step()
+    sim.guard.check()
+    pos, q = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=world.client)
+    assert pos == pytest.approx(kept[0], abs=1e-12) and q == pytest.approx(kept[1], abs=1e-12)
+
+
+def test_the_guard_keeps_the_state_a_service_set(world):
+    sim = Simulation(world)
+    robot = spawn(world)
+    sim.add_robot(robot)
+    sim.step(SNAPSHOT_EVERY + 5)
+    robot.set_base_pose((2.0, 0.0, 0.3), (0, 0, 0))
+    sim.step(1)
+    blow_up(robot)
+    sim.step(1)
+    assert finite(robot)
+    assert robot.base_pose()[0][0] == pytest.approx(2.0, abs=1e-3)   # not the older state
+
+
+def test_repeated_blow_ups_are_reported_once_per_second(world, caplog):
+    sim = Simulation(world)
+    robot = spawn(world)
+    sim.add_robot(robot)
+    with caplog.at_level(logging.ERROR):
+        for _ in range(5):
+            blow_up(robot)
+            sim.step(100)
+        blow_up(robot)
+        sim.step(600)
+        blow_up(robot)
+        sim.step(1)
+    lines = [r.getMessage() for r in caplog.records if 'non-finite' in r.getMessage()]
+    assert sim.guard.restores == 7 and len(lines) == 2
+    assert lines[1].endswith('(5 more restores since the last report)')
+    assert finite(robot)
