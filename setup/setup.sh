@@ -39,6 +39,16 @@ if [[ "$(cat "$STAMPS/requirements" 2>/dev/null)" != "$req_sum" ]]; then
   echo "$req_sum" >"$STAMPS/requirements"
 fi
 
+# xacro as ROS 1 users know it ($(find) of ROS 1 packages, one-line errors): the venv's `xacro`
+# command runs description/xacro_cli.py over the pinned PyPI xacro (written on every run, as pip
+# rewrites its own console script when it reinstalls xacro).
+cat >"$VENV/bin/xacro.tmp" <<WRAPPER
+#!/bin/sh
+# made by make setup: xacro with ROS 1's \$(find) (src/my_gurdy_description/description/xacro_cli.py)
+PYTHONPATH="$ROOT/src\${PYTHONPATH:+:\$PYTHONPATH}" exec "$VENV/bin/python3" -m my_gurdy_description.description.xacro_cli "\$@"
+WRAPPER
+chmod +x "$VENV/bin/xacro.tmp" && mv -f "$VENV/bin/xacro.tmp" "$VENV/bin/xacro"
+
 # 3. The catkin workspace: this package and our message packages linked into src/.
 WS="$BUILD/.ws"
 mkdir -p "$WS/src"

@@ -16,7 +16,8 @@
        stronger, faster actuator) instead of the course's limits -->
   <xacro:arg name="jump" default="false"/>
 
-  <xacro:include filename="inc/gurdy.xacro"/>
+  <!-- through $(find): a copy of this file anywhere on disk still finds the macros -->
+  <xacro:include filename="$(find my_gurdy_description)/urdf/inc/gurdy.xacro"/>
 
   <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)" yaw_joints="$(arg yaw_joints)"
                camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"

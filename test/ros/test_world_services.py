@@ -94,6 +94,26 @@ class WorldServices(unittest.TestCase):
         self.assertFalse(r.success)
         self.assertIn('nobody', r.status_message)
 
+    def test_absurd_states_are_refused_and_change_nothing(self):
+        before = st.model_state()
+        set_state = st.gazebo('set_model_state', gsrv.SetModelState)
+        ms = gmsg.ModelState(model_name='gurdy')
+        ms.pose.position.z, ms.pose.orientation.w = 0.3, 1.0
+        ms.twist.linear.x = 1.0e300
+        r = set_state(ms)
+        self.assertFalse(r.success)
+        self.assertIn("linear velocity x = 1e+300 m/s is beyond the simulator's bound", r.status_message)
+        configure = st.gazebo('set_model_configuration', gsrv.SetModelConfiguration)
+        r = configure('gurdy', '', ['head_upperlegM1_joint'], [100.0])
+        self.assertFalse(r.success)
+        self.assertIn("position 100 is outside its limits [-1.55, 0]", r.status_message)
+        st.wait_sim(0.5)
+        after = st.model_state()
+        self.assertLess(abs(after.pose.position.z - before.pose.position.z), 0.01)
+        pos, _ = st.joint_positions()
+        self.assertTrue(all(math.isfinite(v) for v in pos.values()), pos)
+        self.assertLess(abs(pos['head_upperlegM1_joint']), 0.1)
+
     def test_duplicate_spawn_and_double_delete(self):
         spawn = st.gazebo('spawn_urdf_model', gsrv.SpawnModel)
         xml = rospy.get_param('/robot_description')

@@ -16,8 +16,9 @@ from my_gurdy_description.description.cli import run_cli
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
 
-# xacro from the interpreter running us (the venv's pinned xacro), as its console script does.
-XACRO_CMD = [sys.executable, '-c', 'import sys, xacro; sys.argv[0] = "xacro"; sys.exit(xacro.main())']
+# xacro from the interpreter running us (the venv's pinned xacro), with ROS 1's $(find) and
+# one-line errors, as the venv's `xacro` command runs it (description/xacro_cli.py).
+XACRO_CMD = [sys.executable, '-m', 'my_gurdy_description.description.xacro_cli']
 CHECK_URDF = 'check_urdf'
 TOOL_TIMEOUT = 60.0
 
@@ -26,8 +27,9 @@ def _first_error_line(text):
     """The most telling line of a tool's error output (console_bridge 'Error:' or xacro 'error:')."""
     lines = [l.strip() for l in text.splitlines() if l.strip()]
     for line in lines:
-        if line.lower().startswith('error:'):
-            return line.split(':', 1)[1].strip()
+        for prefix in ('xacro: error:', 'error:'):
+            if line.lower().startswith(prefix):
+                return line[len(prefix):].strip()
     for line in lines:
         if not line.startswith(('Traceback', 'File ', 'when ', 'in file', 'instantiated from')):
             return line
