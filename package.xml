@@ -27,6 +27,7 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>gazebo_msgs</exec_depend>
   <exec_depend>controller_manager_msgs</exec_depend>
+  <exec_depend>gurdy_msgs</exec_depend>
   <exec_depend>control_msgs</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_ros</test_depend>

@@ -4,13 +4,21 @@ A robot's joints are `JointData` records with plain attributes (fast to read and
 1 kHz Python loop). The simulator fills position/velocity/effort in `RobotHW.read()` and applies
 `command` in `RobotHW.write()`; controllers read the state and set `command`.
 
+Sensor handles (read-only, filled by read() once a controller has asked for them):
+  ImuSensorData    hardware_interface::ImuSensorHandle: orientation (world, x y z w), angular
+                   velocity and linear acceleration (body frame, gravity included: REP 145)
+  BaseStateData    the base link's ground-truth pose and twist in the world (what the p3d
+                   plugin publishes as odom), for controllers that close loops on the body
+
 Interfaces (as ros_control's hardware_interface names them):
   'effort'   -> command is a joint effort (N m or N), saturated and gated by the simulator
   'position' -> command is a joint position target
   'velocity' -> command is a joint velocity target
 """
 from dataclasses import dataclass, field
-from typing import Dict, Optional
+from typing import Dict, Optional, Tuple
+
+Vec3 = Tuple[float, float, float]
 
 INTERFACES = {
     'hardware_interface/EffortJointInterface': 'effort',
@@ -55,11 +63,60 @@ class JointData:
         return self.type != 'continuous' and self.lower < self.upper
 
 
-class RobotHW:
-    """The joints of one robot, in URDF order. Subclasses implement read() and write()."""
+@dataclass(eq=False)
+class ImuSensorData:
+    """hardware_interface::ImuSensorHandle's data (see the module docstring)."""
+    name: str
+    frame_id: str
+    body: str = ''                                  # the link the IMU is fixed to
+    orientation: Tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    angular_velocity: Vec3 = (0.0, 0.0, 0.0)
+    linear_acceleration: Vec3 = (0.0, 0.0, 0.0)
+    active: bool = False                            # read() fills it only when True
 
-    def __init__(self, joints):
+
+@dataclass(eq=False)
+class BaseStateData:
+    """The base link's ground truth in the world frame (see the module docstring)."""
+    name: str
+    position: Vec3 = (0.0, 0.0, 0.0)
+    orientation: Tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    linear_velocity: Vec3 = (0.0, 0.0, 0.0)
+    angular_velocity: Vec3 = (0.0, 0.0, 0.0)
+    active: bool = False
+
+
+class RobotHW:
+    """The joints of one robot, in URDF order. Subclasses implement read() and write().
+
+    `model` is the robot's description (description.urdf_model.Model, parsed from `urdf_xml`
+    on first use; GurdyError when there is none); `imu_sensors` and `base_states` are the
+    sensor handles by name."""
+
+    def __init__(self, joints, model=None, urdf_xml=None):
         self.joints: Dict[str, JointData] = {j.name: j for j in joints}
+        self._model = model
+        self.urdf_xml = urdf_xml
+        self.imu_sensors: Dict[str, ImuSensorData] = {}
+        self.base_states: Dict[str, BaseStateData] = {}
+
+    @property
+    def model(self):
+        if self._model is None:
+            from ..description.urdf_model import parse_urdf
+            from ..errors import GurdyError
+            if not self.urdf_xml:
+                raise GurdyError('the hardware has no robot description')
+            self._model = parse_urdf(self.urdf_xml, 'the robot description')
+        return self._model
+
+    def imu_sensor(self, name=None) -> ImuSensorData:
+        """ImuSensorInterface::getHandle (name None: the robot's only IMU); activates it."""
+        return _handle(self.imu_sensors, name, 'hardware_interface::ImuSensorInterface')
+
+    def base_state(self, name=None) -> BaseStateData:
+        """The base state handle (name None: the only one); activates it."""
+        return _handle(self.base_states, name, 'base state')
 
     def joint(self, name) -> JointData:
         from ..errors import GurdyError
@@ -70,7 +127,20 @@ class RobotHW:
                              % (name, ', '.join(self.joints) or 'none')) from None
 
     def read(self):
-        """Copy the simulator's joint state into position/velocity/effort."""
+        """Copy the simulator's joint state into position/velocity/effort (and the active
+        sensor handles)."""
 
     def write(self):
         """Apply every joint's command to the simulator."""
+
+
+def _handle(handles, name, interface):
+    from ..errors import GurdyError
+    if name is None and len(handles) == 1:
+        name = next(iter(handles))
+    handle = handles.get(name)
+    if handle is None:
+        raise GurdyError("Could not find resource '%s' in '%s'." % (name or '', interface)
+                         + ('' if handles else ' (the robot has none)'))
+    handle.active = True
+    return handle

@@ -5,6 +5,7 @@ ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
             ~get_model_state (GetModelState)   ~set_model_state (SetModelState)
             ~set_model_configuration (SetModelConfiguration)   ~get_world_properties
             ~reset_simulation ~reset_world ~pause_physics ~unpause_physics (std_srvs/Empty)
+            ~step_physics (gurdy_msgs/StepPhysics: N steps while paused, see gazebo/stepping.py)
   Topics    /clock (rosgraph_msgs/Clock)   ~model_states (gazebo_msgs/ModelStates)
   Params    ~time_step (0.001)  ~real_time_factor (1.0; 0 = as fast as possible)  ~paused (false)
             ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
@@ -22,6 +23,7 @@ import rospy
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Empty, EmptyResponse
 from gazebo_msgs import msg as gmsg, srv as gsrv
+from gurdy_msgs.srv import StepPhysics, StepPhysicsResponse
 
 from ..errors import GurdyError
 from ..sim.world import World
@@ -30,6 +32,7 @@ from .. import sim_math
 from ..ros_util import sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
+from . import stepping
 from .pacing import Pacer, Throttle
 
 
@@ -85,6 +88,7 @@ class GazeboServer:
             s('~reset_world', Empty, self._locked(self.reset_world)),
             s('~pause_physics', Empty, self._locked(self.pause_physics)),
             s('~unpause_physics', Empty, self._locked(self.unpause_physics)),
+            s('~step_physics', StepPhysics, self._locked(self.step_physics)),
         ]
 
     def _locked(self, handler):
@@ -252,7 +256,18 @@ class GazeboServer:
         self.paused = False
         return EmptyResponse()
 
+    def step_physics(self, req):
+        result = stepping.step_paused(self.paused, req.steps, self.step_once, FAST_BATCH,
+                                      lambda: self.closed or rospy.is_shutdown())
+        if result.steps_done:
+            self._publish_clock(force=True)
+        return StepPhysicsResponse(result.success, 'StepPhysics: %s' % result.message,
+                                   self._sim_stamp(), result.steps_done)
+
     # ---- stepping ---------------------------------------------------------------------------
+    def _sim_stamp(self):
+        return rospy.Time(*divmod_ns(self.world.steps, self.time_step))
+
     def _now(self):
         return rospy.Time.from_sec(self.world.time)
 

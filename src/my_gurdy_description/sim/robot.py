@@ -29,6 +29,7 @@ import pybullet as p
 from .. import sim_math
 from ..control.hardware import RobotHW
 from ..errors import GurdyError
+from .handles import SensorReader
 from .urdf_loader import check_total_mass, written
 
 LOG = logging.getLogger(__name__)
@@ -85,6 +86,7 @@ class PybulletHW(RobotHW):
         self._position = [j for j in order if j.interface == 'position']
         self._velocity = [j for j in order if j.interface == 'velocity']
         self._prev_pos_cmd = {j.name: None for j in self._position}
+        self.sensors = SensorReader(robot, self)
         self.bind()
 
     def bind(self):
@@ -103,10 +105,12 @@ class PybulletHW(RobotHW):
             self._prev_pos_cmd[name] = None
         for j in self._all:
             j.effort = 0.0
+        self.sensors.reset()
 
     def read(self):
         """Every non-fixed joint's position (unwrapped: pybullet's raw joint coordinate) and
-        velocity, with one getJointStates call."""
+        velocity, with one getJointStates call; then the active sensor handles."""
+        self.sensors.read()
         if not self._all_idx:
             return
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)

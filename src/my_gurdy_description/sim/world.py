@@ -122,6 +122,7 @@ class World:
             raise GurdyError("model name '%s' already exists" % name)
         parsed = parse_urdf(urdf_xml, model_name=name, robot_namespace=namespace)
         robot = Robot(self, name, parsed, pose, dict(joint_positions or {}), namespace)
+        robot.hw.urdf_xml = urdf_xml
         for message in robot.warnings:
             LOG.warning("model '%s': %s", name, message)
         self.models[name] = robot
