@@ -4,14 +4,44 @@ import warnings
 import rospy
 
 
+def check_ros_name(name, what, private=False):
+    """GurdyError unless `name` is a legal ROS graph name (letters, digits, _ and /, every part
+    starting with a letter; a private ~name only if `private`). rospy would take an illegal one
+    and the master refuse it later, in another thread: checked first, the refusal is one clear
+    line."""
+    import rosgraph.names
+    from .errors import GurdyError
+    if not isinstance(name, str) or not rosgraph.names.is_legal_name(name) or \
+            '~' in name[1 if private else 0:]:
+        raise GurdyError("%s '%s' is not a legal ROS name (letters, digits, _ and /, each part "
+                         "starting with a letter)" % (what, name))
+    return name
+
+
+def check_model_name(name):
+    """GurdyError unless `name` can name a model: not empty, no whitespace or control
+    characters, no '/' (it may become the robot's namespace) and no '::' (Gazebo's scope
+    separator: 'model::link' names a link in reference frames)."""
+    from .errors import GurdyError
+    if not isinstance(name, str) or not name:
+        raise GurdyError('model name is empty')
+    bad = [c for c in name if c.isspace() or not c.isprintable() or c == '/']
+    if bad or '::' in name:
+        raise GurdyError("model name %r: no whitespace, control characters, '/' or '::' allowed"
+                         % name)
+    return name
+
+
 def sim_publisher(topic, msg_type, latch=False):
-    """A synchronous rospy Publisher (queue_size=None) for the simulation loop's topics.
+    """A synchronous rospy Publisher (queue_size=None) for the simulation loop's topics
+    (GurdyError for an illegal topic name, see check_ros_name).
 
     rospy's queued publishers hand every message to a writer thread per subscriber and then
     `time.sleep(0)` to let it run: ~100 us of GIL hand-over per subscriber and message, which at
     1 kHz (/clock) or in fast mode costs more than the physics. Writing synchronously from the
     loop costs ~10 us per subscriber (local TCP, small messages; a subscriber that stops reading
     would block the loop once the kernel's socket buffer is full, i.e. after seconds)."""
+    check_ros_name(topic, 'topic', private=True)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')   # rospy warns about queue_size=None
         return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)

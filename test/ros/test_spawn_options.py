@@ -69,6 +69,29 @@ class SpawnOptions(unittest.TestCase):
         self.assertEqual(out.returncode, 1)
         self.assertIn('/nonexistent.urdf', out.stderr)
 
+    def test_2_names_and_joint_limits_refused_before_anything_is_half_done(self):
+        from gazebo_msgs import msg as gmsg, srv as gsrv
+        out = spawn_model('-model', 'g7', '-robot_namespace', 'bad ns!', '-x', '1', '-z', '0.14')
+        self.assertEqual(out.returncode, 1)
+        self.assertEqual(out.stderr.strip().splitlines(), [
+            "spawn_model: error: -robot_namespace 'bad ns!' is not a legal ROS name (letters, "
+            "digits, _ and /, each part starting with a letter)"])
+        r = st.gazebo('spawn_urdf_model', gsrv.SpawnModel)(
+            'g7', rospy.get_param('/robot_description'), 'bad ns!', gmsg.ModelState().pose, '')
+        self.assertFalse(r.success)
+        self.assertIn("robot namespace 'bad ns!' is not a legal ROS name", r.status_message)
+        out = spawn_model('-model', 'g6', '-robot_namespace', '/g6', '-x', '2', '-J',
+                          'head_upperlegM1_joint', '100')
+        self.assertEqual(out.returncode, 1)
+        self.assertIn("position 100 is outside its limits [-1.55, 0]", out.stderr)
+        self.assertIn('model g6 not spawned', out.stderr)
+        self.assertNotIn('Traceback', out.stderr)
+        names = st.gazebo('get_world_properties', gsrv.GetWorldProperties)().model_names
+        self.assertNotIn('g7', names)
+        self.assertNotIn('g6', names)
+        import rosservice
+        self.assertEqual([s for s in rosservice.get_service_list() if s.startswith(('/g6', '/g7'))], [])
+
     def test_3_two_robots_in_one_world(self):
         out = spawn_model('-model', 'g2', '-robot_namespace', '/g2', '-x', '0.5', '-z', '0.2')
         self.assertEqual(out.returncode, 0, out.stderr)

@@ -75,6 +75,27 @@ class SpawnerTest(unittest.TestCase):
         self.assertEqual(states(), {}, out)
         self.assertIn('Unloading all loaded controllers', out)
 
+    def test_restarted_after_kill_9_exits_1_in_one_line(self):
+        first = spawner('--namespace', NS, JSC, HIP)
+        try:
+            wait_states({JSC: 'running', HIP: 'running'}, 'after spawning')
+        finally:
+            first.kill()                  # -9: it never unloads them
+            first.communicate(timeout=WALL)
+        again = spawner('--namespace', NS, JSC, HIP)
+        out, _ = again.communicate(timeout=WALL)
+        self.assertEqual(again.returncode, 1, out)
+        errors = [l for l in out.splitlines() if '[ERROR]' in l]
+        self.assertEqual(len(errors), 1, out)
+        self.assertIn('Controller Spawner: none of the controllers loaded (%s, %s): %s, %s already '
+                      'loaded (by an earlier spawner?); exiting' % (JSC, HIP, JSC, HIP), errors[0])
+        self.assertNotIn('Traceback', out)
+        self.assertEqual(states(), {JSC: 'running', HIP: 'running'})   # left as they were
+        switch = service(NS + '/controller_manager/switch_controller', cm.SwitchController)
+        unload = service(NS + '/controller_manager/unload_controller', cm.UnloadController)
+        self.assertTrue(switch([], [JSC, HIP], 2, False, 0.0).ok)
+        self.assertTrue(unload(JSC).ok and unload(HIP).ok)
+
     def test_stopped_loads_only(self):
         p = spawner('--stopped', '--namespace', NS, HIP)
         try:

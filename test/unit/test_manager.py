@@ -81,6 +81,15 @@ def test_load_errors(mgr):
     assert [c.name for c in mgr.list()] == ['jsc']
 
 
+@pytest.mark.parametrize('name', ['bad name!', '', '/abs', '~private', '2nd', 'a//b'])
+def test_load_refuses_names_that_are_not_ros_names(mgr, name):
+    assert not mgr.load(name)
+    assert mgr.log.texts('error') == [
+        "Could not load controller '%s' because its name is not a legal ROS name (letters, "
+        "digits, _ and /, each part starting with a letter)" % name]
+    assert mgr.list() == []
+
+
 def test_switch_start_stop_and_unload_rules(mgr):
     mgr.load('jsc'), mgr.load('hip_ctrl')
     assert switch(mgr, ['jsc', 'hip_ctrl'], [])
@@ -147,6 +156,9 @@ def test_switch_is_carried_out_by_update_and_waits(mgr):
 def test_switch_timeout_cancels(mgr):
     mgr.load('hip_ctrl')
     assert not mgr.switch(['hip_ctrl'], [], STRICT, timeout=0.1)
+    assert mgr.log.texts('error') == [
+        'Controller Manager: switch timed out after 0.1 s: no control update ran to carry it '
+        'out (is the simulation paused?); nothing was switched']
     mgr.update(0.0, DT)
     assert states(mgr)['hip_ctrl'] == 'initialized'
 

@@ -98,7 +98,27 @@ def test_spawn_model_command_line():
     ('-urdf -file a -param b -model g', 'not allowed with argument'),
     ('-sdf -file a -model g', '-sdf is not supported'),
     ('-urdf -file a -model g -J j nope', 'position is not a number'),
+    ('-urdf -file a -model g -J j nan', 'position must be finite'),
+    ('-urdf -file a -model g -z inf', '-z inf: must be finite'),
+    ('-urdf -file a -model g -robot_namespace bad+ns', "-robot_namespace 'bad\\+ns' is not a "
+                                                       "legal ROS name"),
+    ('-urdf -file a -model g -robot_namespace 2nd', "'2nd' is not a legal ROS name"),
+    ('-urdf -file a -model a::b', "model name 'a::b': no whitespace"),
+    ('-urdf -file a -model g -gazebo_namespace /ga-zebo', "-gazebo_namespace '/ga-zebo'"),
 ])
 def test_spawn_model_bad_command_lines(argv, message):
     with pytest.raises(GurdyError, match=message):
         parse_args(argv.split())
+
+
+def test_spawn_model_bad_namespace_with_a_space():
+    with pytest.raises(GurdyError, match="-robot_namespace 'bad ns!' is not a legal ROS name"):
+        parse_args(['-urdf', '-param', 'p', '-model', 'g2', '-robot_namespace', 'bad ns!'])
+    with pytest.raises(GurdyError, match="model name 'my robot': no whitespace"):
+        parse_args(['-urdf', '-param', 'p', '-model', 'my robot'])
+
+
+@pytest.mark.parametrize('name', ['gurdy', '/gurdy', 'g2/sub', '/a/b/'])
+def test_legal_namespaces(name):
+    from my_gurdy_description.ros_util import check_ros_name
+    assert check_ros_name(name, 'ns') == name

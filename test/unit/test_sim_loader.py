@@ -49,6 +49,22 @@ def test_unknown_package_is_a_clear_error():
                               "gurdy_head_v2.dae)")
 
 
+def test_a_missing_mesh_is_named_with_its_link():
+    import rospkg
+    root = rospkg.RosPack().get_path('my_gurdy_description')
+    xml = read('gurdy_course.urdf').replace('gurdy_lowerleg_v2.dae', 'no_such_leg.dae', 1)
+    with pytest.raises(GurdyError) as err:
+        parse_urdf(xml)
+    assert str(err.value) == (
+        "link 'lowerlegM1_link' <visual>: mesh file not found: package://my_gurdy_description/"
+        "models/gurdy/meshes/no_such_leg.dae (%s/models/gurdy/meshes/no_such_leg.dae)" % root)
+    xml = ('<robot name="x"><link name="a"><collision><geometry><mesh filename="/no/such.stl"/>'
+           '</geometry></collision></link></robot>')
+    with pytest.raises(GurdyError, match=r"^link 'a' <collision>: mesh file not found: "
+                                         r"/no/such.stl$"):
+        parse_urdf(xml)
+
+
 def test_package_uris_resolved_with_rospack(course):
     import rospkg
     root = rospkg.RosPack().get_path('my_gurdy_description')

@@ -17,6 +17,14 @@ from ..errors import GurdyError
 from .controllers import BASE_CLASS, CONTROLLER_TYPES, RUNNING, STOPPED
 
 BEST_EFFORT, STRICT = 1, 2     # controller_manager_msgs/SwitchController
+
+
+def legal_name(name):
+    """A relative ROS graph name (rosgraph's rules): a controller's parameters and topics
+    live under it."""
+    import rosgraph.names
+    return (isinstance(name, str) and bool(name) and rosgraph.names.is_legal_name(name)
+            and not name.startswith(('/', '~')))
 WAIT_SLICE = 0.05              # s, how often a waiting switch checks for close()
 
 
@@ -107,6 +115,10 @@ class ControllerManager:
             if name in self._controllers:
                 return self._fail("A controller named '%s' was already loaded inside the "
                                   "controller manager" % name)
+            if not legal_name(name):
+                return self._fail("Could not load controller '%s' because its name is not a "
+                                  "legal ROS name (letters, digits, _ and /, each part starting "
+                                  "with a letter)" % name)
             ns = self.controller_namespace(name)
             params = self.get_params(ns)
             type_name = params.get('type') if isinstance(params, dict) else None
@@ -200,6 +212,13 @@ class ControllerManager:
                     if self._pending is request:
                         self._pending = None
                 self.log.debug('Time Out while Switching the controllers. Exiting cleanly')
+                if self._closed:
+                    self.log.error('Controller Manager: switch not done: the controller manager '
+                                   'shut down')
+                else:
+                    self.log.error('Controller Manager: switch timed out after %g s: no control '
+                                   'update ran to carry it out (is the simulation paused?); '
+                                   'nothing was switched' % timeout)
                 return False
         return True
 

@@ -12,6 +12,10 @@ upstream), starts them (STRICT) unless --stopped, and on shutdown stops and unlo
 --config YAML (this package's addition, repeatable) names the controllers when none are given:
 every entry with a `type` in each file's section for the controller manager's namespace.
 --shutdown-timeout is accepted and ignored, as upstream noetic.
+Unlike upstream, when none of the controllers loads (e.g. all still loaded by a spawner that
+was killed with -9, so never unloaded them), it logs one line saying so and exits 1 instead of
+printing "Failed to load" per controller, starting none and spinning; failures of some are one
+"Failed to load a, b" line.
 """
 import argparse
 import os.path
@@ -19,7 +23,7 @@ import time
 
 import rospy
 import yaml
-from controller_manager_msgs.srv import (LoadController, SwitchController,
+from controller_manager_msgs.srv import (ListControllers, LoadController, SwitchController,
                                          SwitchControllerRequest, UnloadController)
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
@@ -118,7 +122,8 @@ class Spawner:
         if not self.wait_for_clock() or not self.wait_for_topic():
             return 0
         rospy.on_shutdown(self.shutdown)
-        self.load_and_start(names)
+        if not self.load_and_start(names):
+            return 1
         rospy.spin()
         return 0
 
@@ -178,23 +183,47 @@ class Spawner:
         return True
 
     def load_and_start(self, names):
+        """Load, then start (unless --stopped); False when none of `names` loaded."""
         load = rospy.ServiceProxy(self.service('load_controller'), LoadController)
+        failed = []
         for name in names:
             rospy.loginfo('Loading controller: ' + name)
             if load(name).ok:
                 self.loaded.append(name)
             else:
-                rospy.logerr('Failed to load %s' % name)
+                failed.append(name)
+        if not self.loaded:
+            rospy.logerr('Controller Spawner: none of the controllers loaded (%s)%s; exiting'
+                         % (', '.join(failed), self._already_loaded(failed)))
+            return False
+        if failed:
+            rospy.logerr('Failed to load %s' % ', '.join(failed))
         rospy.loginfo('Controller Spawner: Loaded controllers: %s' % ', '.join(self.loaded))
         if rospy.is_shutdown() or self.args.stopped:
-            return
+            return True
         switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
         if switch(self.loaded, [], SwitchControllerRequest.STRICT, False, 0.0).ok:
             rospy.loginfo('Started controllers: %s' % ', '.join(self.loaded))
         else:
             rospy.logerr('Failed to start controllers: %s' % ', '.join(self.loaded))
+        return True
+
+    def _already_loaded(self, names):
+        """': already loaded: a, b (by another spawner?)' for those of `names` the controller
+        manager has, else '' (its log says why the others failed)."""
+        try:
+            listed = rospy.ServiceProxy(self.service('list_controllers'), ListControllers)()
+        except (rospy.ServiceException, rospy.ROSException):
+            return ''
+        have = {c.name for c in listed.controller}
+        already = [n for n in names if n in have]
+        if not already:
+            return ': see the controller manager\'s log for why'
+        return ': %s already loaded (by an earlier spawner?)' % ', '.join(already)
 
     def shutdown(self):
+        if not self.loaded:
+            return
         rospy.loginfo('Shutting down spawner. Stopping and unloading controllers...')
         try:
             unload = rospy.ServiceProxy(self.service('unload_controller'), UnloadController)

@@ -22,7 +22,7 @@ from std_srvs.srv import Empty, EmptyResponse
 
 from .. import sim_math
 from ..errors import GurdyError
-from ..ros_util import sim_publisher
+from ..ros_util import check_ros_name, sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
 from ..sensors.imu import Imu
 
@@ -81,8 +81,9 @@ class ImuPlugin(_Plugin):
         self.sim = server.sim
         self.imu = Imu.from_plugin(spec, world.time_step, gravity=world.gravity)
         ns = spec.robot_namespace or robot.namespace
+        service = check_ros_name(ns_join(ns, spec.service_name), 'IMU service')
         self.pub = sim_publisher(ns_join(ns, spec.topic_name), ImuMsg)
-        self.srv = rospy.Service(ns_join(ns, spec.service_name), Empty, lambda _req: EmptyResponse())
+        self.srv = rospy.Service(service, Empty, lambda _req: EmptyResponse())
         self.msg = ImuMsg()
         self.hook = server.sim.add_sensor(robot, self.imu, self.publish)
 

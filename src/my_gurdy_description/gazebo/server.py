@@ -29,7 +29,7 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import sim_publisher
+from ..ros_util import check_model_name, check_ros_name, sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from . import stepping
@@ -102,8 +102,12 @@ class GazeboServer:
 
     def spawn_urdf_model(self, req):
         name = req.model_name
-        if not name:
-            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - model name is empty.')
+        try:        # names first: a robot that cannot get its ROS interface is not spawned
+            check_model_name(name)
+            if req.robot_namespace:
+                check_ros_name(req.robot_namespace, 'robot namespace')
+        except GurdyError as e:
+            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s.' % e)
         if name in self.world.models:
             return gsrv.SpawnModelResponse(
                 False, 'SpawnModel: Failure - entity [%s] already exists.' % name)

@@ -7,11 +7,14 @@
 Exit code 0 on success, 1 on failure (one clear line on stderr).
 """
 import argparse
+import math
+import re
 import sys
 
 import rospy
 
 from ..errors import GurdyError
+from ..ros_util import check_model_name, check_ros_name
 
 
 class _Parser(argparse.ArgumentParser):
@@ -56,7 +59,18 @@ def parse_args(argv):
             joints.append((name, float(value)))
         except ValueError:
             raise GurdyError("-J %s %s: position is not a number" % (name, value)) from None
+        if not math.isfinite(joints[-1][1]):
+            raise GurdyError("-J %s %s: position must be finite" % (name, value))
     args.joints = joints
+    for axis in ('x', 'y', 'z', 'R', 'P', 'Y'):
+        if not math.isfinite(getattr(args, axis)):
+            raise GurdyError('-%s %s: must be finite' % (axis, getattr(args, axis)))
+    # names first (as the server checks them): a robot that cannot get its ROS interface is
+    # not spawned
+    check_model_name(args.model)
+    if args.robot_namespace:
+        check_ros_name(args.robot_namespace, '-robot_namespace')
+    check_ros_name(args.gazebo_namespace, '-gazebo_namespace')
     return args
 
 
@@ -138,7 +152,11 @@ class ModelSpawner:
             self.wait_for_model(a.wait)
         self.spawn(xml)
         if a.joints:
-            self.set_joints()
+            try:
+                self.set_joints()
+            except (GurdyError, rospy.ServiceException) as e:
+                self.delete()      # not half-done: the model goes again
+                raise GurdyError('%s (model %s not spawned)' % (e, a.model)) from None
         if a.unpause:
             self.unpause()
         if a.b:
@@ -150,7 +168,7 @@ def main(argv=None):
     argv = rospy.myargv(sys.argv if argv is None else argv)[1:]
     try:
         args = parse_args(argv)
-        rospy.init_node('spawn_%s' % args.model.replace('-', '_'), anonymous=True)
+        rospy.init_node('spawn_%s' % re.sub(r'[^A-Za-z0-9_]', '_', args.model), anonymous=True)
         ModelSpawner(args).run()
     except GurdyError as e:
         print('spawn_model: error: %s' % e, file=sys.stderr)

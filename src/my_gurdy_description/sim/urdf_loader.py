@@ -259,8 +259,9 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
         uri = mesh.get('filename')
         if uri:
             path = resolver.resolve(uri)
-            if not os.path.exists(path):
-                warnings.append('mesh file not found: %s' % uri)
+            if not os.path.isfile(path):    # pybullet would only say "Cannot load URDF file."
+                raise GurdyError('%s: mesh file not found: %s%s' % (
+                    _mesh_owner(mesh), uri, '' if path == uri else ' (%s)' % path))
             mesh.set('filename', path)
     for tag in ('gazebo', 'transmission'):
         for element in robot.findall(tag):
@@ -271,6 +272,17 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
         links=links, root_link=roots[0], parents=parents, joint_children=joint_children,
         joint_dynamics=dynamics, urdf_mass=urdf_mass, massless_links=massless,
         warnings=warnings + gazebo.warnings)
+
+
+def _mesh_owner(mesh):
+    """"link 'x' <visual>" for a <mesh> element (its link and visual/collision element)."""
+    owner, link = None, mesh.getparent()
+    while link is not None and link.tag != 'link':
+        if link.tag in ('visual', 'collision'):
+            owner = link.tag
+        link = link.getparent()
+    name = "link '%s'" % link.get('name') if link is not None else 'a <mesh>'
+    return '%s <%s>' % (name, owner) if owner else name
 
 
 @contextlib.contextmanager
