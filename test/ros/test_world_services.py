@@ -149,6 +149,15 @@ class WorldServices(unittest.TestCase):
             if s.p == 7.5:
                 break
         self.assertEqual(s.p, 7.5)
+        from dynamic_reconfigure.client import Client
+        client = Client(ctrl + '/pid', timeout=30)
+        answer = client.update_configuration({'p': float('nan'), 'd': float('inf')})
+        self.assertEqual((answer['p'], answer['d']), (7.5, 0.0))     # refused: as they were
+        st.wait_sim(0.1)
+        s = rospy.wait_for_message(ctrl + '/state', JointControllerState, timeout=30)
+        self.assertEqual((s.p, s.d), (7.5, 0.0))
+        self.assertTrue(math.isfinite(s.command))
+        client.close()
 
 
 if __name__ == '__main__':

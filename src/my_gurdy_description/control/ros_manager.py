@@ -5,6 +5,7 @@ The simulator loop calls, every control period: hw.read(); ros_cm.update(time, p
 (sim time and period in seconds). Nothing here builds a message unless one is due and someone
 subscribes, so update() stays cheap at tens of thousands of calls per second.
 """
+import math
 import threading
 import time as _time
 
@@ -68,17 +69,30 @@ class PidReconfigure:
 
     def __init__(self, pid, namespace):
         self._pid = pid
+        self._namespace = namespace
         self._live = False
         self.server = Server(ParametersConfig, self._callback, namespace)
-        g = pid.gains
-        self.server.update_configuration({'p': g.p, 'i': g.i, 'd': g.d, 'i_clamp_min': g.i_min,
-                                          'i_clamp_max': g.i_max, 'antiwindup': g.antiwindup})
+        self.server.update_configuration(self._current())
         self._live = True
 
+    def _current(self):
+        g = self._pid.gains
+        return {'p': g.p, 'i': g.i, 'd': g.d, 'i_clamp_min': g.i_min, 'i_clamp_max': g.i_max,
+                'antiwindup': g.antiwindup}
+
     def _callback(self, config, _level):
-        if self._live:
-            self._pid.set_gains(config['p'], config['i'], config['d'], config['i_clamp_max'],
-                                config['i_clamp_min'], config['antiwindup'])
+        if not self._live:
+            return config
+        values = [config[k] for k in ('p', 'i', 'd', 'i_clamp_min', 'i_clamp_max')]
+        if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in values):
+            # dynamic_reconfigure's range clamp lets NaN through: the gains stay as they were
+            rospy.logwarn('%s: ignoring non-finite PID gains (p %r, i %r, d %r, i_clamp_min %r, '
+                          'i_clamp_max %r); the gains stay as they were'
+                          % ((self._namespace,) + tuple(values)))
+            config.update(self._current())
+            return config
+        self._pid.set_gains(config['p'], config['i'], config['d'], config['i_clamp_max'],
+                            config['i_clamp_min'], config['antiwindup'])
         return config
 
 
