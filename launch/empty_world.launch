@@ -14,6 +14,10 @@
   <arg name="verbose" default="false" doc="log every service call"/>
   <arg name="output" default="screen" doc="where the server's output goes (screen or log)"/>
   <arg name="server_required" default="false" doc="end the launch when the server dies"/>
+  <arg name="web" default="false" doc="serve the live 3D view of the world in a browser (the page's address is logged and put in /gazebo/web_url)"/>
+  <arg name="web_host" default="127.0.0.1" doc="address the web view listens on (loopback only unless changed)"/>
+  <arg name="web_port" default="8080" doc="port of the web view (0 = any free port)"/>
+  <arg name="web_rate" default="60" doc="states per wall second sent to the page"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -26,5 +30,9 @@
     <param name="pub_clock_frequency" value="$(arg pub_clock_frequency)"/>
     <param name="world_name" value="$(arg world_name)"/>
     <param name="verbose" value="$(arg verbose)"/>
+    <param name="web" value="$(arg web)"/>
+    <param name="web_host" value="$(arg web_host)"/>
+    <param name="web_port" value="$(arg web_port)"/>
+    <param name="web_rate" value="$(arg web_rate)"/>
   </node>
 </launch>

@@ -19,6 +19,9 @@
   <arg name="yaw_joints" default="false" doc="variant: a yaw joint per leg (xacro arg and its controllers)"/>
   <arg name="camera_arm" default="false" doc="variant: a pan-tilt camera arm with a camera (xacro arg and its controllers)"/>
   <arg name="prismatic_feet" default="false" doc="variant: prismatic feet (xacro arg and its controllers)"/>
+  <arg name="web" default="false" doc="serve the live 3D view of the world in a browser, http://127.0.0.1:8080/ by default (passed to empty_world.launch; needs start_world)"/>
+  <arg name="web_port" default="8080" doc="port of the web view, 0 = any free port (passed to empty_world.launch)"/>
+  <arg name="world_tf" default="false" doc="publish the world -> base_link transform on /tf from the ground truth (/NAMESPACE/odom), so rviz with fixed frame world shows the robot moving"/>
   <arg name="xacro_args" default="" doc="xacro model: further xacro arguments (name:=value ...), e.g. jump:=true (gurdy_jump.launch)"/>
 
   <include file="$(find my_gurdy_description)/launch/empty_world.launch" if="$(arg start_world)">
@@ -26,6 +29,8 @@
     <arg name="gui" value="$(arg gui)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="time_step" value="$(arg time_step)"/>
+    <arg name="web" value="$(arg web)"/>
+    <arg name="web_port" value="$(arg web_port)"/>
   </include>
 
   <include file="$(find my_gurdy_description)/launch/inc/description.launch.xml">

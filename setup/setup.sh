@@ -63,4 +63,27 @@ if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/set
     || { tail -30 "$BUILD/.catkin_make.log"; echo "[setup] error: catkin_make failed (see build/.catkin_make.log)" >&2; exit 1; }
   echo "$src_sum" >"$STAMPS/catkin"
 fi
+# 4. The web view's page: npm packages pinned by web/package-lock.json (installed in build/.web,
+#    never in the tree), bundled by esbuild into build/.web/dist (view.js, view.css).
+WEB="$BUILD/.web"
+command -v node >/dev/null && command -v npm >/dev/null \
+  || { echo "[setup] error: node and npm are needed for the web view (Node 20)" >&2; exit 1; }
+mkdir -p "$WEB"
+lock_sum=$(cat "$ROOT/web/package.json" "$ROOT/web/package-lock.json" | sha256sum | cut -d' ' -f1)
+if [[ "$(cat "$STAMPS/npm" 2>/dev/null)" != "$lock_sum" || ! -d "$WEB/node_modules" ]]; then
+  say "installing the web view's npm packages (web/package-lock.json) into build/.web"
+  cp "$ROOT/web/package.json" "$ROOT/web/package-lock.json" "$WEB/"
+  (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error >"$BUILD/.npm.log" 2>&1) \
+    || { tail -20 "$BUILD/.npm.log"; echo "[setup] error: npm ci failed (see build/.npm.log)" >&2; exit 1; }
+  echo "$lock_sum" >"$STAMPS/npm"
+  rm -f "$STAMPS/web_bundle"
+fi
+bundle_sum=$(cat "$ROOT"/web/src/* | sha256sum | cut -d' ' -f1)
+if [[ "$(cat "$STAMPS/web_bundle" 2>/dev/null)" != "$bundle_sum" || ! -f "$WEB/dist/view.js" ]]; then
+  say "bundling the web view (esbuild) into build/.web/dist"
+  NODE_PATH="$WEB/node_modules" "$WEB/node_modules/.bin/esbuild" "$ROOT/web/src/main.js" --bundle \
+    --format=esm --minify --target=es2020 --outfile="$WEB/dist/view.js" --log-level=warning \
+    || { echo "[setup] error: bundling the web view failed" >&2; exit 1; }
+  echo "$bundle_sum" >"$STAMPS/web_bundle"
+fi
 say "ready: source $ROOT/env.sh"

@@ -8,6 +8,7 @@ ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
   Topics    /clock (rosgraph_msgs/Clock)   ~model_states (gazebo_msgs/ModelStates)
   Params    ~time_step (0.001)  ~real_time_factor (1.0; 0 = as fast as possible)  ~paused (false)
             ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
+            ~web (false) ~web_host ~web_port ~web_rate: the browser view (web/view.py)
   Sets      /use_sim_time true (unless already set false).
 Per spawned model, its <gazebo> plugins get their own ROS interfaces (see gazebo/plugins.py).
 
@@ -31,6 +32,7 @@ from ..ros_util import sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from .pacing import Pacer, Throttle
+from ..web import view as web_view
 
 
 # /clock is due every step (or at pub_clock_frequency), but is sent at most once per this much
@@ -69,6 +71,7 @@ class GazeboServer:
                                                     else 'real_time']
         self._advertise()
         self._publish_clock(force=True)
+        self.web = web_view.start(self)
 
     # ---- services ---------------------------------------------------------------------------
     def _advertise(self):
@@ -311,6 +314,8 @@ class GazeboServer:
         self.closed = True
 
     def close(self):
+        if self.web is not None:
+            self.web.close()
         with self.lock:
             self.closed = True
             for name in list(self.world.models):
