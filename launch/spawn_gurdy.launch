@@ -47,6 +47,10 @@
         args="-urdf -param robot_description -model $(arg robot_name) -robot_namespace /$(arg namespace)
               -x $(arg x) -y $(arg y) -z $(arg z) -Y $(arg yaw)"/>
 
+  <!-- the world -> base_link transform from the ground truth (the p3d block's odometry) -->
+  <node if="$(arg world_tf)" name="world_tf_publisher" pkg="my_gurdy_description" type="world_tf_publisher"
+        ns="$(arg namespace)"/>
+
   <!-- then: the controllers (the spawner waits for the robot's controller manager) -->
   <include file="$(find my_gurdy_description)/launch/gurdy_control.launch">
     <arg name="namespace" value="$(arg namespace)"/>

@@ -101,6 +101,7 @@ function statusLine(r) {
 }
 
 let statusMeter = new Meter();
+let frames = 0;     // frames drawn since the page opened
 function frame() {
   requestAnimationFrame(frame);
   if (state && state !== shown) {
@@ -109,6 +110,7 @@ function frame() {
   }
   if ($('follow').checked) view.follow($('plot-model').value);
   view.render();
+  frames += 1;
   meter.frame(shown ? shown.w : undefined);
   statusMeter.frame(shown ? shown.w : undefined);
   const now = wallNow();
@@ -127,6 +129,7 @@ requestAnimationFrame(frame);
 // For tests and the console: what the page shows now.
 window.gurdyView = {
   view, plot,
+  get frames() { return frames; },
   get ready() { return view.loaded && shown !== null; },
   get simTime() { return shown ? shown.t : null; },
   get paused() { return shown ? shown.paused : null; },

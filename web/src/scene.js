@@ -34,7 +34,7 @@ export class SceneView {
     this.scene.background = new THREE.Color(BACKGROUND);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 200);
     this.camera.up.set(0, 0, 1);
-    this.camera.position.set(0.42, -0.42, 0.3);
+    this.camera.position.set(0.34, -0.34, 0.24);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0.06);
     this.controls.update();
