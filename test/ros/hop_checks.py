@@ -1,5 +1,5 @@
 """Checks on recorded joint_states for the hop rostests: were these poses reached, in this order?"""
-import math
+from my_gurdy_description.angles import angle_error
 
 UPPER = ['head_upperlegM%d_joint' % n for n in (1, 2, 3)]
 LOWER = ['upperlegM%d_lowerlegM%d_joint' % (n, n) for n in (1, 2, 3)]
@@ -17,10 +17,6 @@ def course_poses(c, hops):
     for i in range(hops):
         poses.append(pose(BASIC, BASIC - 2 * c) if i % 2 == 0 else pose(BASIC + c, BASIC + 2 * c))
     return poses
-
-
-def angle_error(a, b):
-    return abs(math.remainder(a - b, 2 * math.pi))
 
 
 def reached_in_order(msgs, poses, tolerance=0.1):

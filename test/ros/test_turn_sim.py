@@ -11,6 +11,8 @@ import rospy
 import rostest
 from geometry_msgs.msg import Twist
 
+from my_gurdy_description.angles import shortest_angular_distance
+
 import sim_testing as st
 
 
@@ -39,7 +41,7 @@ class TurnSim(unittest.TestCase):
             self.cmd.publish(msg)
             st.wait_sim(0.05)
             _, yaw = self.state()
-            total += math.remainder(yaw - last, 2 * math.pi)
+            total += shortest_angular_distance(last, yaw)
             last = yaw
         return total
 

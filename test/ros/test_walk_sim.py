@@ -13,6 +13,8 @@ import rospy
 import rostest
 from geometry_msgs.msg import Twist
 
+from my_gurdy_description.angles import normalize_angle
+
 import sim_testing as st
 
 SPEED = 0.05
@@ -55,8 +57,7 @@ class WalkSim(unittest.TestCase):
         self.send_for(SPEED, WALK)
         x1, y1, _ = self.pose()
         distance = math.hypot(x1 - x0, y1 - y0)
-        error = math.degrees((math.atan2(y1 - y0, x1 - x0) - yaw0 + math.pi) % (2 * math.pi)
-                             - math.pi)
+        error = math.degrees(normalize_angle(math.atan2(y1 - y0, x1 - x0) - yaw0))
         rospy.loginfo('walk_sim: %.3f m in %.0f s sim, heading error %+.1f deg', distance, WALK,
                       error)
         self.assertGreaterEqual(distance, MIN_DISTANCE, 'walked only %.3f m' % distance)

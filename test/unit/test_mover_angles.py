@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from my_gurdy_description.gait.angles import angle_error, within_tolerance
+from my_gurdy_description.angles import angle_error, within_tolerance
 
 PI = math.pi
 

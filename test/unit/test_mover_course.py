@@ -9,7 +9,7 @@ import pytest
 
 from mover_helpers import ROOT, gurdy_planner, gurdy_table
 
-from my_gurdy_description.gait.angles import within_tolerance
+from my_gurdy_description.angles import within_tolerance
 
 HIPS = ('head_upperlegM1_joint', 'head_upperlegM2_joint', 'head_upperlegM3_joint')
 KNEES = ('upperlegM1_lowerlegM1_joint', 'upperlegM2_lowerlegM2_joint', 'upperlegM3_lowerlegM3_joint')

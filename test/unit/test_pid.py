@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from my_gurdy_description.control.angles import (
+from my_gurdy_description.angles import (
     normalize_angle, normalize_angle_positive, shortest_angular_distance,
     shortest_angular_distance_with_large_limits, two_pi_complement)
 from my_gurdy_description.control.pid import Pid, gains_from_params, pid_from_params

@@ -6,6 +6,7 @@ import math
 
 import pytest
 
+from my_gurdy_description.angles import normalize_angle
 from my_gurdy_description.gait import walk
 from test_walk import fk
 
@@ -139,7 +140,7 @@ def test_turning_on_the_spot_steps_as_yaw_gait_turn(wz):
     assert (step.period, step.swing_share, step.shift) == (turn.period, turn.swing_share, turn.shift)
     assert sorted(step.order) == sorted(CFG.legs) and step.order[0] == turn.order[0]
     for a, b in zip(step.order, step.order[1:] + step.order[:1]):
-        step_deg = math.degrees(walk._wrap(CFG.legs[b] - CFG.legs[a]))
+        step_deg = math.degrees(normalize_angle(CFG.legs[b] - CFG.legs[a]))
         assert step_deg == pytest.approx(120.0 if wz > 0 else -120.0)
     assert GAIT.stepping(0.03, 0.0, wz) == (g.period, g.swing_share, g.order, g.shift)
     assert GAIT.stepping() == GAIT.stepping(0.03, 0.0, wz)

@@ -17,7 +17,7 @@ import math
 from typing import NamedTuple
 
 from ..errors import GurdyError
-from .angles import shortest_angular_distance, shortest_angular_distance_with_large_limits
+from ..angles import shortest_angular_distance, shortest_angular_distance_with_large_limits
 from .hardware import INTERFACE_NAMES
 from .pid import pid_from_params
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.gait.angles import angle_error
+from my_gurdy_description.angles import angle_error
 from my_gurdy_description.gait.mover import Move
 
 

@@ -13,8 +13,8 @@ import math
 from dataclasses import dataclass
 from typing import Dict, Tuple
 
+from my_gurdy_description.angles import shortest_angular_distance
 from my_gurdy_description.gait.config import _Reader, read_yaml
-from my_gurdy_description.gait.angles import TWO_PI
 from my_gurdy_description.gait.walk import (WALK_YAML, WalkConfig, leg_ik, leg_order, radial_foot,
                                             wave_phase)
 
@@ -88,7 +88,7 @@ class TurnHold:
         self.sense = sense
         if self.lead is None:
             self.lead, self.last_time, self.last_yaw = 0.0, time, yaw
-        turned = math.remainder(yaw - self.last_yaw, TWO_PI)     # small per update: no wrap issue
+        turned = shortest_angular_distance(self.last_yaw, yaw)     # small per update: no wrap issue
         self.lead = min(self.max_lead, self.lead + sense * (wz * max(0.0, time - self.last_time)
                                                             - turned))
         self.last_time, self.last_yaw = time, yaw

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 from typing import Dict, NamedTuple, Optional, Tuple
 
+from my_gurdy_description.angles import normalize_angle
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import CONFIG_DIR, _Reader, read_yaml
 
@@ -180,10 +181,6 @@ def radial_foot(cfg, swing, s, stride):
     return cfg.stand_radius + stride * (0.5 - s), cfg.stand_height
 
 
-def _wrap(angle):
-    return (angle + math.pi) % (2 * math.pi) - math.pi
-
-
 class WalkGait:
     """Joint targets of the wave gait at a time for a commanded planar velocity."""
 
@@ -336,7 +333,7 @@ class YawWalkGait(WalkGait):
         hx, hy = x - c.hip_radius * math.cos(d), y - c.hip_radius * math.sin(d)
         # beyond the yaw joint's range: the leg stops at its limit (as the controller would)
         limit = self.yaw.yaw_limit
-        yaw = max(-limit, min(limit, _wrap(math.atan2(hy, hx) - d)))
+        yaw = max(-limit, min(limit, normalize_angle(math.atan2(hy, hx) - d)))
         # beyond reach (a long stride plus the body shift): the foot as far out as the leg goes
         z = depth + c.hip_z
         reach = math.sqrt(max(0.0, (REACH_SHARE * (c.upper + c.lower)) ** 2 - z * z))
@@ -382,12 +379,12 @@ class HeadingHold:
         if self.reference is None:
             self.reference, self.last_time = yaw, time
         dt = max(0.0, time - self.last_time)
-        self.reference = _wrap(self.reference + wz * dt)
+        self.reference = normalize_angle(self.reference + wz * dt)
         self.last_time = time
         # the integral of the error up to the previous call (rectangles), then this error
         limit = self.max_rate
         self.integral = max(-limit, min(limit, self.integral + self.integral_gain * self.error * dt))
-        self.error = _wrap(self.reference - yaw)
+        self.error = normalize_angle(self.reference - yaw)
         extra = self.gain * self.error + self.integral
         return wz + max(-limit, min(limit, extra))
 
@@ -416,7 +413,7 @@ class CourseHold:
         dt = 0.0 if self.last_time is None else max(0.0, time - self.last_time)
         self.last_time = time
         if time - t0 >= 0.5 * self.window and math.hypot(x - x0, y - y0) > 1e-4:
-            error = _wrap(math.atan2(y - y0, x - x0) - yaw - math.atan2(vy, vx))
+            error = normalize_angle(math.atan2(y - y0, x - x0) - yaw - math.atan2(vy, vx))
             limit = self.max_correction
             self.correction = max(-limit, min(limit, self.correction - self.gain * error * dt))
         c, s = math.cos(self.correction), math.sin(self.correction)

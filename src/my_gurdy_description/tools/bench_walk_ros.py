@@ -18,6 +18,7 @@ import sys
 import time
 
 from my_gurdy_description import sim_math
+from my_gurdy_description.angles import shortest_angular_distance
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.walk import load_walk_config
 from my_gurdy_description.tools import bench_walk, launching, ros_master, screenshot
@@ -118,7 +119,7 @@ class Session:
 
         def sample():
             _, yaw, t = self.odom.pose()
-            total[0] += math.remainder(yaw - total[1], 2 * math.pi)
+            total[0] += shortest_angular_distance(total[1], yaw)
             total[1] = yaw
             tilt[0] = max(tilt[0], math.degrees(t))
         self.send(0.0, 0.0, rate, seconds, sample)

@@ -1,7 +1,9 @@
-"""Angle helpers with the semantics of ROS's `angles` package (angles/angles.h, noetic).
+"""Every angle wrap of the package: ROS's `angles` package semantics (angles/angles.h, noetic)
+and the arrival check's unsigned error.
 
-The controllers use them exactly as ros_controllers does, so errors across +-pi and limits
-behave the same as under Gazebo.
+The controllers use the `angles` functions exactly as ros_controllers does, so errors across
++-pi and limits behave the same as under Gazebo; gaits, mover and benchmarks wrap headings and
+compare joint readings with the same functions.
 """
 import math
 
@@ -58,3 +60,18 @@ def shortest_angular_distance_with_large_limits(from_angle, to_angle, left_limit
     if left_limit <= from_angle + delta_2pi <= right_limit:
         return inside, delta_2pi
     return False, delta
+
+
+def angle_error(reading, target):
+    """Unsigned distance in [0, pi] between two angles (rad), modulo 2 pi; inf if either is
+    missing or not finite. (`math.remainder` is exact near +-pi, across the 2 pi wrap, for 0.0
+    and -0.0 readings, unlike the acos tricks of the course's script.)"""
+    if reading is None or not (math.isfinite(reading) and math.isfinite(target)):
+        return math.inf
+    return abs(math.remainder(reading - target, TWO_PI))
+
+
+def within_tolerance(reading, target, tolerance):
+    """True when `reading` is within `tolerance` rad of `target` modulo 2 pi (a missing reading
+    is not)."""
+    return angle_error(reading, target) <= tolerance
