@@ -1,6 +1,8 @@
 """Wall-clock pacing of a lockstep simulation, and sim-time throttles (ROS-free)."""
 import time
 
+from ..timing import steps_near_rate
+
 
 class Pacer:
     """Sleeps so that sim time runs at real_time_factor x wall time (0 = never sleeps).
@@ -36,7 +38,7 @@ class Throttle:
     """Is a publish due at this step? rate_hz in sim time; 0 = every step."""
 
     def __init__(self, rate_hz, time_step):
-        self.every = max(1, int(round(1.0 / (rate_hz * time_step)))) if rate_hz > 0 else 1
+        self.every = steps_near_rate(rate_hz, time_step)
         self.reset()
 
     def reset(self):

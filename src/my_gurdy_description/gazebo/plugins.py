@@ -25,6 +25,7 @@ from ..errors import GurdyError
 from ..ros_util import sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
 from ..sensors.imu import Imu
+from ..timing import steps_near_rate
 
 
 def ns_join(namespace, name):
@@ -133,8 +134,7 @@ class P3dPlugin(_Plugin):
         self.msg.pose.covariance = cov
         self.msg.twist.covariance = list(cov)
         time_step = server.world.time_step
-        period = (max(1, int(round(1.0 / (spec.update_rate * time_step)))) * time_step
-                  if spec.update_rate > 0 else time_step)
+        period = steps_near_rate(spec.update_rate, time_step) * time_step
         self.hook = server.sim.add_control(robot, self.update, period)
 
     def update(self, time, period):

@@ -41,6 +41,7 @@ import numpy as np
 import pybullet as p
 
 from ..errors import GurdyError
+from ..timing import steps_per_rate
 
 LOG = logging.getLogger(__name__)
 CAMERA_PLUGIN = 'libgazebo_ros_camera.so'
@@ -257,7 +258,6 @@ class CameraModel:
     def steps_per_update(self, time_step):
         """Physics steps between images (GurdyError unless the physics rate is divisible by the
         publish rate, as the simulator requires of every sensor)."""
-        from ..sim.simulation import steps_per_rate
         return steps_per_rate(self.publish_rate, time_step, 'camera %s' % self.name)
 
     # -------------------------------------------------------------------------- intrinsics

@@ -25,6 +25,7 @@ from typing import NamedTuple, Tuple
 
 from .. import sim_math
 from ..errors import GurdyError
+from ..timing import steps_per_rate
 
 Vec3 = Tuple[float, float, float]
 
@@ -56,7 +57,6 @@ class Imu:
 
     def __init__(self, body_name, time_step, frame_name='', update_rate=0.0, gaussian_noise=0.0,
                  rpy_offset=(0.0, 0.0, 0.0), gravity=(0.0, 0.0, -9.8), rep145=False, seed=0):
-        from ..sim.simulation import steps_per_rate
         if not body_name:
             raise GurdyError('IMU: bodyName is required')
         if not (gaussian_noise >= 0 and math.isfinite(gaussian_noise)):

@@ -12,32 +12,8 @@ step); `period` is the hook's period. Periods must be whole multiples of the phy
 <controlPeriod>, else the physics step. Hooks run in the order they were added. The lead's ROS
 node paces this loop against the wall clock; here it runs as fast as it can.
 """
-import math
-
 from ..errors import GurdyError
-
-
-def steps_per_period(period, time_step, what):
-    """Whole number of physics steps in `period` (s); GurdyError unless it divides exactly."""
-    if period is None or period == 0:
-        return 1
-    if not (period > 0 and math.isfinite(period)):
-        raise GurdyError('%s period must be > 0, got %r' % (what, period))
-    n = round(period / time_step)
-    if n < 1 or abs(n * time_step - period) > 1e-9 * max(1.0, period):
-        raise GurdyError('%s period %g s is not a multiple of the physics step %g s'
-                         % (what, period, time_step))
-    return int(n)
-
-
-def steps_per_rate(rate, time_step, what):
-    """Physics steps per update at `rate` Hz (0 = every step); GurdyError unless the physics
-    rate is divisible by it."""
-    if rate == 0:
-        return 1
-    if not (rate > 0 and math.isfinite(rate)):
-        raise GurdyError('%s rate must be >= 0, got %r' % (what, rate))
-    return steps_per_period(1.0 / rate, time_step, '%s (%g Hz)' % (what, rate))
+from ..timing import steps_in, steps_per_period
 
 
 class Hook:
@@ -164,4 +140,4 @@ class Simulation:
 
     def run(self, seconds):
         """Step for `seconds` of sim time (rounded to whole steps)."""
-        self.step(int(round(seconds / self.world.time_step)))
+        self.step(steps_in(seconds, self.world.time_step))
