@@ -9,5 +9,6 @@ else
   source "$_gurdy_root/build/.ws/devel/setup.bash"
   export PATH="$_gurdy_root/build/.venv/bin:$PATH"
   export ROS_HOME="${ROS_HOME:-$_gurdy_root/build/.ros_home}"
+  export GURDY_ARTIFACTS="${GURDY_ARTIFACTS:-$_gurdy_root/build/artifacts}"
 fi
 unset _gurdy_root

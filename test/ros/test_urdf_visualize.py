@@ -16,10 +16,10 @@ from sensor_msgs.msg import JointState
 from my_gurdy_description.description.urdf_model import load_urdf
 from my_gurdy_description.tools import urdf_visualize
 
-ROOT = urdf_visualize.PACKAGE_ROOT
+ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..'))
 URDF = os.path.join(ROOT, 'urdf', 'gurdy.urdf')
 COURSE_MODEL_ARG = '$(find my_gurdy_description)/urdf/gurdy.urdf'
-ARTEFACTS = os.path.join(ROOT, 'build', 'artifacts')
+ARTEFACTS = os.path.dirname(urdf_visualize.DEFAULT_OUT)
 SHOT = os.path.join(ARTEFACTS, 'urdf_visualize.png')
 
 

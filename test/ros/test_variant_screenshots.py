@@ -22,7 +22,7 @@ from my_gurdy_description.description.generate import run_xacro
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.tools import screenshot, urdf_visualize
 
-ROOT = urdf_visualize.PACKAGE_ROOT
+ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..'))
 XACRO = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
 ARTEFACTS = os.path.dirname(urdf_visualize.DEFAULT_OUT)
 VARIANTS = {'yaw_joints': ('yaw_joints',), 'camera_arm': ('camera_arm',),

@@ -7,7 +7,9 @@ import pytest
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors.imu import Imu
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, GurdyRig
+from my_gurdy_description.sim.rig import GurdyRig
+
+from repo_paths import COURSE_FIXTURE
 
 Q0 = (0.0, 0.0, 0.0, 1.0)
 YAW90 = sim_math.quaternion_from_rpy(0, 0, math.pi / 2)

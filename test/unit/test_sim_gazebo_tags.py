@@ -1,14 +1,14 @@
 """gazebo_tags: surface tags, plugins (ros_control, IMU, p3d, camera) and the warnings list."""
-import os
 
 import pytest
 from lxml import etree
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.gazebo_tags import parse_gazebo_tags
-from my_gurdy_description.sim.rig import PACKAGE_ROOT
 
-COURSE = os.path.join(PACKAGE_ROOT, 'test', 'fixtures', 'gurdy_course.urdf')
+from repo_paths import COURSE_FIXTURE
+
+COURSE = COURSE_FIXTURE
 
 
 def tags_of(xml, model='m', namespace=None):

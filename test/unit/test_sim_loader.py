@@ -6,10 +6,9 @@ from lxml import etree
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.params import sim_params
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, PACKAGE_ROOT
 from my_gurdy_description.sim.urdf_loader import check_total_mass, parse_urdf, written
 
-FIXTURES = os.path.join(PACKAGE_ROOT, 'test', 'fixtures')
+from repo_paths import COURSE_FIXTURE, FIXTURES, ROOT
 
 
 def read(name):
@@ -131,7 +130,7 @@ def test_written_file_is_removed(course):
 
 def test_fixture_matches_course_values():
     """The fixture and (when present) the generated URDF agree on every physical number."""
-    gen = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
+    gen = os.path.join(ROOT, 'urdf', 'gurdy.urdf')
     if not os.path.exists(gen):
         pytest.skip('urdf/gurdy.urdf not generated yet')
     a, b = parse_urdf(read('gurdy_course.urdf')), parse_urdf(open(gen).read())

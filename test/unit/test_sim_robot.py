@@ -1,16 +1,16 @@
 """The robot's hardware adapter: gazebo_ros_control's effort saturation and gating, position and
 velocity interfaces, passive joints, unwrapped positions, surfaces and contact softness."""
 import math
-import os
 
 import pybullet as p
 import pytest
 
 from my_gurdy_description.sim.params import sim_params
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, PACKAGE_ROOT
 from my_gurdy_description.sim.world import World
 
-with open(os.path.join(PACKAGE_ROOT, 'test', 'fixtures', 'sim_joints.urdf')) as f:
+from repo_paths import COURSE_FIXTURE, fixture
+
+with open(fixture('sim_joints.urdf')) as f:
     JOINTS = f.read()
 with open(COURSE_FIXTURE) as f:
     GURDY = f.read()

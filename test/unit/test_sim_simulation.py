@@ -4,9 +4,11 @@ import pytest
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors.imu import Imu
-from my_gurdy_description.sim.rig import COURSE_FIXTURE
-from my_gurdy_description.sim.simulation import Simulation, steps_per_period, steps_per_rate
+from my_gurdy_description.sim.simulation import Simulation
+from my_gurdy_description.timing import steps_per_period, steps_per_rate
 from my_gurdy_description.sim.world import World
+
+from repo_paths import COURSE_FIXTURE
 
 with open(COURSE_FIXTURE) as f:
     GURDY = f.read()

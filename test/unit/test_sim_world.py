@@ -5,9 +5,11 @@ import pybullet as p
 import pytest
 
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, DEFAULT_SPAWN_Z
+from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.world import World
 from my_gurdy_description import sim_math
+
+from repo_paths import COURSE_FIXTURE
 
 with open(COURSE_FIXTURE) as f:
     GURDY = f.read()

@@ -11,8 +11,9 @@ from typing import Dict, Tuple
 import yaml
 
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.resources import resource
 
-CONFIG_DIR = Path(__file__).resolve().parents[3] / 'config' / 'gait'
+CONFIG_DIR = Path(resource('config', 'gait'))
 HOP_YAML = CONFIG_DIR / 'hop.yaml'
 POSES_YAML = CONFIG_DIR / 'poses.yaml'
 

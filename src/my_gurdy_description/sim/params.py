@@ -1,14 +1,13 @@
 """The simulator's physics defaults, read once from config/sim.yaml (the one place for them)."""
 import copy
 import functools
-import os
 
 import yaml
 
 from ..errors import GurdyError
+from ..resources import resource
 
-SIM_YAML = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                         '..', '..', '..', 'config', 'sim.yaml'))
+SIM_YAML = resource('config', 'sim.yaml')
 
 
 @functools.lru_cache(maxsize=None)

@@ -10,21 +10,19 @@ within `tolerance` (0.1 rad) of its target, with a timeout.
 import argparse
 import logging
 import math
-import os
 import random
 import sys
 from typing import Dict, List, NamedTuple
 
 from .. import sim_math
+from ..angles import angle_error
 from ..control.controllers import EffortJointPositionController
 from ..errors import GurdyError
+from ..resources import resource
 from .simulation import Simulation
 from .world import World
 
-PACKAGE_ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                             '..', '..', '..'))
-GURDY_URDF = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
-COURSE_FIXTURE = os.path.join(PACKAGE_ROOT, 'test', 'fixtures', 'gurdy_course.urdf')
+GURDY_URDF = resource('urdf', 'gurdy.urdf')
 COURSE_PID = {'p': 3.0, 'i': 1.0, 'd': 0.0}
 UPPER = ('head_upperlegM1_joint', 'head_upperlegM2_joint', 'head_upperlegM3_joint')
 LOWER = ('upperlegM1_lowerlegM1_joint', 'upperlegM2_lowerlegM2_joint',
@@ -42,9 +40,8 @@ CHECK_EVERY = 0.2
 
 
 def gurdy_urdf_text():
-    """urdf/gurdy.urdf when it exists, else the course fixture."""
-    path = GURDY_URDF if os.path.exists(GURDY_URDF) else COURSE_FIXTURE
-    with open(path) as f:
+    """The package's urdf/gurdy.urdf."""
+    with open(GURDY_URDF, encoding='utf-8') as f:
         return f.read()
 
 
@@ -112,7 +109,7 @@ class GurdyRig:
 
     def errors(self, targets):
         joints = self.robot.joints
-        return {j: abs(sim_math_angle_diff(joints[j].position, v)) for j, v in targets.items()}
+        return {j: abs(angle_error(joints[j].position, v)) for j, v in targets.items()}
 
     def run(self, seconds, sample_tilt=False):
         steps = int(round(seconds / self.world.time_step))
@@ -139,7 +136,7 @@ class GurdyRig:
         joints = self.robot.joints
         items = [(joints[j], v) for j, v in targets.items()]
         while True:
-            if arrived_at is None and all(sim_math_angle_diff(j.position, v) <= tolerance
+            if arrived_at is None and all(angle_error(j.position, v) <= tolerance
                                           for j, v in items):
                 arrived_at = n * dt
             if n % check == 0 and arrived_at is not None or n >= limit:
@@ -190,12 +187,6 @@ class GurdyRig:
 
     def close(self):
         self.world.close()
-
-
-def sim_math_angle_diff(a, b):
-    """Smallest absolute difference between two angles (rad), as the course compares them."""
-    d = (a - b) % (2 * math.pi)
-    return min(d, 2 * math.pi - d)
 
 
 # --------------------------------------------------------------------------------- figures
@@ -263,8 +254,7 @@ def main(argv=None):
     if args.friction is not None:
         xml = with_joint_friction(xml, args.friction)
     print('model: %s%s, arrival checks every %.3f s' % (
-        os.path.relpath(GURDY_URDF if os.path.exists(GURDY_URDF) else COURSE_FIXTURE,
-                        PACKAGE_ROOT),
+        'urdf/gurdy.urdf',
         '' if args.friction is None else ' + joint friction %g N m' % args.friction,
         args.check_every))
     kw = dict(urdf_xml=xml, check_every=args.check_every)

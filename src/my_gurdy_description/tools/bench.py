@@ -117,11 +117,9 @@ def robots_at_real_time(max_robots, seconds):
     from geometry_msgs.msg import Pose
     from controller_manager_msgs.srv import LoadController, SwitchController
     import rosparam
-    from .. import description
-    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
-        os.path.abspath(description.__file__)))))
-    urdf = open(os.path.join(root, 'urdf', 'gurdy.urdf')).read()
-    config = rosparam.load_file(os.path.join(root, 'config', 'gurdy_control.yaml'))[0][0]['gurdy']
+    from ..resources import resource
+    urdf = open(resource('urdf', 'gurdy.urdf')).read()
+    config = rosparam.load_file(resource('config', 'gurdy_control.yaml'))[0][0]['gurdy']
     world = _launch('empty_world.launch')
     results = []
     try:

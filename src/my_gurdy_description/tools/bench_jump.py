@@ -12,7 +12,6 @@ import argparse
 import logging
 import math
 import random
-import os
 import sys
 from typing import List, NamedTuple
 
@@ -20,11 +19,12 @@ import yaml
 
 from ..description.generate import run_xacro
 from ..gait.jump import REST, JumpSequence, load_jump_config
-from ..sim.rig import PACKAGE_ROOT, GurdyRig
+from ..resources import resource
+from ..sim.rig import GurdyRig
 
-XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
-JUMP_CONTROL = os.path.join(PACKAGE_ROOT, 'config', 'control', 'jump.yaml')
-COURSE_CONTROL = os.path.join(PACKAGE_ROOT, 'config', 'gurdy_control.yaml')
+XACRO = resource('urdf', 'gurdy.urdf.xacro')
+JUMP_CONTROL = resource('config', 'control', 'jump.yaml')
+COURSE_CONTROL = resource('config', 'gurdy_control.yaml')
 FOOT_RADIUS = 0.008          # m (config/gurdy/geometry.yaml): foot centre height on the ground
 UPRIGHT_DEG = 30.0           # the fall classifier's `tilted` bound
 TRACKING_RAD = 0.1           # the course mover's arrival tolerance

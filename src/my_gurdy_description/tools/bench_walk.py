@@ -20,17 +20,17 @@ import sys
 from typing import List, NamedTuple
 
 from .. import sim_math
+from ..angles import shortest_angular_distance
 from ..description.generate import run_xacro
 from ..gait.spin import SpinTurner, load_turn_config
 from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
-from ..sim.rig import PACKAGE_ROOT, GurdyRig
+from ..resources import artifacts_dir, resource
+from ..sim.rig import GurdyRig
 from . import figures
 
 TICK = 0.02
-XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
-# the checkout's build/artifacts (realpath: the workspace's package folder is made of links)
-ARTIFACTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..', 'build',
-                         'artifacts')
+XACRO = resource('urdf', 'gurdy.urdf.xacro')
+ARTIFACTS = artifacts_dir()
 
 
 class WalkResult(NamedTuple):
@@ -109,7 +109,7 @@ def turn(rig, gait, rate, seconds):
         rig.run(TICK)
         t += TICK
         yaw = _yaw(rig)
-        total += (yaw - last + math.pi) % (2 * math.pi) - math.pi
+        total += shortest_angular_distance(last, yaw)
         last = yaw
         tilt = max(tilt, math.degrees(rig.tilt()))
     (x, y, _), _ = rig.robot.base_pose()

@@ -19,13 +19,13 @@ import sys
 import time
 
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.resources import artifacts_dir, resource
 from my_gurdy_description.tools import launching
 from my_gurdy_description.record.recording import MoveRecord, Recording
 from my_gurdy_description.record.stats import run_stats
 
-PACKAGE_ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
-DEFAULT_OUT = os.path.join(PACKAGE_ROOT, 'build', 'artifacts')
-DEFAULT_URDF = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
+DEFAULT_OUT = artifacts_dir()
+DEFAULT_URDF = resource('urdf', 'gurdy.urdf')
 LOG_FORMAT = '[${severity}] [${walltime:%H:%M:%S}${time:}] ${message}'   # [INFO] [wall, sim]
 LEAD = 0.3                  # sim s recorded before the first move
 TAIL = 0.5                  # sim s recorded after the last move (the robot settles)

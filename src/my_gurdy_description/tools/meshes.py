@@ -28,9 +28,9 @@ import trimesh
 import yaml
 
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.resources import resource
 
-PACKAGE_ROOT = Path(__file__).resolve().parents[3]
-DEFAULT_CONFIG_DIR = PACKAGE_ROOT / "config" / "gurdy"
+DEFAULT_CONFIG_DIR = Path(resource("config", "gurdy"))
 
 #: Fixed COLLADA <created>/<modified> date, so that regenerating gives the same bytes.
 ASSET_DATE = datetime.datetime(2024, 1, 1, 0, 0, 0)

@@ -24,12 +24,12 @@ import yaml
 from my_gurdy_description.description import generate, urdf_model
 from my_gurdy_description.description.cli import run_cli
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.resources import artifacts_dir, resource
 from my_gurdy_description.tools import image_check, ros_master, screenshot
 
-PACKAGE_ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
-DEFAULT_CONFIG = os.path.join(PACKAGE_ROOT, 'config', 'urdf.rviz')
-DEFAULT_MODEL = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf')
-DEFAULT_OUT = os.path.join(PACKAGE_ROOT, 'build', 'artifacts', 'urdf_visualize.png')
+DEFAULT_CONFIG = resource('config', 'urdf.rviz')
+DEFAULT_MODEL = resource('urdf', 'gurdy.urdf')
+DEFAULT_OUT = artifacts_dir('urdf_visualize.png')
 RVIZ_WINDOW = r'RViz$'
 
 MIN_FOREGROUND = 0.04   # share of the 3D view not background/grid: the robot is big enough
