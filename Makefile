@@ -32,7 +32,7 @@ check-urdf: setup
 
 ## graph: the link/joint tree as build/graph/gurdy.pdf
 graph: setup
-	@$(ENV) python3 -m my_gurdy_description.description.graph urdf/gurdy.urdf build/graph
+	@$(ENV) python3 -m my_gurdy_description.tools.graph urdf/gurdy.urdf build/graph
 
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
@@ -40,9 +40,9 @@ meshes: setup
 ## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6): ROS-free,
 ## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min)
 bench: setup
-	@$(ENV) python3 -m my_gurdy_description.tools.bench $(ARGS)
-	@$(ENV) python3 -m my_gurdy_description.tools.bench_locomotion $(LOCOMOTION_ARGS)
-	@$(ENV) python3 -m my_gurdy_description.tools.bench_walk_ros $(WALK_ROS_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.walk_ros $(WALK_ROS_ARGS)
 
 clean:
 	rm -rf build

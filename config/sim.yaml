@@ -4,7 +4,7 @@
 # are listed at the end with what each did, none was adopted (see "tuning" below).
 #
 # Figures: python3 -m my_gurdy_description.sim.rig          (drift, step responses, hop sessions)
-#          python3 -m my_gurdy_description.tools.bench_sim  (raw stepping vs the loop)
+#          python3 -m my_gurdy_description.bench.stepping  (raw stepping vs the loop)
 
 physics:
   time_step: 0.001            # s (Gazebo: max_step_size 0.001)

@@ -2,7 +2,7 @@
 <!-- Gurdy jumping (issue 6): spawn_gurdy.launch with the jump model (xacro jump:=true: hips and
      knees with config/gurdy/joints.yaml's jump_limits, 3 N m and 30 rad/s instead of the course's
      1 N m and 0.005 rad/s) and the jump gains (config/control/jump.yaml: p 10 instead of the
-     course's 3), then gurdy_jumper running config/gait/jump.yaml. Figures: tools/bench_jump.py. -->
+     course's 3), then gurdy_jumper running config/gait/jump.yaml. Figures: bench/jump.py. -->
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
   <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>

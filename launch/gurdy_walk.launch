@@ -4,7 +4,7 @@
      which pauses the walker through /gurdy/recovering while it gets Gurdy back on its feet.
      The walking model is the yaw_joints variant by default (as gurdy_jump.launch has its jump
      model): the base model's legs swing only in their own planes and its wave gait does not
-     walk where commanded (tools/bench_walk.py measures both); yaw_joints:=false gives it. -->
+     walk where commanded (bench/walk.py measures both); yaw_joints:=false gives it. -->
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
   <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>

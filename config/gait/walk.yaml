@@ -21,13 +21,13 @@ gait:
   lift: 0.03                  # foot lift in swing
   stride: 0.08                # radial stride of a leg pointing along the commanded direction
 limits:
-  max_speed: 0.05             # m/s (commanded; what is reached: tools/bench_walk.py): commands above are scaled down to this
+  max_speed: 0.05             # m/s (commanded; what is reached: bench/walk.py): commands above are scaled down to this
   max_yaw_rate: 0.5           # rad/s
   timeout: 0.5                # s sim without cmd_vel -> stop (stand)
 # The base model turning on the spot (gait/spin.py): the wave gait above with the same radial
 # stride for every leg; the swing wave running clockwise round the body (M1 at -150 deg, then M3
 # at +90, then M2 at -30) turns it counter-clockwise, the reverse order clockwise (foot slip; the
-# rate depends on stride and period, not monotonically: tools/bench_walk.py). The rate is
+# rate depends on stride and period, not monotonically: bench/walk.py). The rate is
 # closed-loop on the odom yaw: turn while the body lags the commanded heading by > band, stand
 # while it is ahead; the commanded heading leads by at most max_lead.
 base_turn:
@@ -55,7 +55,7 @@ yaw_gait:
   swing_share: 0.27           # share of a leg's cycle in the air
   # the swing wave runs clockwise round the body. It yaws the body clockwise a little (the
   # heading loop's integral takes that out); the reverse order walks no better in any of the 8
-  # directions (tools/bench_walk.py, within the spread over gait phases)
+  # directions (bench/walk.py, within the spread over gait phases)
   order: [M1, M3, M2]
   lift: 0.02                  # foot lift in swing
   # taller than the base stand: the hips stop at the horizontal (-1.55), so with the course's

@@ -38,7 +38,7 @@ limits:
 # ranges, a stronger and above all faster servo. With the course's velocity 0.005 rad/s the
 # effort gate (effort zeroed while a joint moves faster than its limit) caps any push-off: the
 # course's stand -> straight legs lifts the base by only 0.049 m and the feet never leave the
-# ground (tools/bench_jump.py --limits course). Measured figures: tools/bench_jump.py.
+# ground (bench/jump.py --limits course). Measured figures: bench/jump.py.
 jump_limits:
   hip:
     lower: -1.55

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/bench_walk_ros.py end to end (its own private master, gurdy_walk.launch, cmd_vel in,
+"""bench/walk_ros.py end to end (its own private master, gurdy_walk.launch, cmd_vel in,
 /gurdy/odom out): 2 directions and the two turns, 5 s sim each, exit 0, one report line per
 direction and turn with the figures a walking robot gives (>= 0.02 m/s, turns in the commanded
 sense), and the summary line."""
@@ -17,7 +17,7 @@ class BenchWalkRos(unittest.TestCase):
     def test_reports_walking_measured_on_odom(self):
         env = dict(os.environ)
         env.pop('ROS_MASTER_URI', None)
-        out = subprocess.run([sys.executable, '-m', 'my_gurdy_description.tools.bench_walk_ros',
+        out = subprocess.run([sys.executable, '-m', 'my_gurdy_description.bench.walk_ros',
                               '--seconds', '5', '--directions', '2'], env=env, timeout=240,
                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
         speeds = [float(v) for v in re.findall(r'^walk dir +\d+ deg: ([0-9.]+) m/s', out, re.M)]

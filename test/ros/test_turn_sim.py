@@ -3,7 +3,7 @@
 +~rate then -~rate on /gurdy/cmd_vel, each for ~seconds s sim; /gurdy/odom's yaw turns in the
 commanded sense by at least ~min_share of rate x seconds, the base stays within ~max_drift m,
 and a zero command stops the turning. The base model turns with gait/spin.py (closed-loop on
-odom; bench_walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
+odom; bench.walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
 import math
 import unittest
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """gurdy_walker with the real simulation (gurdy_walk.launch yaw_joints:=true, real time): after
 the stand, linear.x 0.05 m/s for 10 s sim moves /gurdy/odom >= 0.12 m along the start heading
-(+x of base_link at the start) within 15 deg (bench_walk --yaw-joints, 0 deg: 0.037 m/s, +0.0
+(+x of base_link at the start) within 15 deg (bench.walk --yaw-joints, 0 deg: 0.037 m/s, +0.0
 deg over 30 s; this test: 0.225-0.349 m, -7.0..+3.0 deg in 3 runs. 6 s was too short: the start
 from the stand and the course loop's 2 s window gave -16.4 deg once); then a zero command stops it,
 and after walking again a cmd_vel that stops arriving stops it (the walker's timeout): the base

@@ -63,7 +63,7 @@ def test_negative_time_rejected():
 def test_jump_model_limits_only_with_the_arg():
     from my_gurdy_description.description.generate import run_xacro
     from my_gurdy_description.description.urdf_model import parse_urdf
-    from my_gurdy_description.tools.bench_jump import XACRO
+    from my_gurdy_description.bench.jump import XACRO
     base, jump = (parse_urdf(run_xacro(XACRO, m)) for m in ({}, {'jump': 'true'}))
     for name in ('head_upperlegM1_joint', 'upperlegM3_lowerlegM3_joint'):
         b, j = base.joints[name].limit, jump.joints[name].limit

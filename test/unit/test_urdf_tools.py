@@ -18,7 +18,7 @@ FIXTURES = os.path.join(ROOT, 'test', 'fixtures')
 XACRO = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
 URDF = os.path.join(ROOT, 'urdf', 'gurdy.urdf')
 GENERATE = [sys.executable, '-m', 'my_gurdy_description.description.generate']
-GRAPH = [sys.executable, '-m', 'my_gurdy_description.description.graph']
+GRAPH = [sys.executable, '-m', 'my_gurdy_description.tools.graph']
 
 
 def run(cmd, env=None):

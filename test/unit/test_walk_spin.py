@@ -115,7 +115,7 @@ def test_missing_turn_section_is_named():
 
 @pytest.mark.parametrize('rate', [0.2, -0.2])
 def test_the_base_model_turns_at_the_commanded_rate(rate):
-    from my_gurdy_description.tools import bench_walk
+    from my_gurdy_description.bench import walk as bench_walk
     rig = bench_walk.make_rig()
     try:
         result = bench_walk.turn(rig, walk.WalkGait(CFG), rate, 15.0)

@@ -4,7 +4,7 @@
 course position controllers. A case succeeds when the monitor is idle again and upright (tilt
 < the 'tilted' bound) within `limit` s sim of the pose being set.
 
-    python3 -m my_gurdy_description.tools.bench_fall [--quick] [--limit 10]
+    python3 -m my_gurdy_description.bench.fall [--quick] [--limit 10]
 """
 import argparse
 import logging

@@ -6,7 +6,7 @@ apex (> 0: airborne), tilt in the air and after landing, whether it landed uprig
 at the end of the landing phase), the fastest joint, the worst tracking error at the end of the
 rest (controllers tracking again), NaN anywhere.
 
-    python3 -m my_gurdy_description.tools.bench_jump [--jumps 10] [--limits jump|course] [--jitter S]
+    python3 -m my_gurdy_description.bench.jump [--jumps 10] [--limits jump|course] [--jitter S]
 """
 import argparse
 import logging

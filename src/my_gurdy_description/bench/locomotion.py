@@ -1,16 +1,16 @@
 """Issue 6's benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
-(tools/bench_fall.py), walking in 8 directions and turning with yaw joints (the model
-gurdy_walk.launch starts), then the base model's walking for comparison (tools/bench_walk.py), and
-10 jumps on the jump model (tools/bench_jump.py).
+(bench/fall.py), walking in 8 directions and turning with yaw joints (the model
+gurdy_walk.launch starts), then the base model's walking for comparison (bench/walk.py), and
+10 jumps on the jump model (bench/jump.py).
 
-    python3 -m my_gurdy_description.tools.bench_locomotion [--quick]
+    python3 -m my_gurdy_description.bench.locomotion [--quick]
 """
 import argparse
 import logging
 import os
 import sys
 
-from . import bench_fall, bench_jump, bench_walk
+from . import fall as bench_fall, jump as bench_jump, walk as bench_walk
 
 
 def main(argv=None):

@@ -1,8 +1,8 @@
 """`make bench`: the simulator's speed goals (issue 3), measured in one run, printed as ratios.
 
-    python3 -m my_gurdy_description.tools.bench [--quick] [--max-robots N]
+    python3 -m my_gurdy_description.bench.speed [--quick] [--max-robots N]
 
-  1. raw pybullet stepping of Gurdy in this process (tools.bench_sim: raw / loop)
+  1. raw pybullet stepping of Gurdy in this process (bench.stepping: raw / loop)
   2. fast mode (real_time_factor 0), one Gurdy, all ROS I/O on (controllers, joint_states,
      IMU, /clock, robot_state_publisher, subscribers): sim s per wall s, and ratio to raw
   3. real-time mode: achieved real-time factor and the server's CPU share of one core
@@ -165,7 +165,8 @@ def main(argv=None):
     parser.add_argument('--max-robots', type=int, default=32, help='stop the robot count there')
     args = parser.parse_args(argv)
     window = 4.0 if args.quick else 10.0
-    from . import bench_sim, ros_master
+    from ..tools import ros_master
+    from . import stepping as bench_sim
     os.environ.pop('ROS_MASTER_URI', None)   # always a private master
     import logging
     logging.basicConfig(level=logging.ERROR)

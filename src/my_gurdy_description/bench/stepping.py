@@ -1,6 +1,6 @@
 """Benchmark: raw pybullet stepping of Gurdy vs the Simulation loop with six position controllers.
 
-    python3 -m my_gurdy_description.tools.bench_sim [--steps N] [--repeat R]
+    python3 -m my_gurdy_description.bench.stepping [--steps N] [--repeat R]
 
 All in one run and from the same physical state (Gurdy standing, settled, restored with
 pybullet.saveState/restoreState before each timing):

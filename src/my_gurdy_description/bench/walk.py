@@ -4,7 +4,7 @@ speed), `seconds` s sim each from a settled stand. Achieved: base_link displacem
 /gurdy/odom pose) over the run, its heading against the commanded one expressed in the world at
 the start; also the yaw drift. Plot of the paths: build/artifacts/walk_paths.png.
 
-    python3 -m my_gurdy_description.tools.bench_walk [--quick] [--seconds 30] [--yaw-joints]
+    python3 -m my_gurdy_description.bench.walk [--quick] [--seconds 30] [--yaw-joints]
 
 --yaw-joints: the yaw_joints variant (xacro yaw_joints:=true) with the 2-D gait (YawWalkGait)
 and its closed-loop heading on the base yaw (what the walker reads from /gurdy/odom), plus
@@ -26,7 +26,7 @@ from ..gait.spin import SpinTurner, load_turn_config
 from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
 from ..resources import artifacts_dir, resource
 from ..sim.rig import GurdyRig
-from . import figures
+from ..tools import figures
 
 TICK = 0.02
 XACRO = resource('urdf', 'gurdy.urdf.xacro')

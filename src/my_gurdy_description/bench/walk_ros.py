@@ -1,14 +1,14 @@
 """Walking benchmark through ROS: gurdy_walk.launch on a private master, commands on
 /gurdy/cmd_vel, everything measured on /gurdy/odom (the p3d ground truth), as a user would.
 
-    python3 -m my_gurdy_description.tools.bench_walk_ros [--seconds 30] [--base-model] [--rtf 1]
+    python3 -m my_gurdy_description.bench.walk_ros [--seconds 30] [--base-model] [--rtf 1]
         [--directions 8]
 
 For each of 8 directions (base_link frame at the start): a zero command (the walker stands), Gurdy
 put back at the origin facing +x (/gazebo/set_model_state), 1.5 s sim to settle, then linear
 (max speed) for `seconds` s sim; achieved speed = net odom displacement / time, heading against
 the commanded direction. Then angular.z at +-limits.max_yaw_rate. The same report lines as
-tools/bench_walk.py (its ROS-free twin, which drives the gait core directly); paths plot in
+bench/walk.py (its ROS-free twin, which drives the gait core directly); paths plot in
 build/artifacts/walk_paths_ros.png. Real time by default: the walker reacts in wall time.
 """
 import argparse
@@ -21,7 +21,8 @@ from my_gurdy_description import sim_math
 from my_gurdy_description.angles import shortest_angular_distance
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.walk import load_walk_config
-from my_gurdy_description.tools import bench_walk, launching, ros_master, screenshot
+from my_gurdy_description.bench import walk as bench_walk
+from my_gurdy_description.tools import launching, ros_master, screenshot
 
 SETTLE = 1.5                # s sim after the reset
 SEND_EVERY = 0.1            # s sim between cmd_vel messages

@@ -51,7 +51,7 @@ class Walker:
         else:
             rospy.logwarn('gurdy_walker: base model: its legs swing only in their own planes, so the '
                           'wave gait moves it only roughly where commanded and it turns only on the '
-                          'spot (tools/bench_walk.py); the yaw_joints variant walks and turns')
+                          'spot (bench/walk.py); the yaw_joints variant walks and turns')
         self.lock = threading.Lock()
         self.cmd, self.cmd_time = (0.0, 0.0, 0.0), None
         self.recovering = False

@@ -2,7 +2,7 @@
 
 The base model's legs swing only in their own planes, yet its wave gait turns the body: with
 every foot striding radially by the same amount, the wave of swinging legs running round the body
-one way turns it the other way (foot slip, like a wave motor; measured by tools/bench_walk.py). The
+one way turns it the other way (foot slip, like a wave motor; measured by bench/walk.py). The
 rate it reaches is not proportional to anything we command (it depends on stride and period, not
 monotonically), so the rate is closed-loop: TurnHold integrates the commanded yaw rate into a
 reference heading and turns (in the commanded sense) while the measured yaw (odom) lags it by more

@@ -246,7 +246,7 @@ class YawWalkGait(WalkGait):
     counter-clockwise turn and in the reverse sense round the body (same first leg) for a
     clockwise one: with the swing wave against the turn the stance feet keep the body further
     from the line of the two feet on the ground, the lifted foot carries more and drags, and the
-    turn is slow (tools/bench_walk.py).
+    turn is slow (bench/walk.py).
     """
 
     def __init__(self, config: WalkConfig):

@@ -2,7 +2,7 @@
 by six effort_controllers/JointPositionController with the course's gains, as
 config/gurdy_control.yaml loads them.
 
-Used by the physics tests, the benchmark (tools/bench_sim.py) and `python3 -m
+Used by the physics tests, the benchmark (bench/stepping.py) and `python3 -m
 my_gurdy_description.sim.rig` (prints the figures: standing drift, step-response times, hop
 statistics). Moves follow the course's joint mover: command all joints, wait until every joint is
 within `tolerance` (0.1 rad) of its target, with a timeout.

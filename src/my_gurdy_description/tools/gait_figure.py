@@ -7,12 +7,11 @@ swinging forward); right, which leg is in the air when, and each foot's lift.
 """
 import argparse
 import math
-import os
 import sys
 
 from ..gait.walk import YawWalkGait, load_walk_config, wave_phase
+from ..resources import artifacts_dir
 from . import figures
-from .bench_walk import ARTIFACTS
 
 SAMPLES = 300
 
@@ -74,7 +73,7 @@ def draw(direction_deg, out):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--direction', type=float, default=0.0)
-    parser.add_argument('--out', default=os.path.join(ARTIFACTS, 'walk_gait.png'))
+    parser.add_argument('--out', default=artifacts_dir('walk_gait.png'))
     args = parser.parse_args(argv)
     print(draw(args.direction, args.out))
     return 0

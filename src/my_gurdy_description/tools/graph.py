@@ -1,6 +1,6 @@
 """The link/joint tree as a PDF, with the course's tool (urdf_to_graphiz, now urdf_to_graphviz).
 
-    python3 -m my_gurdy_description.description.graph URDF OUTDIR
+    python3 -m my_gurdy_description.tools.graph URDF OUTDIR
 
 Writes OUTDIR/<robot>.gv and OUTDIR/<robot>.pdf. urdf_to_graphviz exits 0 even when graphviz's
 `dot` is missing or fails, so this checks for `dot` first and for a real PDF afterwards.

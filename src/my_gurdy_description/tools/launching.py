@@ -1,6 +1,6 @@
 """Tools that run a launch file on a private master: start it, wait for sim time and Gurdy.
 
-Used by `make demo` (tools/demo.py) and the ROS-level walking benchmark (tools/bench_walk_ros.py).
+Used by `make demo` (tools/demo.py) and the ROS-level walking benchmark (bench/walk_ros.py).
 """
 import subprocess
 import time
