@@ -188,11 +188,6 @@ class RosControllerManager:
                               ('reload_controller_libraries', ReloadControllerLibraries,
                                self._reload))]
 
-    def reset(self, time=None):
-        """For /gazebo/reset_simulation: running controllers restart (stopping + starting, so
-        they hold the reset positions with zeroed PIDs) at the next update(); `time` unused."""
-        self.manager.reset(time)
-
     def shutdown(self):
         """Remove every ROS endpoint (services, controllers' topics); waiting switches fail."""
         self.manager.close()

@@ -282,10 +282,6 @@ class YawWalkGait(WalkGait):
         turn = g.turn
         return turn if wz > 0 else turn._replace(order=turn.order[:1] + turn.order[:0:-1])
 
-    def stance_time(self, vx=0.0, vy=0.0, wz=0.0):
-        step = self.stepping(vx, vy, wz)
-        return step.period * (1.0 - step.swing_share)
-
     def foot(self, leg, time, vx, vy, wz=0.0):
         """(x, y, depth) of `leg`'s foot in base_link at `time` for body velocity (vx, vy, wz)."""
         c, g = self.config, self.yaw

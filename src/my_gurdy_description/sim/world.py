@@ -98,10 +98,6 @@ class World:
         """Call fn(event, robot) on 'spawn', 'delete', 'reset_simulation', 'reset_world'."""
         self._listeners.append(fn)
 
-    def unsubscribe(self, fn):
-        if fn in self._listeners:
-            self._listeners.remove(fn)
-
     def _emit(self, event, robot=None):
         for fn in list(self._listeners):
             fn(event, robot)
