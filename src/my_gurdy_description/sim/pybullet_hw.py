@@ -18,6 +18,7 @@ import math
 import pybullet as p
 
 from ..control.hardware import RobotHW
+from .handles import SensorReader
 
 
 class PybulletHW(RobotHW):
@@ -34,6 +35,7 @@ class PybulletHW(RobotHW):
         self._position = [j for j in order if j.interface == 'position']
         self._velocity = [j for j in order if j.interface == 'velocity']
         self._prev_pos_cmd = {j.name: None for j in self._position}
+        self.sensors = SensorReader(robot, self)
         self.bind()
 
     def bind(self):
@@ -52,10 +54,12 @@ class PybulletHW(RobotHW):
             self._prev_pos_cmd[name] = None
         for j in self._all:
             j.effort = 0.0
+        self.sensors.reset()
 
     def read(self):
         """Every non-fixed joint's position (unwrapped: pybullet's raw joint coordinate) and
-        velocity, with one getJointStates call."""
+        velocity, with one getJointStates call; then the active sensor handles."""
+        self.sensors.read()
         if not self._all_idx:
             return
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)
