@@ -5,15 +5,15 @@ import pytest
 
 from my_gurdy_description.gazebo import stepping
 from my_gurdy_description.sim.harness import Harness
-import os
 
-from my_gurdy_description.sim.rig import PACKAGE_ROOT, gurdy_urdf_text
+from my_gurdy_description.resources import resource
+from my_gurdy_description.sim.rig import gurdy_urdf_text
 
 
 @pytest.fixture(scope='module')
 def harness():
     h = Harness(gurdy_urdf_text())
-    h.load_params(os.path.join(PACKAGE_ROOT, "config", "gurdy_control.yaml"))
+    h.load_params(resource('config', 'gurdy_control.yaml'))
     h.start('joint_state_controller', 'head_upperlegM1_joint_position_controller')
     yield h
     h.close()
