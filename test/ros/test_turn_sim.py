@@ -3,13 +3,15 @@
 +~rate then -~rate on /gurdy/cmd_vel, each for ~seconds s sim; /gurdy/odom's yaw turns in the
 commanded sense by at least ~min_share of rate x seconds, the base stays within ~max_drift m,
 and a zero command stops the turning. The base model turns with gait/spin.py (closed-loop on
-odom; bench_walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
+odom; bench.walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
 import math
 import unittest
 
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
+
+from my_gurdy_description.angles import shortest_angular_distance
 
 import sim_testing as st
 
@@ -39,7 +41,7 @@ class TurnSim(unittest.TestCase):
             self.cmd.publish(msg)
             st.wait_sim(0.05)
             _, yaw = self.state()
-            total += math.remainder(yaw - last, 2 * math.pi)
+            total += shortest_angular_distance(last, yaw)
             last = yaw
         return total
 
