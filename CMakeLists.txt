@@ -9,7 +9,7 @@ file(GLOB GURDY_SCRIPTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*)
 catkin_install_python(PROGRAMS ${GURDY_SCRIPTS}
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-foreach(dir config launch models urdf)
+foreach(dir config launch models urdf web)
   install(DIRECTORY ${dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endforeach()
 

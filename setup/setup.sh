@@ -63,8 +63,8 @@ if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/set
     || { tail -30 "$BUILD/.catkin_make.log"; echo "[setup] error: catkin_make failed (see build/.catkin_make.log)" >&2; exit 1; }
   echo "$src_sum" >"$STAMPS/catkin"
 fi
-# 4. The web view's page: npm packages pinned by web/package-lock.json (installed in build/.web,
-#    never in the tree), bundled by esbuild into build/.web/dist (view.js, view.css).
+# 4. The web view's page: npm packages pinned by web/package-lock.json (installed in build/.web),
+#    bundled by esbuild into web/dist (view.js, view.css; git-ignored, installed with web/).
 WEB="$BUILD/.web"
 command -v node >/dev/null && command -v npm >/dev/null \
   || { echo "[setup] error: node and npm are needed for the web view (Node 20)" >&2; exit 1; }
@@ -79,10 +79,10 @@ if [[ "$(cat "$STAMPS/npm" 2>/dev/null)" != "$lock_sum" || ! -d "$WEB/node_modul
   rm -f "$STAMPS/web_bundle"
 fi
 bundle_sum=$(cat "$ROOT"/web/src/* | sha256sum | cut -d' ' -f1)
-if [[ "$(cat "$STAMPS/web_bundle" 2>/dev/null)" != "$bundle_sum" || ! -f "$WEB/dist/view.js" ]]; then
-  say "bundling the web view (esbuild) into build/.web/dist"
+if [[ "$(cat "$STAMPS/web_bundle" 2>/dev/null)" != "$bundle_sum" || ! -f "$ROOT/web/dist/view.js" ]]; then
+  say "bundling the web view (esbuild) into web/dist"
   NODE_PATH="$WEB/node_modules" "$WEB/node_modules/.bin/esbuild" "$ROOT/web/src/main.js" --bundle \
-    --format=esm --minify --target=es2020 --outfile="$WEB/dist/view.js" --log-level=warning \
+    --format=esm --minify --target=es2020 --outfile="$ROOT/web/dist/view.js" --log-level=warning \
     || { echo "[setup] error: bundling the web view failed" >&2; exit 1; }
   echo "$bundle_sum" >"$STAMPS/web_bundle"
 fi

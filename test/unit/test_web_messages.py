@@ -14,7 +14,7 @@ URDF = os.path.join(ROOT, 'urdf', 'gurdy.urdf')
 
 
 def site():
-    return Site(os.path.join(ROOT, 'web'), os.path.join(ROOT, 'build', '.web', 'dist'),
+    return Site(os.path.join(ROOT, 'web'), os.path.join(ROOT, 'web', 'dist'),
                 os.path.join(ROOT, 'models'))
 
 

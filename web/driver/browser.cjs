@@ -2,19 +2,22 @@
 // view's tests and benchmark. Reads one JSON command a line on stdin, answers one JSON line on
 // stdout: {"ok": true, "value": ...} or {"ok": false, "error": "..."}.
 //   {"op": "open", "url": U, "width": W, "height": H}
-//   {"op": "eval", "expr": "JS expression"}            value of the expression
+//   {"op": "goto", "url": U}                          another page in the same browser
+//   {"op": "eval", "expr": "JS expression"}            value of the expression (awaited)
 //   {"op": "wait", "expr": "JS expression", "timeout": ms}   until it is truthy; its value
 //   {"op": "click", "selector": S}
 //   {"op": "screenshot", "path": P}                    PNG of the viewport
 //   {"op": "errors"}                                   page errors and console errors so far
 //   {"op": "close"}
-// Arguments: the chromium executable, a fresh profile folder (--user-data-dir).
+// Arguments: the chromium executable, a fresh profile folder (--user-data-dir), and `gpu` to
+// leave out --disable-gpu (chromium then composites with its own software GPU, SwiftShader).
 const readline = require('readline');
 const { chromium } = require('playwright-core');
 
-const [executablePath, userDataDir] = process.argv.slice(2);
-const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const [executablePath, userDataDir, gpu] = process.argv.slice(2);
+const FLAGS = ['--headless', '--no-sandbox', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  ...(gpu === 'gpu' ? [] : ['--disable-gpu'])];
 
 let context = null;
 let page = null;
@@ -33,6 +36,9 @@ async function handle(cmd) {
       await page.goto(cmd.url, { waitUntil: 'load' });
       return await context.browser()?.version() ?? null;
     }
+    case 'goto':
+      await page.goto(cmd.url, { waitUntil: 'load' });
+      return null;
     case 'eval':
       return await page.evaluate(cmd.expr);
     case 'wait': {

@@ -1,8 +1,8 @@
 """A headless Chromium showing a page, for the web view's tests and benchmark.
 
-Runs web/driver/browser.cjs (playwright-core from the web view's npm packages, made by
-`make setup`) with Debian's /usr/bin/chromium and a fresh profile folder; no browser is
-downloaded. One JSON command a line; see the driver for the commands.
+Runs web/driver/browser.cjs with playwright-core (an npm package of the checkout's
+build/.web/node_modules, installed by `make setup`) and Debian's /usr/bin/chromium with a fresh
+profile folder; no browser is downloaded. One JSON command a line; see the driver for them.
 """
 import json
 import os
@@ -11,7 +11,7 @@ import subprocess
 import tempfile
 
 from ..errors import GurdyError
-from .site import package_root
+from ..resources import resource
 
 CHROMIUM = '/usr/bin/chromium'
 
@@ -19,18 +19,22 @@ CHROMIUM = '/usr/bin/chromium'
 class Browser:
     """`with Browser() as b: b.open(url); b.eval('1 + 1'); b.screenshot(path)`."""
 
-    def __init__(self, chromium=CHROMIUM, root=None, timeout=120.0):
-        root = root or package_root()
-        self.driver = os.path.join(root, 'web', 'driver', 'browser.cjs')
-        modules = os.path.join(root, 'build', '.web', 'node_modules')
+    RAF_RATE = ('new Promise((done) => { let n = 0; const t0 = performance.now(); '
+                'const f = () => { n += 1; if (performance.now() - t0 < %d) requestAnimationFrame(f); '
+                'else done(1000 * n / (performance.now() - t0)); }; requestAnimationFrame(f); })')
+
+    def __init__(self, chromium=CHROMIUM, disable_gpu=True):
+        web = os.path.realpath(resource('web'))
+        self.driver = os.path.join(web, 'driver', 'browser.cjs')
+        modules = os.path.join(os.path.dirname(web), 'build', '.web', 'node_modules')
         node = shutil.which('node')
         for what, path in (('node', node), ('chromium', chromium), ('the npm packages', modules)):
             if not path or not os.path.exists(path):
                 raise GurdyError('browser: %s not found (make setup installs it)' % what)
         self.profile = tempfile.mkdtemp(prefix='gurdy_chromium_')
-        self.timeout = timeout
         self.proc = subprocess.Popen(
-            [node, self.driver, chromium, self.profile], stdin=subprocess.PIPE,
+            [node, self.driver, chromium, self.profile, '' if disable_gpu else 'gpu'],
+            stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, text=True, bufsize=1,
             env=dict(os.environ, NODE_PATH=modules))
 
@@ -51,11 +55,18 @@ class Browser:
         """Launch chromium on url; returns its version."""
         return self.call(op='open', url=url, width=width, height=height)
 
+    def goto(self, url):
+        return self.call(op='goto', url=url)
+
     def eval(self, expr):
         return self.call(op='eval', expr=expr)
 
     def wait(self, expr, timeout=30.0):
         return self.call(op='wait', expr=expr, timeout=int(timeout * 1000))
+
+    def frame_rate(self, seconds=2.0):
+        """Animation frames per second the browser gives the current page."""
+        return self.eval(self.RAF_RATE % int(seconds * 1000))
 
     def click(self, selector):
         return self.call(op='click', selector=selector)

@@ -9,6 +9,8 @@ asked, and the real path is checked again afterwards.
 import os
 from urllib.parse import quote, unquote, urlsplit
 
+from ..resources import resource
+
 MESH_PREFIX = '/models/'
 MESH_EXTENSIONS = ('.dae', '.stl')
 CONTENT_TYPES = {
@@ -20,12 +22,6 @@ CONTENT_TYPES = {
 }
 
 
-def package_root():
-    """The checkout this module runs from (the package's source folder)."""
-    return os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)),
-                                         '..', '..', '..'))
-
-
 def safe_relative(rel):
     """Is `rel` (already percent-decoded) a plain relative path: segments of ordinary names?"""
     if not rel or rel.startswith('/') or '\\' in rel or '\x00' in rel or '%' in rel:
@@ -35,7 +31,7 @@ def safe_relative(rel):
 
 class Site:
     """The files of the web view: page_dir (index.html), bundle_dir (view.js, view.css, made by
-    `make setup`), mesh_root (the package's models/)."""
+    `make setup` in web/dist), mesh_root (the package's models/)."""
 
     def __init__(self, page_dir, bundle_dir, mesh_root):
         self.pages = {
@@ -47,10 +43,8 @@ class Site:
         self.mesh_root = os.path.realpath(mesh_root)
 
     @classmethod
-    def of_package(cls, root=None):
-        root = root or package_root()
-        return cls(os.path.join(root, 'web'), os.path.join(root, 'build', '.web', 'dist'),
-                   os.path.join(root, 'models'))
+    def of_package(cls):
+        return cls(resource('web'), resource('web', 'dist'), resource('models'))
 
     def missing(self):
         """The page files that are not there (the bundle is made by `make setup`)."""

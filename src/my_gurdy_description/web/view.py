@@ -200,7 +200,6 @@ class WebView:
         self.closed = True
         self._wake.set()
         self.latest.close()
-        self.world.unsubscribe(self._world_event)
         self.httpd.shutdown()
         self.httpd.server_close()
 
