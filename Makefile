@@ -38,11 +38,13 @@ meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
 ## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6): ROS-free,
-## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min)
+## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min),
+## then the browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.walk_ros $(WALK_ROS_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
 
 clean:
 	rm -rf build
