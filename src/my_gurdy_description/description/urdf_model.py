@@ -1,234 +1,19 @@
 """A small ROS-free URDF reader: links, joints, limits, inertials, transmissions and <gazebo> tags.
 
-`load_urdf(path)` / `parse_urdf(text)` return a frozen `Model`; any malformed input raises
-`GurdyError` with a one-line message. Used by the tests, the simulator's loader and the joint mover.
-Only what URDF (and Gazebo's extensions) say is read; nothing is defaulted that the file does not
-give, except URDF's own defaults (origin 0, axis 1 0 0).
+`load_urdf(path)` / `parse_urdf(text)` return a frozen `Model` (the records are in
+description/urdf_records.py); any malformed input raises `GurdyError` with a one-line message.
+Used by the tests, the simulator's loader and the joint mover. Only what URDF (and Gazebo's
+extensions) say is read; nothing is defaulted that the file does not give, except URDF's own
+defaults (origin 0, axis 1 0 0).
 """
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
-from typing import Dict, Optional, Tuple
 
+from my_gurdy_description.description.urdf_records import (  # noqa: F401 (the reader's API)
+    JOINT_TYPES, MOVING_JOINT_TYPES, SHAPES, Actuator, Collision, Dynamics, GazeboElement,
+    Geometry, Inertial, Joint, Limit, Link, Model, Plugin, Pose, Sensor, Transmission,
+    TransmissionJoint, Visual)
 from my_gurdy_description.errors import GurdyError
-
-JOINT_TYPES = ('revolute', 'continuous', 'prismatic', 'fixed', 'floating', 'planar')
-SHAPES = ('box', 'cylinder', 'sphere', 'mesh')
-Vec3 = Tuple[float, float, float]
-
-
-@dataclass(frozen=True)
-class Pose:
-    """An <origin>: translation (m) and roll-pitch-yaw (rad)."""
-    xyz: Vec3 = (0.0, 0.0, 0.0)
-    rpy: Vec3 = (0.0, 0.0, 0.0)
-
-
-@dataclass(frozen=True)
-class Geometry:
-    """A <geometry>: kind is box (size), cylinder (radius, length), sphere (radius) or mesh
-    (filename, scale)."""
-    kind: str
-    size: Optional[Vec3] = None
-    radius: Optional[float] = None
-    length: Optional[float] = None
-    filename: Optional[str] = None
-    scale: Optional[Vec3] = None
-
-
-@dataclass(frozen=True)
-class Visual:
-    origin: Pose
-    geometry: Geometry
-    material: Optional[str] = None
-
-
-@dataclass(frozen=True)
-class Collision:
-    origin: Pose
-    geometry: Geometry
-
-
-@dataclass(frozen=True)
-class Inertial:
-    """Mass (kg) at `origin`, inertia (kg m^2) ixx, ixy, ixz, iyy, iyz, izz about it."""
-    origin: Pose
-    mass: float
-    inertia: Tuple[float, float, float, float, float, float]
-
-    def matrix(self):
-        """The 3x3 inertia tensor as nested lists."""
-        ixx, ixy, ixz, iyy, iyz, izz = self.inertia
-        return [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
-
-
-@dataclass(frozen=True)
-class Link:
-    name: str
-    visuals: Tuple[Visual, ...] = ()
-    collisions: Tuple[Collision, ...] = ()
-    inertial: Optional[Inertial] = None
-
-
-@dataclass(frozen=True)
-class Limit:
-    lower: float
-    upper: float
-    effort: float
-    velocity: float
-
-
-@dataclass(frozen=True)
-class Joint:
-    name: str
-    type: str
-    parent: str
-    child: str
-    origin: Pose = Pose()
-    axis: Vec3 = (1.0, 0.0, 0.0)
-    limit: Optional[Limit] = None
-    damping: float = 0.0
-    friction: float = 0.0
-
-    @property
-    def movable(self):
-        return self.type != 'fixed'
-
-
-@dataclass(frozen=True)
-class TransmissionJoint:
-    name: str
-    hardware_interfaces: Tuple[str, ...]
-
-
-@dataclass(frozen=True)
-class Actuator:
-    name: str
-    mechanical_reduction: Optional[float] = None
-    hardware_interfaces: Tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class Transmission:
-    name: str
-    type: str
-    joints: Tuple[TransmissionJoint, ...]
-    actuators: Tuple[Actuator, ...]
-
-
-def _first(params, tag, default=None):
-    for key, value in params:
-        if key == tag:
-            return value
-    return default
-
-
-@dataclass(frozen=True)
-class Plugin:
-    """A <plugin>; `params` are its leaf elements as (path, text) in file order (duplicates kept,
-    nested tags as 'a/b')."""
-    name: str
-    filename: str
-    params: Tuple[Tuple[str, str], ...] = ()
-
-    def get(self, tag, default=None):
-        """Text of the first `tag` (a path like 'a/b' for nested tags)."""
-        return _first(self.params, tag, default)
-
-    def get_all(self, tag):
-        return [value for key, value in self.params if key == tag]
-
-
-@dataclass(frozen=True)
-class Sensor:
-    """A <sensor> inside <gazebo reference>; `values` as in Plugin.params (without its plugins)."""
-    name: str
-    type: str
-    values: Tuple[Tuple[str, str], ...] = ()
-    plugins: Tuple[Plugin, ...] = ()
-
-    def get(self, tag, default=None):
-        return _first(self.values, tag, default)
-
-
-@dataclass(frozen=True)
-class GazeboElement:
-    """One <gazebo> (reference None = model level): its simple properties (kp, mu1, material, ...)
-    as (path, text), its plugins and sensors."""
-    reference: Optional[str]
-    properties: Tuple[Tuple[str, str], ...] = ()
-    plugins: Tuple[Plugin, ...] = ()
-    sensors: Tuple[Sensor, ...] = ()
-
-    def get(self, tag, default=None):
-        return _first(self.properties, tag, default)
-
-
-@dataclass(frozen=True)
-class Model:
-    """A parsed robot: links and joints keyed by name, in file order."""
-    name: str
-    links: Dict[str, Link]
-    joints: Dict[str, Joint]
-    materials: Dict[str, Optional[Tuple[float, float, float, float]]] = field(default_factory=dict)
-    transmissions: Tuple[Transmission, ...] = ()
-    gazebo: Tuple[GazeboElement, ...] = ()
-
-    @property
-    def root_link(self):
-        children = {j.child for j in self.joints.values()}
-        roots = [name for name in self.links if name not in children]
-        return roots[0]
-
-    def parent_joint(self, link):
-        """The joint whose child is `link`, or None for the root."""
-        for joint in self.joints.values():
-            if joint.child == link:
-                return joint
-        return None
-
-    def child_joints(self, link):
-        return [j for j in self.joints.values() if j.parent == link]
-
-    def movable_joints(self):
-        """Names of the non-fixed joints, in file order."""
-        return [j.name for j in self.joints.values() if j.movable]
-
-    def actuated_joints(self):
-        """Names of the joints that a transmission drives, in transmission order."""
-        return [tj.name for t in self.transmissions for tj in t.joints]
-
-    def transmission_for(self, joint):
-        for t in self.transmissions:
-            if any(tj.name == joint for tj in t.joints):
-                return t
-        return None
-
-    def gazebo_properties(self, reference):
-        """Merged simple properties of all <gazebo reference=...> for one link (later ones win)."""
-        merged = {}
-        for g in self.gazebo:
-            if g.reference == reference:
-                merged.update(dict(g.properties))
-        return merged
-
-    def plugins(self, filename=None):
-        """Every <plugin> of every <gazebo> (model-level and in sensors), optionally by filename."""
-        found = []
-        for g in self.gazebo:
-            found.extend(g.plugins)
-            for s in g.sensors:
-                found.extend(s.plugins)
-        return [p for p in found if filename is None or p.filename == filename]
-
-    def sensors(self, type=None):
-        """(reference link, Sensor) pairs, optionally of one sensor type."""
-        return [(g.reference, s) for g in self.gazebo for s in g.sensors
-                if type is None or s.type == type]
-
-    @property
-    def total_mass(self):
-        return sum(l.inertial.mass for l in self.links.values() if l.inertial is not None)
 
 
 # --- parsing -------------------------------------------------------------------------------------
@@ -327,12 +112,13 @@ def _joint(elem):
         lim = Limit(get('lower', '0'), get('upper', '0'), get('effort', None),
                     get('velocity', None))
     dynamics = elem.find('dynamics')
-    dyn = (lambda k: 0.0) if dynamics is None else (
-        lambda k: _float(dynamics.get(k, '0'), '%s dynamics %s' % (where, k)))
+    dyn = None if dynamics is None else Dynamics(
+        *(_float(dynamics.get(k, '0'), '%s dynamics %s' % (where, k))
+          for k in ('damping', 'friction')))
     return Joint(name, jtype, _attr(parent, 'link', where), _attr(child, 'link', where),
                  _pose(elem, where),
                  _floats(axis.get('xyz'), 3, where + ' axis') if axis is not None else (1.0, 0.0, 0.0),
-                 lim, dyn('damping'), dyn('friction'))
+                 lim, dyn)
 
 
 def _transmission(elem):
@@ -418,7 +204,14 @@ def _check_tree(links, joints):
 
 
 def parse_urdf(text, source='<string>'):
-    """Parse URDF XML text into a Model; GurdyError (prefixed with `source`) on bad input."""
+    """Parse URDF XML text (str or bytes) into a Model; GurdyError (prefixed with `source`) on
+    bad input."""
+    return parse_urdf_tree(text, source)[0]
+
+
+def parse_urdf_tree(text, source='<string>'):
+    """(Model, the parsed <robot> element): for a caller that rewrites the XML it read (the
+    simulator's loader), so that one reading gives both."""
     try:
         root = ET.fromstring(text)
     except ET.ParseError as exc:
@@ -438,7 +231,7 @@ def parse_urdf(text, source='<string>'):
                 if tj.name not in joints:
                     raise GurdyError('transmission %s drives unknown joint %s' % (t.name, tj.name))
         return Model(_attr(root, 'name', 'robot'), links, joints, materials, transmissions,
-                     tuple(_gazebo(e) for e in root.findall('gazebo')))
+                     tuple(_gazebo(e) for e in root.findall('gazebo'))), root
     except GurdyError as exc:
         raise GurdyError('%s: %s' % (source, exc)) from None
 
