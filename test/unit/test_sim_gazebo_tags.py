@@ -1,8 +1,8 @@
-"""gazebo_tags: surface tags, plugins (ros_control, IMU, p3d, camera) and the warnings list."""
+"""gazebo_tags (on the description reader's records): surface tags, plugins (ros_control, IMU, p3d, camera) and the warnings list."""
 
 import pytest
-from lxml import etree
 
+from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.gazebo_tags import parse_gazebo_tags
 
@@ -12,7 +12,7 @@ COURSE = COURSE_FIXTURE
 
 
 def tags_of(xml, model='m', namespace=None):
-    return parse_gazebo_tags(etree.fromstring(xml), model, namespace)
+    return parse_gazebo_tags(parse_urdf(xml), model, namespace)
 
 
 def robot(*body):

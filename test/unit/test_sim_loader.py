@@ -34,7 +34,7 @@ def test_not_a_robot():
 def test_joint_to_unknown_link():
     xml = ('<robot name="x"><link name="a"/><joint name="j" type="fixed"><parent link="a"/>'
            '<child link="b"/></joint></robot>')
-    with pytest.raises(GurdyError, match="joint 'j' refers to an unknown link"):
+    with pytest.raises(GurdyError, match='^unparsable URDF: joint j refers to unknown link b$'):
         parse_urdf(xml)
 
 

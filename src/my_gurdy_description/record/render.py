@@ -14,7 +14,6 @@ import numpy as np
 import pybullet as p
 from PIL import Image, ImageDraw
 
-from my_gurdy_description.description.urdf_model import load_urdf
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim import urdf_loader
 from my_gurdy_description.sim_math import tilt_from_quaternion
@@ -29,9 +28,12 @@ class Replay:
     """A pybullet DIRECT client holding the robot of `urdf_path` on a checkered ground."""
 
     def __init__(self, urdf_path):
-        self.model = load_urdf(urdf_path)
-        with open(urdf_path, encoding='utf-8') as f:
-            parsed = urdf_loader.parse_urdf(f.read())
+        try:
+            with open(urdf_path, encoding='utf-8') as f:
+                parsed = urdf_loader.parse_urdf(f.read())
+        except OSError as exc:
+            raise GurdyError('cannot read %s: %s' % (urdf_path, exc.strerror)) from None
+        self.model = parsed.model
         self.cid = p.connect(p.DIRECT)
         if self.cid < 0:
             raise GurdyError('cannot connect to pybullet')

@@ -2,15 +2,17 @@
 
 `parse_urdf(xml)` does what Gazebo's spawn path does before the physics sees the model:
 
-* parses the XML (lxml; an unparsable text -> GurdyError "unparsable URDF: ...");
+* reads the text with the package's one URDF reader (description/urdf_model.py): any malformed
+  text -> GurdyError "unparsable URDF: ...";
 * resolves every `package://pkg/path` with rospkg (unknown package -> GurdyError
   "package 'pkg' not found (package://pkg/path)") and `file://` URIs;
-* reads the `<gazebo>` extensions (`gazebo_tags.parse_gazebo_tags`) and strips them, with the
-  `<transmission>` elements, from the text pybullet gets;
+* interprets the `<gazebo>` records (`gazebo_tags.parse_gazebo_tags`) and strips the
+  `<gazebo>` and `<transmission>` elements from the text pybullet gets;
 * gives every link without `<inertial>` a tiny mass and inertia (config/sim.yaml massless_link):
   pybullet would make it 1 kg with unit inertia, Gazebo lumps it into its fixed-joint child;
 * builds the joint table: one `JointData` per non-fixed joint (URDF order) with the URDF limits
-  and the transmission's interface (None = no transmission = not actuated, a passive joint).
+  and the transmission's interface, read as gazebo_ros_control reads transmissions (None = no
+  transmission = not actuated, a passive joint).
 
 `written(parsed)` is a context manager yielding the temporary file pybullet loads (removed after).
 """
@@ -19,19 +21,17 @@ import logging
 import math
 import os
 import tempfile
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
 
-from lxml import etree
-
 from ..control.hardware import INTERFACES, JointData
+from ..description.urdf_model import MOVING_JOINT_TYPES, Model, parse_urdf_tree
 from ..errors import GurdyError
 from .gazebo_tags import GazeboTags, parse_gazebo_tags
 from .params import sim_params
 
 LOG = logging.getLogger(__name__)
-MOVING_JOINT_TYPES = ('revolute', 'continuous', 'prismatic')
-KNOWN_JOINT_TYPES = MOVING_JOINT_TYPES + ('fixed', 'floating', 'planar')
 
 
 @dataclass
@@ -48,6 +48,7 @@ class ParsedUrdf:
     joint_dynamics: Dict[str, Tuple[float, float]]  # joint -> (damping, friction), if given
     urdf_mass: float                            # sum of the URDF's <mass> values
     massless_links: List[str]                   # links given massless_link's tiny mass
+    model: Model = None                         # the description reader's record of the URDF
     warnings: List[str] = field(default_factory=list)
 
     @property
@@ -88,172 +89,96 @@ class PackageResolver:
 _DEFAULT_RESOLVER = PackageResolver()
 
 
-# ------------------------------------------------------------------------------------- parsing
-def _parse_xml(xml_text):
-    if isinstance(xml_text, str):
-        xml_bytes = xml_text.encode('utf-8')
-    else:
-        xml_bytes = xml_text
-    try:
-        root = etree.fromstring(xml_bytes, etree.XMLParser(remove_comments=True))
-    except etree.XMLSyntaxError as e:
-        raise GurdyError('unparsable URDF: %s' % e) from None
-    if root.tag != 'robot':
-        raise GurdyError('unparsable URDF: root element is <%s>, expected <robot>' % root.tag)
-    return root
+# ------------------------------------------------------------------------------ interpretation
+def _transmissions(model, warnings):
+    """joint name -> interface ('effort' | 'position' | 'velocity'), as gazebo_ros_control reads
+    transmissions (one joint each; the joint's <hardwareInterface>, else the actuator's)."""
+    result = {}
+    for tr in model.transmissions:
+        if len(tr.joints) != 1:
+            warnings.append("transmission '%s' has %d joints: gazebo_ros_control supports one "
+                            "(skipped)" % (tr.name, len(tr.joints)))
+            continue
+        joint = tr.joints[0]
+        names = list(joint.hardware_interfaces)
+        if not names:
+            names = [h for a in tr.actuators for h in a.hardware_interfaces]
+            if names:
+                warnings.append("transmission '%s': <hardwareInterface> in <actuator> is "
+                                "deprecated (put it in <joint>)" % tr.name)
+        if not names:
+            warnings.append("transmission '%s' has no <hardwareInterface> (skipped)" % tr.name)
+            continue
+        name = names[0]
+        if name not in INTERFACES:
+            warnings.append("transmission '%s': hardware interface '%s' is not supported "
+                            "(joint not actuated)" % (tr.name, name))
+            continue
+        if '/' not in name:
+            warnings.append("transmission '%s': bare '%s' is deprecated (use "
+                            "hardware_interface/%s)" % (tr.name, name, name))
+        if model.joints[joint.name].type not in MOVING_JOINT_TYPES:
+            warnings.append("transmission for %s joint '%s' (skipped)"
+                            % (model.joints[joint.name].type, joint.name))
+            continue
+        result[joint.name] = INTERFACES[name]
+    return result
 
 
-def _num(element, attr, default, what):
-    text = element.get(attr) if element is not None else None
-    if text is None:
-        return default
-    try:
-        return float(text)
-    except ValueError:
-        raise GurdyError('unparsable URDF: %s %s=%r is not a number' % (what, attr, text)) \
-            from None
-
-
-def _link_mass(link):
-    inertial = link.find('inertial')
-    if inertial is None:
-        return None
-    return _num(inertial.find('mass'), 'value', 0.0, "link '%s' <mass>" % link.get('name'))
+def _joint_data(joint, interface):
+    data = JointData(name=joint.name, type=joint.type, interface=interface)
+    if joint.limit is not None:
+        if joint.type != 'continuous':
+            data.lower, data.upper = joint.limit.lower, joint.limit.upper
+        data.effort_limit = joint.limit.effort
+        data.velocity_limit = joint.limit.velocity
+    return data
 
 
 def _add_tiny_inertial(link, mass, inertia):
     for old in link.findall('inertial'):
         link.remove(old)
-    inertial = etree.SubElement(link, 'inertial')
-    etree.SubElement(inertial, 'origin', xyz='0 0 0', rpy='0 0 0')
-    etree.SubElement(inertial, 'mass', value=repr(mass))
-    etree.SubElement(inertial, 'inertia', ixx=repr(inertia), iyy=repr(inertia),
-                     izz=repr(inertia), ixy='0', ixz='0', iyz='0')
-
-
-def _transmissions(robot, warnings):
-    """joint name -> interface ('effort' | 'position' | 'velocity'), as gazebo_ros_control reads
-    transmissions (one joint each; the joint's <hardwareInterface>, else the actuator's)."""
-    result = {}
-    for tr in robot.findall('transmission'):
-        joints = tr.findall('joint')
-        if len(joints) != 1:
-            warnings.append("transmission '%s' has %d joints: gazebo_ros_control supports one "
-                            "(skipped)" % (tr.get('name'), len(joints)))
-            continue
-        joint = joints[0]
-        names = [h.text.strip() for h in joint.findall('hardwareInterface') if h.text]
-        if not names:
-            names = [h.text.strip() for h in tr.findall('actuator/hardwareInterface') if h.text]
-            if names:
-                warnings.append("transmission '%s': <hardwareInterface> in <actuator> is "
-                                "deprecated (put it in <joint>)" % tr.get('name'))
-        if not names:
-            warnings.append("transmission '%s' has no <hardwareInterface> (skipped)"
-                            % tr.get('name'))
-            continue
-        name = names[0]
-        if name not in INTERFACES:
-            warnings.append("transmission '%s': hardware interface '%s' is not supported "
-                            "(joint not actuated)" % (tr.get('name'), name))
-            continue
-        if '/' not in name:
-            warnings.append("transmission '%s': bare '%s' is deprecated (use "
-                            "hardware_interface/%s)" % (tr.get('name'), name, name))
-        result[joint.get('name')] = INTERFACES[name]
-    return result
-
-
-def _joint_data(joint, jtype, interface):
-    limit = joint.find('limit')
-    what = "joint '%s' <limit>" % joint.get('name')
-    data = JointData(name=joint.get('name'), type=jtype, interface=interface)
-    if limit is not None:
-        if jtype != 'continuous':
-            data.lower = _num(limit, 'lower', 0.0, what)
-            data.upper = _num(limit, 'upper', 0.0, what)
-        data.effort_limit = _num(limit, 'effort', 0.0, what)
-        data.velocity_limit = _num(limit, 'velocity', 0.0, what)
-    elif jtype != 'continuous':
-        raise GurdyError("unparsable URDF: %s joint '%s' needs a <limit>"
-                         % (jtype, joint.get('name')))
-    return data
+    inertial = ET.SubElement(link, 'inertial')
+    ET.SubElement(inertial, 'origin', xyz='0 0 0', rpy='0 0 0')
+    ET.SubElement(inertial, 'mass', value=repr(mass))
+    ET.SubElement(inertial, 'inertia', ixx=repr(inertia), iyy=repr(inertia), izz=repr(inertia),
+                  ixy='0', ixz='0', iyz='0')
 
 
 def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -> ParsedUrdf:
     """Parse and prepare a URDF (see the module docstring). `model_name` (default the robot's
     name) is gazebo_ros_control's default namespace; `robot_namespace` overrides every plugin's."""
-    robot = _parse_xml(xml_text)
+    model, robot = parse_urdf_tree(xml_text, 'unparsable URDF')
     resolver = resolver or _DEFAULT_RESOLVER
     params = sim_params()['massless_link']
     warnings = []
-    name = robot.get('name') or 'robot'
-    model_name = model_name or name
-
-    links = [e.get('name') for e in robot.findall('link')]
-    if not links:
-        raise GurdyError('unparsable URDF: no <link>')
-    if len(set(links)) != len(links):
-        raise GurdyError('unparsable URDF: duplicate link names')
-    parents, joint_children, joint_types, joint_elems = {}, {}, {}, []
-    for joint in robot.findall('joint'):
-        jname, jtype = joint.get('name'), joint.get('type')
-        if jtype not in KNOWN_JOINT_TYPES:
-            raise GurdyError("unparsable URDF: joint '%s' has type %r" % (jname, jtype))
-        parent, child = joint.find('parent'), joint.find('child')
-        if parent is None or child is None:
-            raise GurdyError("unparsable URDF: joint '%s' needs <parent> and <child>" % jname)
-        p, c = parent.get('link'), child.get('link')
-        if p not in links or c not in links:
-            raise GurdyError("unparsable URDF: joint '%s' refers to an unknown link" % jname)
-        if c in parents:
-            raise GurdyError("unparsable URDF: link '%s' has two parents" % c)
-        parents[c] = p
-        joint_children[jname] = c
-        joint_types[jname] = jtype
-        joint_elems.append(joint)
-    roots = [l for l in links if l not in parents]
-    if len(roots) != 1:
-        raise GurdyError('unparsable URDF: expected one root link, found %d' % len(roots))
-
-    gazebo = parse_gazebo_tags(robot, model_name, robot_namespace)
-    interfaces = _transmissions(robot, warnings)
-    for jname in interfaces:
-        if jname not in joint_types:
-            warnings.append("transmission for unknown joint '%s' (skipped)" % jname)
-        elif joint_types[jname] not in MOVING_JOINT_TYPES:
-            warnings.append("transmission for %s joint '%s' (skipped)"
-                            % (joint_types[jname], jname))
+    gazebo = parse_gazebo_tags(model, model_name or model.name, robot_namespace)
+    interfaces = _transmissions(model, warnings)
 
     joints, dynamics = [], {}
-    for joint in joint_elems:
-        jname, jtype = joint.get('name'), joint.get('type')
-        if jtype in ('floating', 'planar'):
+    for joint in model.joints.values():
+        if joint.type in ('floating', 'planar'):
             warnings.append("%s joint '%s' is not supported by pybullet (treated as fixed)"
-                            % (jtype, jname))
+                            % (joint.type, joint.name))
             continue
-        if jtype == 'fixed':
+        if joint.type == 'fixed':
             continue
-        joints.append(_joint_data(joint, jtype, interfaces.get(jname)))
-        dyn = joint.find('dynamics')
-        if dyn is None:
-            continue   # the simulator's joints.default_friction_share applies (config/sim.yaml)
-        dynamics[jname] = (_num(dyn, 'damping', 0.0, "joint '%s' <dynamics>" % jname),
-                           _num(dyn, 'friction', 0.0, "joint '%s' <dynamics>" % jname))
+        joints.append(_joint_data(joint, interfaces.get(joint.name)))
+        if joint.dynamics is not None:  # else joints.default_friction_share (config/sim.yaml)
+            dynamics[joint.name] = (joint.dynamics.damping, joint.dynamics.friction)
 
     urdf_mass, massless = 0.0, []
-    for link in robot.findall('link'):
-        lname = link.get('name')
-        mass = _link_mass(link)
-        if mass is not None and mass > 0:
-            urdf_mass += mass
+    elements = {e.get('name'): e for e in robot.findall('link')}
+    for link in model.links.values():
+        if link.inertial is not None and link.inertial.mass > 0:
+            urdf_mass += link.inertial.mass
             continue
-        massless.append(lname)
-        _add_tiny_inertial(link, params['mass'], params['inertia'])
-        parent_joint = next((j for j, c in joint_children.items() if c == lname), None)
-        if parent_joint is not None and joint_types[parent_joint] != 'fixed':
+        massless.append(link.name)
+        _add_tiny_inertial(elements[link.name], params['mass'], params['inertia'])
+        parent = model.parent_joint(link.name)
+        if parent is not None and parent.type != 'fixed':
             warnings.append("link '%s' has no mass and a moving joint: Gazebo drops such a "
-                            "link, here it gets %g kg" % (lname, params['mass']))
+                            "link, here it gets %g kg" % (link.name, params['mass']))
 
     for mesh in robot.iter('mesh'):
         uri = mesh.get('filename')
@@ -267,9 +192,11 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             robot.remove(element)
 
     return ParsedUrdf(
-        name=name, xml=etree.tostring(robot, encoding='unicode'), joints=joints, gazebo=gazebo,
-        links=links, root_link=roots[0], parents=parents, joint_children=joint_children,
-        joint_dynamics=dynamics, urdf_mass=urdf_mass, massless_links=massless,
+        name=model.name, xml=ET.tostring(robot, encoding='unicode'), joints=joints,
+        gazebo=gazebo, links=list(model.links), root_link=model.root_link,
+        parents={j.child: j.parent for j in model.joints.values()},
+        joint_children={j.name: j.child for j in model.joints.values()},
+        joint_dynamics=dynamics, urdf_mass=urdf_mass, massless_links=massless, model=model,
         warnings=warnings + gazebo.warnings)
 
 
