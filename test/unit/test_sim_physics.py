@@ -1,13 +1,16 @@
 """Gurdy's physical behaviour in the simulator, with the course's controllers (effort
-JointPositionController, pid p 3 i 1 d 0) on urdf/gurdy.urdf (or the course fixture):
-standing drift, step responses, the course's hop, determinism."""
+JointPositionController, pid p 3 i 1 d 0) on urdf/gurdy.urdf: standing drift, step responses,
+the joint mover's init and hop sequence, determinism."""
 import pybullet as p
 import pytest
 
-from my_gurdy_description.sim.rig import (LOWER, UPPER, GurdyRig, gurdy_urdf_text,
-                                          hop_session, standing_drift, with_joint_friction)
+from my_gurdy_description.sim.rig import (GurdyRig, gurdy_urdf_text, hop_session, standing_drift,
+                                          step_cases, step_response, with_joint_friction)
 
 URDF = gurdy_urdf_text()
+ROLES = {'upper': ['head_upperlegM%d_joint' % n for n in (1, 2, 3)],
+         'lower': ['upperlegM%d_lowerlegM%d_joint' % (n, n) for n in (1, 2, 3)]}
+UPPER, LOWER = ROLES['upper'], ROLES['lower']
 
 
 def test_stands_on_its_three_feet_and_drifts_under_5mm_per_minute():
@@ -37,21 +40,19 @@ def test_default_spawn_height_lands_on_the_feet():
         rig.close()
 
 
-@pytest.mark.parametrize('targets', [
-    {'head_upperlegM1_joint': -1.0},
-    {j: -1.55 for j in UPPER},
-    {j: -1.55 for j in LOWER},
-], ids=['upperM1 to -1.0', 'upper legs to -1.55', 'lower legs to -1.55'])
-def test_step_responses_arrive_within_half_a_second(targets):
+def test_the_rig_moves_the_movers_roles():
     rig = GurdyRig()
     try:
-        rig.run(0.5)
-        move = rig.move(targets, tolerance=0.1, timeout=2.0)
-        assert move.arrived and move.duration <= 0.5, move
-        rig.run(0.5)
-        assert max(rig.errors(targets).values()) < 0.1        # and holds it
+        assert {k: list(v) for k, v in rig.planner().roles.items()} == ROLES
     finally:
         rig.close()
+
+
+@pytest.mark.parametrize('label', list(step_cases(ROLES)))
+def test_step_responses_arrive_within_half_a_second(label):
+    move, held = step_response(step_cases(ROLES)[label], hold=0.5)
+    assert move.arrived and move.duration <= 0.5, move.describe()
+    assert held < 0.1        # and holds it
 
 
 def check_session(session, max_move):
@@ -63,13 +64,12 @@ def check_session(session, max_move):
     return upright
 
 
-@pytest.mark.parametrize('pattern', ['course', 'issue'])
-def test_course_hop_with_servo_friction(pattern):
+def test_course_hop_with_servo_friction():
     """15 hops for c = 0.2, 0.45, 0.7 with <dynamics friction="0.05"/> on the joints (the
     servo friction recommended for the URDF; the simulator honours URDF <dynamics>)."""
     xml = URDF if '<dynamics' in URDF else with_joint_friction(URDF)
     for c in (0.2, 0.45, 0.7):
-        upright = check_session(hop_session(15, change=c, pattern=pattern, urdf_xml=xml), 0.5)
+        upright = check_session(hop_session(15, change=c, urdf_xml=xml), 0.5)
         assert upright >= 0.95, (c, upright)
 
 
@@ -78,7 +78,7 @@ def test_course_hop_without_joint_friction_keeps_going():
     and Gurdy never ends upside down; the slowest move (lower legs lifting the body from lying
     flat) takes ~0.58 s and the upright share drops for large c (see the report)."""
     for c in (0.2, 0.7):
-        check_session(hop_session(15, change=c, pattern='course', urdf_xml=URDF), 1.0)
+        check_session(hop_session(15, change=c, urdf_xml=URDF), 1.0)
 
 
 def trajectory(rig, steps=1500):
