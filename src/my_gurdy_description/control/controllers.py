@@ -19,6 +19,7 @@ from typing import NamedTuple
 from ..errors import GurdyError
 from .angles import shortest_angular_distance, shortest_angular_distance_with_large_limits
 from .hardware import INTERFACE_NAMES
+from .bank import BankPid
 from .pid import pid_from_params
 
 BASE_CLASS = 'controller_interface::ControllerBase'
@@ -80,6 +81,13 @@ class Controller:
     def stopping(self, time):
         pass
 
+    def release(self):
+        """The controller is unloaded: give back what it holds (see EffortJointPositionController)."""
+
+    # True when the world's ControlBank updates this controller (the manager then leaves its
+    # update() out of the per-controller calls)
+    vectorised = False
+
     def _reject(self, value):
         if is_finite(value):
             return False
@@ -126,21 +134,37 @@ class EffortJointPositionController(Controller):
     (the same as upstream's clamping in every update, the limits being fixed); the error is
     shortest_angular_distance_with_large_limits (revolute), shortest_angular_distance
     (continuous) or linear (prismatic). starting() holds the current (clamped) position and
-    resets the PID. Every 10th update a JointStateSnapshot goes to `on_state`."""
+    resets the PID. Every 10th update a JointStateSnapshot goes to `on_state` (when
+    `state_wanted` is None or returns true).
+
+    On a simulated robot (a hardware whose `bank` is a control.bank.ControlBank) the target, the
+    gains and the PID state live in the bank, which updates every such controller of every robot
+    in one call per step (`vectorised`); `pid` is then a bank.BankPid. Elsewhere (any other
+    RobotHW) update() computes here, with pid.Pid: the same operations, bit for bit."""
     TYPE = 'effort_controllers/JointPositionController'
     INTERFACE = INTERFACE_NAMES['effort']
 
     def _init(self, params, namespace, hw):
         joint_name = _joint_param(params, namespace)
-        self.pid = pid_from_params(params.get('pid'), namespace + '/pid')
+        pid = pid_from_params(params.get('pid'), namespace + '/pid')
         self.joint = _command_joint(hw, joint_name, self.INTERFACE)
         self.resources = [joint_name]
         self._kind = {'revolute': 0, 'continuous': 1}.get(self.joint.type, 2)
         self._limited = self.joint.type in ('revolute', 'prismatic')
-        self._command = (self.enforce_joint_limits(self.joint.position), 0.0, False)
         self.loop_count = 0
-        self.snapshot = None
+        self._snapshot = None
         self.on_state = None
+        self.state_wanted = None
+        bank = getattr(hw, 'bank', None)
+        self._bank = bank
+        if bank is not None:
+            self._slot = bank.add_slot(self, hw.bank_columns, self.joint, self._kind, pid.gains)
+            self.pid = BankPid(bank, self._slot)
+            self.vectorised = True
+            bank.set_target(self._slot, self.enforce_joint_limits(self.joint.position))
+        else:
+            self.pid = pid
+            self._command = (self.enforce_joint_limits(self.joint.position), 0.0, False)
 
     def enforce_joint_limits(self, command):
         j = self.joint
@@ -156,21 +180,44 @@ class EffortJointPositionController(Controller):
         if self._reject(position) or (velocity is not None and self._reject(velocity)):
             return False
         position = self.enforce_joint_limits(float(position))
-        if velocity is None:
+        velocity = None if velocity is None else float(velocity)
+        if self._bank is not None:
+            self._bank.set_target(self._slot, position, velocity)
+        elif velocity is None:
             self._command = (position, 0.0, False)
         else:
-            self._command = (position, float(velocity), True)
+            self._command = (position, velocity, True)
         return True
 
     @property
     def command(self):
+        if self._bank is not None:
+            return self._bank.target(self._slot)
         return self._command[0]
 
     def starting(self, time):
-        self._command = (self.enforce_joint_limits(self.joint.take_hold_position()), 0.0, False)
-        self.pid.reset()
+        hold = self.enforce_joint_limits(self.joint.take_hold_position())
+        if self._bank is not None:
+            self._bank.set_target(self._slot, hold)
+            self.pid.reset()
+            self._bank.set_active(self._slot, True)
+        else:
+            self._command = (hold, 0.0, False)
+            self.pid.reset()
+
+    def stopping(self, time):
+        if self._bank is not None:
+            self._bank.set_active(self._slot, False)
+
+    def release(self):
+        if self._bank is not None:
+            self._bank.remove_slot(self._slot)
 
     def update(self, time, period):
+        if self._bank is not None:        # called directly (the loop uses bank.compute())
+            if self._bank.update_slot(self._slot, time, period):
+                self.state_updated()
+            return
         position, velocity, has_velocity = self._command
         joint = self.joint
         current = joint.position
@@ -189,11 +236,28 @@ class EffortJointPositionController(Controller):
         joint.command = effort
         if self.loop_count % STATE_EVERY == 0:
             g = self.pid.gains
-            self.snapshot = JointStateSnapshot(time, position, current, joint.velocity, error,
-                                               period, effort, g.p, g.i, g.d, g.i_max, g.antiwindup)
-            if self.on_state is not None:
-                self.on_state(self.snapshot)
+            self._snapshot = JointStateSnapshot(time, position, current, joint.velocity, error,
+                                                period, effort, g.p, g.i, g.d, g.i_max,
+                                                g.antiwindup)
+            if self.on_state is not None and (self.state_wanted is None or self.state_wanted()):
+                self.on_state(self._snapshot)
         self.loop_count += 1
+
+    @property
+    def snapshot(self):
+        """The JointStateSnapshot of the last 10th update (None before the first update)."""
+        if self._bank is not None and self._snapshot is None and self._bank_snapped:
+            self._snapshot = JointStateSnapshot(*self._bank.snapshot_values(self._slot))
+        return self._snapshot
+
+    _bank_snapped = False
+
+    def state_updated(self):
+        """The bank made a snapshot update: the state callback, if wanted."""
+        self._snapshot = None
+        self._bank_snapped = True
+        if self.on_state is not None and (self.state_wanted is None or self.state_wanted()):
+            self.on_state(self.snapshot)
 
 
 class ForwardCommandController(Controller):
@@ -299,6 +363,8 @@ class EffortJointGroupPositionController(Controller):
             self.members.append(member)
         self.resources = list(names)
         self.wrong_size = 0
+        self.vectorised = all(m.vectorised for m in self.members)
+        self._bank = self.members[0]._bank if self.vectorised else None
 
     def set_command(self, positions):
         """All targets at once; False (nothing changed) for a wrong length or a non-finite value."""
@@ -307,6 +373,11 @@ class EffortJointGroupPositionController(Controller):
             return False
         if any(self._reject(v) for v in positions):
             return False
+        if self._bank is not None:       # one swap: the loop sees all targets or none
+            self._bank.set_targets([m._slot for m in self.members],
+                                   [m.enforce_joint_limits(float(v))
+                                    for m, v in zip(self.members, positions)])
+            return True
         for member, value in zip(self.members, positions):
             member.set_command(value)
         return True
@@ -314,6 +385,14 @@ class EffortJointGroupPositionController(Controller):
     def starting(self, time):
         for member in self.members:
             member.starting(time)
+
+    def stopping(self, time):
+        for member in self.members:
+            member.stopping(time)
+
+    def release(self):
+        for member in self.members:
+            member.release()
 
     def update(self, time, period):
         for member in self.members:

@@ -81,6 +81,9 @@ class ControllerManager:
         self._lock = threading.RLock()
         self._switch_lock = threading.Lock()
         self._active = ()
+        self._calls = ()           # the running controllers that the bank does not update
+        self._bank = getattr(hw, 'bank', None)
+        self._bank_row = hw.bank_columns.row if self._bank is not None else None
         self._pending = None
         self._reset_requested = False
         self._closed = False
@@ -143,6 +146,7 @@ class ControllerManager:
                 return self._fail("Could not unload controller with name '%s' because it is "
                                   "still running" % name)
             del self._controllers[name]
+            controller.release()
             if self.on_unload is not None:
                 self.on_unload(controller)
             return True
@@ -246,10 +250,25 @@ class ControllerManager:
             for c in self._active:
                 c.stopping(time)
                 c.starting(time)
-        for c in self._active:
+        for c in self._calls:
             c.update(time, period)
-        if self._pending is not None:
+        bank = self._bank
+        if bank is not None:
+            # the bank updates the vectorised controllers after every robot's hooks ran; a
+            # switch is carried out after that, as upstream does after the updates
+            bank.mark_due(self._bank_row, time, period)
+            if self._pending is not None:
+                bank.after_compute.append(lambda: self._apply_switch(time))
+        elif self._pending is not None:
             self._apply_switch(time)
+
+    def switch_now(self, start, stop, time, strictness=STRICT):
+        """request_switch carried out at once (the caller holds the loop still); True when done."""
+        request = self.request_switch(start, stop, strictness)
+        if request is None:
+            return False
+        self._apply_switch(time)
+        return request.done.is_set()
 
     def _apply_switch(self, time):
         with self._switch_lock:
@@ -264,6 +283,7 @@ class ControllerManager:
                 c.starting(time)
                 c.state = RUNNING
             self._active = tuple(c for c in self._controllers.values() if c.state == RUNNING)
+            self._calls = tuple(c for c in self._active if not c.vectorised)
             request.done.set()
 
     # -- helpers -----------------------------------------------------------------------------

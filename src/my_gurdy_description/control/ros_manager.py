@@ -126,6 +126,7 @@ def _attach_effort_position(controller, io, _root):
              msg.command, msg.p, msg.i, msg.d, msg.i_clamp, msg.antiwindup) = s[1:]
             pub.publish(msg)
     controller.on_state = on_state
+    controller.state_wanted = lambda: bool(impl.connections)   # no snapshot built for nobody
 
 
 def _attach_forward(controller, io, _root):

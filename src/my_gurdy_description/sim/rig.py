@@ -95,8 +95,8 @@ class GurdyRig:
         self.sample_every = 0
 
     def _update(self, time, period):
-        for c in self._list:
-            c.update(time, period)
+        # as the controller manager does: the world's bank updates the six controllers
+        self.world.bank.mark_due(self.robot.hw.bank_columns.row, time, period)
 
     def restart_controllers(self):
         for c in self._list:

@@ -27,7 +27,8 @@ import math
 import pybullet as p
 
 from .. import sim_math
-from ..control.hardware import RobotHW
+from ..control import bank
+from ..control.hardware import JointData, RobotHW
 from ..errors import GurdyError
 from .urdf_loader import check_total_mass, written
 
@@ -71,19 +72,54 @@ def normalize_pose(pose):
     return xyz, tuple(v / n for v in rot)
 
 
+class BankJoint(JointData):
+    """An effort joint whose state and command live in the world's ControlBank columns (the
+    JointData interface; reads and writes go to the arrays the vectorised update uses)."""
+
+    def __init__(self, joint, bank, column):
+        for f in ('name', 'type', 'lower', 'upper', 'effort_limit', 'velocity_limit', 'interface',
+                  'hold_position'):
+            object.__setattr__(self, f, getattr(joint, f))
+        object.__setattr__(self, '_bank', bank)
+        object.__setattr__(self, '_column', column)
+        self.position, self.velocity = joint.position, joint.velocity
+        self.effort, self.command = joint.effort, joint.command
+
+    def _field(row):
+        def get(self):
+            return float(self._bank.J[row, self._column])
+
+        def put(self, value):
+            self._bank.J[row, self._column] = value
+        return property(get, put)
+
+    position = _field(bank.J_POS)
+    velocity = _field(bank.J_VEL)
+    effort = _field(bank.J_EFFORT)
+    command = _field(bank.J_CMD)
+    del _field
+
+
 class PybulletHW(RobotHW):
     """The RobotHW of one pybullet body: read() and write() as gazebo_ros_control's readSim /
-    writeSim (see the module docstring for the limits applied)."""
+    writeSim (see the module docstring for the limits applied). Its effort joints are columns of
+    the world's ControlBank (`bank`, `bank_columns`)."""
 
-    def __init__(self, robot, joints, time_step):
-        super().__init__(joints)
+    def __init__(self, robot, joints, time_step, control_bank):
+        effort = [j for j in joints if j.interface == 'effort']
+        self.bank = control_bank
+        self.bank_columns = control_bank.add_robot(effort)
+        handles = {j.name: BankJoint(j, control_bank, self.bank_columns.column[j.name])
+                   for j in effort}
+        super().__init__([handles.get(j.name, j) for j in joints])
         self._robot = robot
         self.time_step = time_step
         order = list(self.joints.values())
-        self._all = order
         self._effort = [j for j in order if j.interface == 'effort']
         self._position = [j for j in order if j.interface == 'position']
         self._velocity = [j for j in order if j.interface == 'velocity']
+        self._plain = [j for j in order if j.interface != 'effort']
+        self._all = self._effort + self._plain        # read order: the bank's columns first
         self._prev_pos_cmd = {j.name: None for j in self._position}
         self.bind()
 
@@ -95,7 +131,6 @@ class PybulletHW(RobotHW):
         self._effort_idx = [r.joint_index[j.name] for j in self._effort]
         self._position_idx = [r.joint_index[j.name] for j in self._position]
         self._velocity_idx = [r.joint_index[j.name] for j in self._velocity]
-        self._forces = [0.0] * len(self._effort)
 
     def reset(self):
         """Forget the position handles' previous commands and the applied efforts."""
@@ -110,39 +145,23 @@ class PybulletHW(RobotHW):
         if not self._all_idx:
             return
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)
-        for j, s in zip(self._all, states):
-            j.position = s[0]
-            j.velocity = s[1]
+        cols = self.bank_columns
+        n = cols.stop - cols.start
+        if n:
+            bank.read_states(self.bank.J, cols.start, states, n)
+        if self._plain:
+            for j, s in zip(self._plain, states[n:]):
+                j.position = s[0]
+                j.velocity = s[1]
 
     def write(self):
         """Apply every actuated joint's command for the next physics step."""
         if self._effort:
-            forces = self._forces
-            for k, j in enumerate(self._effort):
-                hi = j.effort_limit
-                lo = -hi
-                pos = j.position
-                if pos < j.lower:
-                    lo = 0.0
-                elif pos > j.upper:
-                    hi = 0.0
-                vel = j.velocity
-                vmax = j.velocity_limit
-                if vel < -vmax:
-                    lo = 0.0
-                elif vel > vmax:
-                    hi = 0.0
-                cmd = j.command
-                if cmd < lo:
-                    cmd = lo
-                elif cmd > hi:
-                    cmd = hi
-                elif cmd != cmd:          # NaN: never reaches the physics
-                    cmd = 0.0
-                j.effort = cmd
-                forces[k] = cmd
+            cols = self.bank_columns
+            self.bank.saturate(cols)
             p.setJointMotorControlArray(self._body, self._effort_idx, p.TORQUE_CONTROL,
-                                        forces=forces, physicsClientId=self._cid)
+                                        forces=self.bank.J[bank.J_EFFORT, cols.start:cols.stop].tolist(),
+                                        physicsClientId=self._cid)
         if self._position:
             self._write_position()
         if self._velocity:
@@ -214,7 +233,7 @@ class Robot:
             self.remove()
             raise GurdyError("model '%s' has no joint %s" % (name, ', '.join(map(repr, unknown))))
         self.spawn_joints = {j: float(v) for j, v in spawn_joints.items()}
-        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step)
+        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step, world.bank)
         self.joints = self.hw.joints
         self.reset_to_spawn()
 

@@ -1,15 +1,17 @@
 """The lockstep loop: World + robots + their control and sensor hooks (no ROS, no wall clock).
 
-One `step()` is, for every registered robot (as gazebo_ros_control's Update + the physics):
-    if a control hook is due:  hw.read(); fn(time, period) for each due hook
-    hw.write()                 (every step: efforts apply for one physics step, as ODE forces)
+One `step()` is (as gazebo_ros_control's Update for every robot, then the physics):
+    for every robot with a due control hook:  hw.read(); fn(time, period) for each due hook
+    world.bank.compute(): the position controllers of every robot whose controller manager
+                          ran, in one vectorised update (control/bank.py)
+    for every robot: hw.write()  (every step: efforts apply for one physics step, as ODE forces)
 then one physics step, then every due sensor hook: fn(time, reading) with the state after the
 step, stamped with the new time.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
 (GurdyError otherwise); a control hook with period None uses the robot's gazebo_ros_control
-<controlPeriod>, else the physics step. Hooks run in the order they were added. The lead's ROS
+<controlPeriod>, else the physics step. Hooks run in the order they were added. The server's ROS
 node paces this loop against the wall clock; here it runs as fast as it can.
 """
 import math
@@ -136,10 +138,12 @@ class Simulation:
         """Run n lockstep iterations (read -> control -> write -> physics -> sensors)."""
         world = self.world
         dt = world.time_step
+        bank = world.bank
         for _ in range(n):
             k = world.steps
             t = k * dt
-            for entry in self._entry_list:
+            entries = self._entry_list
+            for entry in entries:
                 controls = entry.controls
                 if controls:
                     read = False
@@ -150,6 +154,8 @@ class Simulation:
                                 read = True
                             hook.fn(t, hook.period)
                             hook.next_step += hook.every
+            bank.compute()          # every due position controller of every robot at once
+            for entry in entries:
                 entry.hw.write()
             world.step()
             if self._sensors:

@@ -15,6 +15,7 @@ from collections import OrderedDict
 
 import pybullet as p
 
+from ..control.bank import ControlBank
 from ..errors import GurdyError
 from .params import sim_params
 from .robot import Robot
@@ -59,6 +60,7 @@ class World:
         if self.client < 0:
             raise GurdyError('cannot connect to pybullet')
         self.models = OrderedDict()
+        self.bank = ControlBank()      # every robot's effort joints and position-controller PIDs
         self.steps = 0
         self._listeners = []
         self._setup()
@@ -138,6 +140,7 @@ class World:
         """Remove model `name` (GurdyError when there is none)."""
         robot = self.model(name)
         robot.remove()
+        self.bank.remove_robot(robot.hw.bank_columns)
         del self.models[name]
         self._emit('delete', robot)
 

@@ -1,0 +1,265 @@
+"""The vectorised position controllers (control/bank.py) against the scalar ones
+(controllers.EffortJointPositionController with pid.Pid): bit-identical efforts, PID states and
+whole simulated trajectories, for one robot and several, across switches, resets, velocity targets
+and group commands."""
+import math
+import random
+
+import numpy as np
+import pytest
+
+from my_gurdy_description.control import bank as bank_mod
+from my_gurdy_description.control.bank import ControlBank
+from my_gurdy_description.control.controllers import (EffortJointGroupPositionController,
+                                                      EffortJointPositionController)
+from my_gurdy_description.control.hardware import JointData, RobotHW
+from my_gurdy_description.control.manager import ControllerManager
+from my_gurdy_description.sim.robot import BankJoint
+from my_gurdy_description.sim.rig import COURSE_PID, DEFAULT_SPAWN_Z, gurdy_urdf_text
+from my_gurdy_description.sim.simulation import Simulation
+from my_gurdy_description.sim.world import World
+
+DT = 0.001
+GURDY = gurdy_urdf_text()
+
+
+class ScalarView(RobotHW):
+    """The same joints as a simulated robot's hardware, without its bank: controllers made on it
+    take the scalar path (their commands still reach the same joints)."""
+
+    def __init__(self, hw):
+        super().__init__(list(hw.joints.values()))
+
+
+def _bits(values):
+    return np.asarray(values, float).tobytes()
+
+
+# ------------------------------------------------------------------------------ random inputs
+def _random_joint(rng, n):
+    kind = rng.choice(['revolute', 'revolute', 'continuous', 'prismatic'])
+    lower = rng.uniform(-4.0, 1.0)
+    upper = lower + rng.choice([rng.uniform(0.1, 7.0), -0.5])   # some with lower > upper
+    return JointData('j%d' % n, kind, lower=lower, upper=upper, effort_limit=1.0,
+                     velocity_limit=0.005, interface='effort')
+
+
+def _random_gains(rng):
+    i_clamp = rng.choice([0.0, rng.uniform(0.01, 2.0)])
+    return {'p': rng.uniform(-2, 10), 'i': rng.choice([0.0, rng.uniform(-3, 3)]),
+            'd': rng.choice([0.0, rng.uniform(0, 0.5)]), 'i_clamp': i_clamp,
+            'antiwindup': rng.random() < 0.5}
+
+
+def test_random_updates_are_bit_identical_to_the_scalar_controller():
+    rng = random.Random(7)
+    joints = [_random_joint(rng, n) for n in range(40)]
+    params = [{'joint': j.name, 'pid': _random_gains(rng)} for j in joints]
+    scalar_hw = RobotHW([JointData(j.name, j.type, j.lower, j.upper, j.effort_limit,
+                                   j.velocity_limit, 'effort') for j in joints])
+    bank = ControlBank(capacity=2)            # grows while slots are added
+    cols = bank.add_robot(joints)
+
+    class BankHW(RobotHW):
+        pass
+    bank_hw = BankHW([BankJoint(j, bank, cols.column[j.name]) for j in joints])
+    bank_hw.bank, bank_hw.bank_columns = bank, cols
+    scalar, vector = [], []
+    for p in params:
+        a, b = EffortJointPositionController(), EffortJointPositionController()
+        a.init(p['joint'], p, scalar_hw)
+        b.init(p['joint'], p, bank_hw)
+        a.starting(0.0)
+        b.starting(0.0)
+        scalar.append(a)
+        vector.append(b)
+    assert all(v.vectorised for v in vector) and not any(s.vectorised for s in scalar)
+    for step in range(300):
+        dt = rng.choice([DT, DT, DT, 0.0, 0.004])
+        for n, (a, b) in enumerate(zip(scalar, vector)):
+            pos = rng.choice([rng.uniform(-7, 7), math.pi, -math.pi, 0.0, float('nan')])
+            vel = rng.uniform(-2, 2)
+            scalar_hw.joints[a.joint.name].position = pos
+            scalar_hw.joints[a.joint.name].velocity = vel
+            b.joint.position, b.joint.velocity = pos, vel
+            if rng.random() < 0.1:
+                target = rng.uniform(-8, 8)
+                velocity = rng.choice([None, rng.uniform(-1, 1)])
+                assert a.set_command(target, velocity) == b.set_command(target, velocity)
+        t = step * DT
+        for a in scalar:
+            a.update(t, dt)
+        bank.mark_due(cols.row, t, dt)
+        bank.compute()
+        for a, b in zip(scalar, vector):
+            pa, pb = a.pid, b.pid
+            assert _bits([a.joint.command, pa.p_error_last, pa.p_error, pa.i_error, pa.d_error,
+                          pa.cmd]) == _bits([b.joint.command, pb.p_error_last, pb.p_error,
+                                             pb.i_error, pb.d_error, pb.cmd]), (step, a.joint)
+            assert _bits([a.command]) == _bits([b.command])
+            if step % 10 == 0:
+                assert _bits(a.snapshot[:11]) == _bits(b.snapshot[:11])
+                assert a.snapshot.antiwindup == b.snapshot.antiwindup
+        if rng.random() < 0.05:                                  # a restart now and then
+            k = rng.randrange(len(scalar))
+            scalar[k].starting(t)
+            vector[k].starting(t)
+
+
+def test_a_direct_update_call_computes_at_once():
+    world = World()
+    try:
+        robot = world.spawn('g', GURDY, pose=((0, 0, 0.3), (0, 0, 0)))
+        joint = next(iter(robot.joints))
+        c = EffortJointPositionController()
+        c.init('c', {'joint': joint, 'pid': {'p': 2.0}}, robot.hw)
+        c.starting(0.0)
+        assert c.vectorised and c.snapshot is None
+        c.set_command(-0.5)
+        c.update(0.0, DT)
+        assert robot.joints[joint].command == 2.0 * (-0.5 - robot.joints[joint].position)
+        assert c.snapshot.set_point == -0.5 and c.snapshot.command == robot.joints[joint].command
+    finally:
+        world.close()
+
+
+def test_saturation_matches_gazebo_rules():
+    rng = random.Random(3)
+    joints = [JointData('j%d' % n, 'revolute', lower=-1.0, upper=1.0, effort_limit=0.7,
+                        velocity_limit=0.5, interface='effort') for n in range(200)]
+    bank = ControlBank()
+    cols = bank.add_robot(joints)
+    J = bank.J
+    for n in range(200):
+        J[bank_mod.J_POS, n] = rng.choice([rng.uniform(-1.5, 1.5), 1.0, -1.0])
+        J[bank_mod.J_VEL, n] = rng.choice([rng.uniform(-1, 1), 0.5, -0.5])
+        J[bank_mod.J_CMD, n] = rng.choice([rng.uniform(-2, 2), float('nan'), 0.7, -0.7])
+    bank.saturate(cols)
+    for n in range(200):
+        pos, vel, cmd = J[bank_mod.J_POS, n], J[bank_mod.J_VEL, n], J[bank_mod.J_CMD, n]
+        lo, hi = -0.7, 0.7
+        if pos < -1.0:
+            lo = 0.0
+        elif pos > 1.0:
+            hi = 0.0
+        if vel < -0.5:
+            lo = 0.0
+        elif vel > 0.5:
+            hi = 0.0
+        want = 0.0 if cmd != cmd else min(max(cmd, lo), hi)
+        assert J[bank_mod.J_EFFORT, n] == want
+
+
+# ------------------------------------------------------------------------ whole trajectories
+def _params(joint, pid=None):
+    return {'type': EffortJointPositionController.TYPE, 'joint': joint,
+            'pid': dict(pid or COURSE_PID)}
+
+
+def _world(n_robots):
+    world = World()
+    sim = Simulation(world)
+    robots = [world.spawn('g%d' % n, GURDY, pose=((0.4 * n, 0.0, DEFAULT_SPAWN_Z), (0, 0, 0)))
+              for n in range(n_robots)]
+    return world, sim, robots
+
+
+def _managers(sim, robots, vectorised, group=False):
+    """A controller manager per robot with a position controller per joint (or one group
+    controller), all started; on a ScalarView of the hardware unless vectorised."""
+    managers = []
+    for robot in robots:
+        names = list(robot.joints)
+        params = {'/%s/%s_pc' % (robot.name, j): _params(j) for j in names}
+        params['/%s/legs' % robot.name] = dict(
+            type=EffortJointGroupPositionController.TYPE, joints=names,
+            **{j: {'pid': dict(COURSE_PID)} for j in names})
+        hw = robot.hw if vectorised else ScalarView(robot.hw)
+        m = ControllerManager(hw, robot.name, params.get)
+        ctrls = ['legs'] if group else ['%s_pc' % j for j in names]
+        for c in ctrls:
+            assert m.load(c)
+        assert m.switch_now(ctrls, [], sim.world.time)
+        sim.add_control(robot, m.update)
+        managers.append(m)
+    return managers
+
+
+def _trajectory(n_robots, vectorised, seconds=1.2, group=False):
+    world, sim, robots = _world(n_robots)
+    try:
+        managers = _managers(sim, robots, vectorised, group)
+        rng = random.Random(11)
+        out = []
+        for step in range(int(seconds / DT)):
+            if step % 97 == 0:                 # new targets (a hop pattern of sorts)
+                for m, robot in zip(managers, robots):
+                    targets = [rng.uniform(-1.2, 0.3) for _ in robot.joints]
+                    if group:
+                        m.controller('legs').set_command(targets)
+                    else:
+                        for j, v in zip(robot.joints, targets):
+                            m.controller('%s_pc' % j).set_command(
+                                v, rng.uniform(-0.2, 0.2) if step % 3 == 0 else None)
+            if step == 400:                    # stop one controller (its effort stays), later start
+                m = managers[0]
+                first = m.list()[0].name if not group else 'legs'
+                m.request_switch([], [first])
+            if step == 600:
+                m.request_switch([first], [])
+            if step == 800:
+                for m in managers:
+                    m.reset()
+            sim.step()
+            for robot in robots:
+                out.extend(j.position for j in robot.joints.values())
+                out.extend(j.effort for j in robot.joints.values())
+                out.extend(robot.base_pose()[0])
+        return np.asarray(out, float).tobytes()
+    finally:
+        world.close()
+
+
+@pytest.mark.parametrize('n_robots,group', [(1, False), (3, False), (2, True)])
+def test_trajectories_are_bit_identical_to_the_scalar_path(n_robots, group):
+    assert _trajectory(n_robots, True, group=group) == _trajectory(n_robots, False, group=group)
+
+
+def test_group_command_is_one_swap():
+    world, sim, robots = _world(1)
+    try:
+        m = _managers(sim, robots, True, group=True)[0]
+        legs = m.controller('legs')
+        assert legs.vectorised
+        with world.bank.lock:                  # the loop holds the lock around the update:
+            import threading                   # a command waits until it is done
+            t = threading.Thread(target=legs.set_command, args=([-0.2] * 6,))
+            t.start()
+            t.join(0.2)
+            assert t.is_alive()
+            assert all(member.command != -0.2 for member in legs.members)
+        t.join()
+        assert [member.command for member in legs.members] == [-0.2] * 6
+        assert not legs.set_command([0.1] * 5) and legs.wrong_size == 1
+    finally:
+        world.close()
+
+
+def test_unload_and_delete_free_the_slots():
+    world, sim, robots = _world(2)
+    try:
+        managers = _managers(sim, robots, True)
+        bank = world.bank
+        used = sum(c is not None for c in bank.controllers)
+        assert used == 2 * 6
+        m = managers[0]
+        name = m.list()[0].name
+        m.request_switch([], [name])
+        sim.step()
+        assert m.unload(name)
+        assert sum(c is not None for c in bank.controllers) == used - 1
+        world.delete('g1')
+        assert sum(c is not None for c in bank.controllers) == used - 1 - 6
+        sim.step(10)                           # the other robot still runs
+    finally:
+        world.close()
