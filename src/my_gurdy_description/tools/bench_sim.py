@@ -1,6 +1,8 @@
-"""Benchmark: raw pybullet stepping of Gurdy vs the Simulation loop with six position controllers.
+"""Benchmark: raw pybullet stepping of Gurdy vs the Simulation loop with six position controllers,
+and the loop with N robots in one world.
 
-    python3 -m my_gurdy_description.tools.bench_sim [--steps N] [--repeat R]
+    python3 -m my_gurdy_description.tools.bench_sim [--steps N] [--repeat R] [--scale]
+        [--robots 1,2,4,8,16,32] [--plot build/artifacts/bench_scale.png]
 
 All in one run and from the same physical state (Gurdy standing, settled, restored with
 pybullet.saveState/restoreState before each timing):
@@ -9,10 +11,18 @@ pybullet.saveState/restoreState before each timing):
           p.stepSimulation(): bit-for-bit the loop's trajectory, without any Python control
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
-Prints steps/s, sim seconds per wall second and the ratios loop/raw and loop/replay.
+Prints steps/s, sim seconds per wall second and the ratios loop/raw and loop/replay. The three
+are timed in turns (raw, replay, loop, raw, ...) and the best of `repeat` turns counts, so a
+neighbour's load hits them alike.
+
+--scale: N Gurdys in one World, each with the controller manager the server runs (the 7
+controllers of config/gurdy_control.yaml), stepped by one Simulation: aggregate robot-sim-seconds
+per wall second, as a share of raw single-robot stepping timed in turns with it; also raw
+stepping of the N robots alone (the physics' own scaling). Plot in --plot.
 """
 import argparse
 import logging
+import os
 import sys
 import time
 
@@ -21,12 +31,14 @@ import pybullet as p
 from ..sim.rig import GurdyRig
 
 
-def _best(fn, repeat):
-    best = float('inf')
+def _turns(fns, repeat):
+    """Best wall time of each function, timed in turns."""
+    best = [float('inf')] * len(fns)
     for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
+        for n, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            fn()
+            best[n] = min(best[n], time.perf_counter() - t0)
     return best
 
 
@@ -68,20 +80,126 @@ def measure(steps=20000, repeat=3, settle=1.0):
             hw.read()
             rig.sim.step(steps)
 
-        t_raw, t_replay, t_loop = (_best(raw, repeat), _best(replay, repeat),
-                                   _best(loop, repeat))
+        t_raw, t_replay, t_loop = _turns((raw, replay, loop), repeat)
         return {'raw': steps / t_raw, 'replay': steps / t_replay, 'loop': steps / t_loop,
                 'time_step': dt}
     finally:
         rig.close()
 
 
+def _control_params():
+    import yaml
+    from ..sim.rig import PACKAGE_ROOT
+    with open(os.path.join(PACKAGE_ROOT, 'config', 'gurdy_control.yaml')) as f:
+        return yaml.safe_load(f)['gurdy']
+
+
+def scaled_world(n_robots):
+    """(world, sim, robots): n Gurdys standing on a 0.4 m grid in one World, each with a controller
+    manager running the controllers of config/gurdy_control.yaml, settled 0.3 s."""
+    from ..control.manager import ControllerManager
+    from ..sim.rig import DEFAULT_SPAWN_Z, gurdy_urdf_text
+    from ..sim.simulation import Simulation
+    from ..sim.world import World
+    config, urdf = _control_params(), gurdy_urdf_text()
+    world = World()
+    sim = Simulation(world)
+    robots = []
+    for n in range(n_robots):
+        robot = world.spawn('gurdy%d' % n, urdf, pose=(((n % 6) * 0.4, (n // 6) * 0.4,
+                                                        DEFAULT_SPAWN_Z), (0.0, 0.0, 0.0)))
+        params = {'/gurdy%d/%s' % (n, name): value for name, value in config.items()}
+        manager = ControllerManager(robot.hw, 'gurdy%d' % n, params.get)
+        for name in config:
+            manager.load(name)
+        manager.switch_now(list(config), [], world.time)
+        sim.add_control(robot, manager.update)
+        robots.append(robot)
+    sim.run(0.3)
+    return world, sim, robots
+
+
+def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
+    """[{'robots', 'loop', 'physics', 'raw1'}]: aggregate robot-sim-s per wall s of the loop and of
+    raw stepping of the same robots, and raw single-robot stepping (sim s per wall s), timed in
+    turns per N; `robot_steps` robot-steps per timing."""
+    rig = GurdyRig()
+    rows = []
+    try:
+        rig.run(1.0)
+        cid1, dt = rig.world.client, rig.world.time_step
+        state1 = p.saveState(physicsClientId=cid1)
+        for n in counts:
+            steps = max(100, robot_steps // n)
+            world, sim, _robots = scaled_world(n)
+            try:
+                cid = world.client
+                state = p.saveState(physicsClientId=cid)
+
+                def raw1():
+                    p.restoreState(state1, physicsClientId=cid1)
+                    for _ in range(steps * n):
+                        p.stepSimulation(physicsClientId=cid1)
+
+                def physics():
+                    p.restoreState(state, physicsClientId=cid)
+                    for _ in range(steps):
+                        p.stepSimulation(physicsClientId=cid)
+
+                def loop():
+                    p.restoreState(state, physicsClientId=cid)
+                    sim.step(steps)
+                t_raw1, t_phys, t_loop = _turns((raw1, physics, loop), repeat)
+            finally:
+                world.close()
+            rows.append({'robots': n, 'raw1': steps * n * dt / t_raw1,
+                         'physics': n * steps * dt / t_phys, 'loop': n * steps * dt / t_loop})
+            r = rows[-1]
+            print('  %2d robots: loop %6.1f robot-sim-s/s (%.2f of raw single-robot %.1f x), '
+                  'raw stepping of them %6.1f (%.2f)'
+                  % (n, r['loop'], r['loop'] / r['raw1'], r['raw1'], r['physics'],
+                     r['physics'] / r['raw1']), flush=True)
+    finally:
+        rig.close()
+    return rows
+
+
+def plot_scale(rows, path):
+    """The scale table as a figure: share of raw single-robot stepping against robots."""
+    from .figures import pyplot, save
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    n = [r['robots'] for r in rows]
+    ax.plot(n, [r['loop'] / r['raw1'] for r in rows], 'o-', label='loop: 7 controllers per robot')
+    ax.plot(n, [r['physics'] / r['raw1'] for r in rows], 's--', label='raw stepping of the N robots')
+    ax.axhline(0.7, color='grey', lw=0.8, ls=':', label='goal 0.7')
+    ax.set_xscale('log', base=2)
+    ax.set_xticks(n)
+    ax.set_xticklabels([str(v) for v in n])
+    ax.set_ylim(0, 1.2)
+    ax.set_xlabel('robots in one world')
+    ax.set_ylabel('aggregate robot-sim-s per wall s / raw 1 robot')
+    ax.set_title('Gurdys in one world (raw 1 robot: %.1f x real time)'
+                 % (sum(r['raw1'] for r in rows) / len(rows)))
+    ax.grid(alpha=0.3)
+    ax.legend(loc='lower left', fontsize=8)
+    fig.tight_layout()
+    return save(fig, path)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description='raw pybullet stepping vs the Simulation loop')
     parser.add_argument('--steps', type=int, default=20000)
     parser.add_argument('--repeat', type=int, default=3)
+    parser.add_argument('--scale', action='store_true', help='also N robots in one world')
+    parser.add_argument('--robots', default='1,2,4,8,16,32', help='robot counts for --scale')
+    parser.add_argument('--plot', default=None, help='--scale figure (PNG)')
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
+    if args.scale:
+        rows = scale([int(v) for v in args.robots.split(',')], repeat=args.repeat)
+        if args.plot:
+            print('plot: %s' % plot_scale(rows, args.plot))
     r = measure(args.steps, args.repeat)
     dt = r['time_step']
     for key in ('raw', 'replay', 'loop'):
