@@ -3,10 +3,18 @@
 `Replay(urdf_path)` loads the URDF (package:// meshes resolved as the simulator does, link colours
 set from the URDF materials, since TinyRenderer ignores a .dae's own colours) on a checkered
 ground; `pose(base_pos, base_quat, joints)` puts it in a recorded state; `render(target, ...)`
-draws it with ER_TINY_RENDERER. `write_gif` replays a Recording with a camera following the
-base; `write_still` draws one pose larger. Every pybullet call names its physicsClientId.
+draws it with ER_TINY_RENDERER. `write_still` draws one pose larger that way.
+
+The GIF's frames (`render_frames`) are drawn faster, in worker processes: TinyRenderer draws only
+the robot (the 10 m textured ground took ~85 % of a frame), `GroundPainter` paints the same
+checkered ground in numpy by casting every pixel's ray onto z = 0 with the same camera matrices,
+shaded with the colours TinyRenderer gives it (sampled once), and the robot's shadow comes from a
+small TinyRenderer view of the robot from the light (a shadow map). Measured in one run with
+`python3 -m my_gurdy_description.tools.bench_render`. Every pybullet call names its
+physicsClientId.
 """
 import math
+import multiprocessing
 import os
 import tempfile
 
@@ -25,10 +33,23 @@ CHECKER = 0.05                            # m, a checker square (Gurdy is ~0.15 
 FOLLOW_SMOOTHING = 0.4                    # s, time constant of the camera following the base
 
 
-class Replay:
-    """A pybullet DIRECT client holding the robot of `urdf_path` on a checkered ground."""
+LIGHT = (0.4, 0.3, 1.0)                   # the light direction of every picture
+LIGHTING = dict(lightDirection=list(LIGHT), lightAmbientCoeff=0.55, lightDiffuseCoeff=0.45,
+                lightSpecularCoeff=0.05)
+GROUND_HALF = 5.0                         # m, the ground square's half size
+SHADOW_MAP = 96                           # px, the light's view of the robot
+# What TinyRenderer shows of Replay._ground, measured on its pictures (GroundPainter matches it):
+# squares of 0.2 m (the 0.05 m texture is sampled down), and a shadow that keeps 0.91 of the light
+SHOWN_CHECKER = 0.2
+SHADOW_SHADE = 0.91
+SHADOW_SPAN = 0.5                         # m, the light's view covers this around the base
 
-    def __init__(self, urdf_path):
+
+class Replay:
+    """A pybullet DIRECT client holding the robot of `urdf_path` on a checkered ground (or on
+    nothing with ground=False, for frames whose ground GroundPainter paints)."""
+
+    def __init__(self, urdf_path, ground=True):
         self.model = load_urdf(urdf_path)
         with open(urdf_path, encoding='utf-8') as f:
             parsed = urdf_loader.parse_urdf(f.read())
@@ -38,7 +59,8 @@ class Replay:
         try:
             with urdf_loader.written(parsed) as path:
                 self.body = p.loadURDF(path, useFixedBase=False, physicsClientId=self.cid)
-            self._ground()
+            if ground:
+                self._ground()
         except p.error as exc:
             self.close()
             raise GurdyError('cannot load %s into pybullet: %s' % (urdf_path, exc)) from None
@@ -53,7 +75,7 @@ class Replay:
 
     def _ground(self):
         cid = self.cid
-        half = 5.0
+        half = GROUND_HALF
         visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[half, half, 0.001],
                                      visualFramePosition=[0, 0, -0.001], physicsClientId=cid)
         self.ground = p.createMultiBody(baseMass=0, baseVisualShapeIndex=visual, physicsClientId=cid)
@@ -86,24 +108,121 @@ class Replay:
             if name in self.joint_index and math.isfinite(value):
                 p.resetJointState(self.body, self.joint_index[name], value, physicsClientId=self.cid)
 
-    def render(self, target, size=(320, 240), distance=0.38, yaw=35.0, pitch=-25.0, fov=50.0):
-        """RGB image (H, W, 3) uint8 of the scene seen looking at `target` (x, y, z)."""
-        width, height = size
+    def camera(self, target, size=(320, 240), distance=0.38, yaw=35.0, pitch=-25.0, fov=50.0):
+        """(view, projection) matrices (pybullet's 16-float column-major lists)."""
         view = p.computeViewMatrixFromYawPitchRoll(list(target), distance, yaw, pitch, 0, 2,
                                                    physicsClientId=self.cid)
-        proj = p.computeProjectionMatrixFOV(fov, width / height, 0.01, 20.0, physicsClientId=self.cid)
-        _, _, rgba, _, _ = p.getCameraImage(
+        proj = p.computeProjectionMatrixFOV(fov, size[0] / size[1], 0.01, 20.0,
+                                            physicsClientId=self.cid)
+        return view, proj
+
+    def draw(self, size, view, proj, shadow=1, mask=False):
+        """RGBA (H, W, 4) uint8 of TinyRenderer's picture (alpha 0 where nothing was drawn on
+        the ground scene); with mask=True, (RGB, drawn): drawn is where a body was drawn (the
+        segmentation mask)."""
+        width, height = size
+        _, _, rgba, _, seg = p.getCameraImage(
             width, height, viewMatrix=view, projectionMatrix=proj, renderer=p.ER_TINY_RENDERER,
-            shadow=1, lightDirection=[0.4, 0.3, 1.0], lightAmbientCoeff=0.55,
-            lightDiffuseCoeff=0.45, lightSpecularCoeff=0.05, flags=p.ER_NO_SEGMENTATION_MASK,
-            physicsClientId=self.cid)
-        rgb = np.asarray(rgba, np.uint8).reshape(height, width, 4)[:, :, :3]
-        return _sky(rgb, np.asarray(rgba, np.uint8).reshape(height, width, 4)[:, :, 3])
+            shadow=shadow, flags=0 if mask else p.ER_NO_SEGMENTATION_MASK,
+            physicsClientId=self.cid, **LIGHTING)
+        rgba = np.asarray(rgba, np.uint8).reshape(height, width, 4)
+        if mask:
+            return rgba[:, :, :3], np.asarray(seg).reshape(height, width) >= 0
+        return rgba
+
+    def render(self, target, size=(320, 240), **camera):
+        """RGB image (H, W, 3) uint8 of the scene seen looking at `target` (x, y, z)."""
+        rgba = self.draw(size, *self.camera(target, size, **camera))
+        return _sky(rgba[:, :, :3], rgba[:, :, 3])
+
+    def shadow_map(self, centre):
+        """(view-projection matrix 4x4, mask (S, S) bool) of the robot seen from the light,
+        looking at `centre` (x, y, z)."""
+        light = np.asarray(LIGHT) / np.linalg.norm(LIGHT)
+        eye = np.asarray(centre, float) + 3.0 * light
+        view = p.computeViewMatrix(eye.tolist(), list(centre), [0, 0, 1]
+                                   if abs(light[2]) < 0.99 else [0, 1, 0], physicsClientId=self.cid)
+        fov = math.degrees(2 * math.atan(SHADOW_SPAN / 2 / 3.0))
+        proj = p.computeProjectionMatrixFOV(fov, 1.0, 2.0, 4.0, physicsClientId=self.cid)
+        _, drawn = self.draw((SHADOW_MAP, SHADOW_MAP), view, proj, shadow=0, mask=True)
+        return _matrix(proj) @ _matrix(view), drawn
 
     def close(self):
         if self.cid >= 0:
             p.disconnect(physicsClientId=self.cid)
             self.cid = -1
+
+
+def _matrix(values):
+    """pybullet's column-major 16 floats as a 4x4 array."""
+    return np.asarray(values, float).reshape(4, 4).T
+
+
+class GroundPainter:
+    """The checkered ground of Replay._ground painted in numpy for a camera: every pixel's ray
+    cast onto z = 0, coloured like TinyRenderer's ground (its two shades sampled once from a
+    TinyRenderer picture), the robot's shadow from Replay.shadow_map."""
+
+    def __init__(self, urdf_path):
+        probe = Replay(urdf_path)
+        try:
+            p.resetBasePositionAndOrientation(probe.body, [0, 0, -50], [0, 0, 0, 1],
+                                              physicsClientId=probe.cid)
+            size = (160, 120)
+            view, proj = probe.camera((0.0, 0.0, 0.05), size)
+            rgb = probe.draw(size, view, proj, shadow=0)[:, :, :3]
+        finally:
+            probe.close()
+        hit, x, y = self._cast(size, view, proj)
+        cells = self._cells(x, y)
+        even = np.median(rgb[hit & ~cells], axis=0)
+        odd = np.median(rgb[hit & cells], axis=0)
+        shade = SHADOW_SHADE
+        sky = np.asarray(BACKGROUND) * 255
+        # colour codes: 0 sky, 1 even square, 2 odd square, +2 in the robot's shadow
+        self.palette = np.clip(np.round([sky, even, odd, even * shade, odd * shade]),
+                               0, 255).astype(np.uint8)
+
+    @staticmethod
+    def _cells(x, y):
+        return ((np.floor(x / SHOWN_CHECKER) + np.floor(y / SHOWN_CHECKER)) % 2).astype(bool)
+
+    @staticmethod
+    def _cast(size, view, proj):
+        """(hit, x, y) per pixel: where its ray meets z = 0 inside the ground square. The point
+        of NDC (u, v, zn) is inv @ (u, v, zn, 1); z = 0 there for zn = -base_z / inv[2, 2]."""
+        width, height = size
+        inv = np.linalg.inv(_matrix(proj) @ _matrix(view)).astype(np.float32)
+        u = ((np.arange(width, dtype=np.float32) + 0.5) / width * 2 - 1)[None, :]
+        v = (1 - (np.arange(height, dtype=np.float32) + 0.5) / height * 2)[:, None]
+        base = [inv[k, 0] * u + inv[k, 1] * v + inv[k, 3] for k in range(4)]
+        with np.errstate(divide='ignore', invalid='ignore'):
+            zn = -base[2] / inv[2, 2]
+            w = base[3] + inv[3, 2] * zn
+            x = (base[0] + inv[0, 2] * zn) / w
+            y = (base[1] + inv[1, 2] * zn) / w
+        hit = (zn >= -1) & (zn <= 1) & (w > 0) & (np.abs(x) < GROUND_HALF) & (np.abs(y) < GROUND_HALF)
+        return hit, np.where(hit, x, 0.0), np.where(hit, y, 0.0)
+
+    def paint(self, size, view, proj, shadow=None):
+        """RGB (H, W, 3) uint8: the ground (and the sky beyond it) for this camera."""
+        hit, x, y = self._cast(size, view, proj)
+        code = hit * (1 + self._cells(x, y))
+        if shadow is not None:
+            matrix, mask = shadow
+            m = matrix.astype(np.float32)
+            with np.errstate(divide='ignore', invalid='ignore'):
+                w = m[3, 0] * x + m[3, 1] * y + m[3, 3]
+                col = (m[0, 0] * x + m[0, 1] * y + m[0, 3]) / w
+                row = (m[1, 0] * x + m[1, 1] * y + m[1, 3]) / w
+            n_rows, n_cols = mask.shape
+            col = np.nan_to_num((col + 1) * (n_cols / 2), nan=-1, posinf=-1, neginf=-1)
+            row = np.nan_to_num((1 - row) * (n_rows / 2), nan=-1, posinf=-1, neginf=-1)
+            inside = hit & (col >= 0) & (col < n_cols) & (row >= 0) & (row < n_rows)
+            dark = np.zeros_like(hit)
+            dark[inside] = mask[row[inside].astype(np.int64), col[inside].astype(np.int64)]
+            code = code + 2 * dark
+        return self.palette[code]
 
 
 def _sky(rgb, alpha):
@@ -185,23 +304,63 @@ def _caption(recording, t, t0, speed, quat):
     return ['t = %5.2f s (sim)   x%g speed' % (t - t0, speed), '%s   tilt %2.0f deg' % (what, tilt)]
 
 
-def render_frames(recording, urdf_path, fps=20.0, speed=0.5, size=(320, 240), lead=0.3, tail=0.5):
-    """The run (its session, from `lead` s before to `tail` s after) as a list of RGB frames."""
+def _frame_plan(recording, fps, speed, lead, tail):
     start, end = recording.session or (recording.base_t[0], recording.base_t[-1])
     t_last = min(end + tail, recording.base_t[-1], recording.joint_t[-1])
     times = frame_times(max(start - lead, recording.base_t[0], recording.joint_t[0]), t_last, fps, speed)
     pos, quat, joints = states_at(recording, times)
     target = follow(times, pos)                # x, y and (half) the height, smoothed
-    replay = Replay(urdf_path)
+    return start, times, pos, quat, joints, target
+
+
+_WORK = {}                                     # a worker process's job (set before the fork)
+
+
+def _draw_frames(indices):
+    """Frames `indices` of the job in _WORK, in this process (its own pybullet client)."""
+    job = _WORK['job']
+    recording, urdf_path, size, speed = job['recording'], job['urdf'], job['size'], job['speed']
+    start, times, pos, quat, joints, target = job['plan']
+    painter = job['painter']
+    replay = Replay(urdf_path, ground=False)
     try:
         frames = []
-        for i, t in enumerate(times):
+        for i in indices:
             replay.pose(pos[i], quat[i], joints[i])
-            image = replay.render((target[i, 0], target[i, 1], 0.02 + 0.4 * target[i, 2]), size=size)
-            frames.append(_label(image, _caption(recording, t, start, speed, quat[i])))
+            view, proj = replay.camera((target[i, 0], target[i, 1], 0.02 + 0.4 * target[i, 2]),
+                                       size)
+            robot, drawn = replay.draw(size, view, proj, shadow=0, mask=True)
+            image = painter.paint(size, view, proj, replay.shadow_map(pos[i]))
+            image[drawn] = robot[drawn]
+            frames.append(_label(image, _caption(recording, times[i], start, speed, quat[i])))
         return frames
     finally:
         replay.close()
+
+
+def render_frames(recording, urdf_path, fps=20.0, speed=0.5, size=(320, 240), lead=0.3, tail=0.5,
+                  workers=None):
+    """The run (its session, from `lead` s before to `tail` s after) as a list of RGB frames,
+    drawn by `workers` processes (default: one per core, at most 4)."""
+    plan = _frame_plan(recording, fps, speed, lead, tail)
+    n = len(plan[1])
+    workers = max(1, min(n, workers or min(4, os.cpu_count() or 1)))
+    _WORK['job'] = {'recording': recording, 'urdf': urdf_path, 'size': tuple(size),
+                    'speed': speed, 'plan': plan, 'painter': GroundPainter(urdf_path)}
+    try:
+        chunks = [list(range(k, n, workers)) for k in range(workers)]
+        if workers == 1:
+            parts = [_draw_frames(chunks[0])]
+        else:
+            with multiprocessing.get_context('fork').Pool(workers) as pool:
+                parts = pool.map(_draw_frames, chunks)
+    finally:
+        _WORK.clear()
+    frames = [None] * n
+    for chunk, part in zip(chunks, parts):
+        for i, frame in zip(chunk, part):
+            frames[i] = frame
+    return frames
 
 
 def write_gif(frames, path, fps=20.0):
