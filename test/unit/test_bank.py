@@ -14,7 +14,7 @@ from my_gurdy_description.control.controllers import (EffortJointGroupPositionCo
                                                       EffortJointPositionController)
 from my_gurdy_description.control.hardware import JointData, RobotHW
 from my_gurdy_description.control.manager import ControllerManager
-from my_gurdy_description.sim.robot import BankJoint
+from my_gurdy_description.sim.pybullet_hw import BankJoint
 from my_gurdy_description.sim.rig import COURSE_PID, DEFAULT_SPAWN_Z, gurdy_urdf_text
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.world import World

@@ -10,7 +10,7 @@ the robot (the 10 m textured ground took ~85 % of a frame), `GroundPainter` pain
 checkered ground in numpy by casting every pixel's ray onto z = 0 with the same camera matrices,
 shaded with the colours TinyRenderer gives it (sampled once), and the robot's shadow comes from a
 small TinyRenderer view of the robot from the light (a shadow map). Measured in one run with
-`python3 -m my_gurdy_description.tools.bench_render`. Every pybullet call names its
+`python3 -m my_gurdy_description.bench.render`. Every pybullet call names its
 physicsClientId.
 """
 import math

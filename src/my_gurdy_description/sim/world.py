@@ -100,10 +100,6 @@ class World:
         """Call fn(event, robot) on 'spawn', 'delete', 'reset_simulation', 'reset_world'."""
         self._listeners.append(fn)
 
-    def unsubscribe(self, fn):
-        if fn in self._listeners:
-            self._listeners.remove(fn)
-
     def _emit(self, event, robot=None):
         for fn in list(self._listeners):
             fn(event, robot)
@@ -124,6 +120,7 @@ class World:
             raise GurdyError("model name '%s' already exists" % name)
         parsed = parse_urdf(urdf_xml, model_name=name, robot_namespace=namespace)
         robot = Robot(self, name, parsed, pose, dict(joint_positions or {}), namespace)
+        robot.hw.urdf_xml = urdf_xml
         for message in robot.warnings:
             LOG.warning("model '%s': %s", name, message)
         self.models[name] = robot

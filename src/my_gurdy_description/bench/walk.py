@@ -4,7 +4,7 @@ speed), `seconds` s sim each from a settled stand. Achieved: base_link displacem
 /gurdy/odom pose) over the run, its heading against the commanded one expressed in the world at
 the start; also the yaw drift. Plot of the paths: build/artifacts/walk_paths.png.
 
-    python3 -m my_gurdy_description.tools.bench_walk [--quick] [--seconds 30] [--yaw-joints]
+    python3 -m my_gurdy_description.bench.walk [--quick] [--seconds 30] [--yaw-joints]
 
 --yaw-joints: the yaw_joints variant (xacro yaw_joints:=true) with the 2-D gait (YawWalkGait)
 and its closed-loop heading on the base yaw (what the walker reads from /gurdy/odom), plus
@@ -20,17 +20,17 @@ import sys
 from typing import List, NamedTuple
 
 from .. import sim_math
+from ..angles import shortest_angular_distance
 from ..description.generate import run_xacro
 from ..gait.spin import SpinTurner, load_turn_config
 from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
-from ..sim.rig import PACKAGE_ROOT, GurdyRig
-from . import figures
+from ..resources import artifacts_dir, resource
+from ..sim.rig import GurdyRig
+from ..tools import figures
 
 TICK = 0.02
-XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
-# the checkout's build/artifacts (realpath: the workspace's package folder is made of links)
-ARTIFACTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..', 'build',
-                         'artifacts')
+XACRO = resource('urdf', 'gurdy.urdf.xacro')
+ARTIFACTS = artifacts_dir()
 
 
 class WalkResult(NamedTuple):
@@ -109,7 +109,7 @@ def turn(rig, gait, rate, seconds):
         rig.run(TICK)
         t += TICK
         yaw = _yaw(rig)
-        total += (yaw - last + math.pi) % (2 * math.pi) - math.pi
+        total += shortest_angular_distance(last, yaw)
         last = yaw
         tilt = max(tilt, math.degrees(rig.tilt()))
     (x, y, _), _ = rig.robot.base_pose()

@@ -1,7 +1,7 @@
 """Benchmark: raw pybullet stepping of Gurdy vs the Simulation loop with six position controllers,
 and the loop with N robots in one world.
 
-    python3 -m my_gurdy_description.tools.bench_sim [--steps N] [--repeat R] [--scale]
+    python3 -m my_gurdy_description.bench.stepping [--steps N] [--repeat R] [--scale]
         [--robots 1,2,4,8,16,32] [--plot build/artifacts/bench_scale.png]
 
 All in one run and from the same physical state (Gurdy standing, settled, restored with
@@ -22,7 +22,6 @@ stepping of the N robots alone (the physics' own scaling). Plot in --plot.
 """
 import argparse
 import logging
-import os
 import sys
 import time
 
@@ -89,8 +88,8 @@ def measure(steps=20000, repeat=3, settle=1.0):
 
 def _control_params():
     import yaml
-    from ..sim.rig import PACKAGE_ROOT
-    with open(os.path.join(PACKAGE_ROOT, 'config', 'gurdy_control.yaml')) as f:
+    from ..resources import resource
+    with open(resource('config', 'gurdy_control.yaml')) as f:
         return yaml.safe_load(f)['gurdy']
 
 
@@ -166,7 +165,7 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
 
 def plot_scale(rows, path):
     """The scale table as a figure: share of raw single-robot stepping against robots."""
-    from .figures import pyplot, save
+    from ..tools.figures import pyplot, save
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     n = [r['robots'] for r in rows]

@@ -2,7 +2,7 @@
 robot only, the ground painted in numpy, worker processes) against full TinyRenderer frames (the
 ground drawn by TinyRenderer, one process), on the same recording, in one run.
 
-    python3 -m my_gurdy_description.tools.bench_render [--recording JSON] [--frames N]
+    python3 -m my_gurdy_description.bench.render [--recording JSON] [--frames N]
 
 Prints wall seconds per frame both ways and the fast rendering time of the whole GIF as a share
 of the recorded sim time (the goal: <= 0.5). The recording is the demo's
@@ -16,7 +16,7 @@ import time
 
 from ..record import render
 from ..record.recording import Recording
-from .demo import DEFAULT_OUT, DEFAULT_URDF, FILES
+from ..tools.demo import DEFAULT_OUT, DEFAULT_URDF, FILES
 
 
 def full_frames(recording, urdf_path, indices, size=(320, 240), fps=20.0, speed=0.5):
