@@ -18,8 +18,8 @@ import subprocess
 import sys
 import time
 
-GOALS = {'fast_vs_raw': 0.5, 'fast_rtf': 25.0, 'rtf': (0.99, 1.01), 'cpu': 30.0,
-         'launch_s': 3.0, 'robots': 16}
+GOALS = {'fast_vs_raw': 0.8, 'loop_vs_raw': 0.9, 'scale': 0.7, 'fast_rtf': 25.0,
+         'rtf': (0.99, 1.01), 'cpu_x': 2.0, 'launch_s': 3.0, 'robots': 16}
 
 
 def _launch(*args):
@@ -175,8 +175,17 @@ def main(argv=None):
     sim = bench_sim.measure(steps=10000 if args.quick else 20000)
     dt = sim['time_step']
     raw = sim['raw'] * dt
-    print('   raw %.1f x real time (%.0f steps/s); ROS-free loop with 6 PIDs %.1f x (%.2f of raw)'
-          % (raw, sim['raw'], sim['loop'] * dt, sim['loop'] / sim['raw']), flush=True)
+    print('   raw %.1f x real time (%.0f steps/s); ROS-free loop with 6 PIDs %.1f x (%.2f of raw, '
+          'goal >= %.1f)' % (raw, sim['raw'], sim['loop'] * dt, sim['loop'] / sim['raw'],
+                            GOALS['loop_vs_raw']), flush=True)
+    print('1b. robots in one world, ROS-free (each with its controller manager): aggregate '
+          'robot-sim-s per wall s / raw single-robot stepping (goal >= %.1f at every N)'
+          % GOALS['scale'], flush=True)
+    from ..resources import artifacts_dir
+    counts = (1, 2, 4, 8) if args.quick else (1, 2, 4, 8, 16, 32)
+    rows = bench_sim.scale(counts, robot_steps=4000 if args.quick else 8000)
+    print('   plot: %s' % bench_sim.plot_scale(rows, artifacts_dir('bench_scale.png')), flush=True)
+    worst_scale = min(r['loop'] / r['raw1'] for r in rows)
 
     with ros_master.ensure():
         import rospy
@@ -190,8 +199,10 @@ def main(argv=None):
         print('3. real time (real_time_factor 1), one Gurdy, all ROS I/O on', flush=True)
         clock = ClockWatch()
         rtf, cpu = clock.rate(window * 2, _server_process(launch))
-        print('   real-time factor %.3f (goal 1.00 +- 0.01), server CPU %.0f%% of one core '
-              '(goal <= %.0f%%)' % (rtf, cpu, GOALS['cpu']), flush=True)
+        physics_cpu = 100.0 / raw     # % of a core the physics alone takes at real time
+        print('   real-time factor %.3f (goal 1.00 +- 0.01), server CPU %.0f%% of one core = %.1fx '
+              "the physics' own %.1f%% (raw stepping at real time; goal <= %.0fx)"
+              % (rtf, cpu, cpu / physics_cpu, physics_cpu, GOALS['cpu_x']), flush=True)
         _stop(launch)
 
         print('4. fast mode (real_time_factor 0), one Gurdy, all ROS I/O on', flush=True)
@@ -214,8 +225,10 @@ def main(argv=None):
         best = max([n for n, r in robots if r >= 0.99] or [0])
         print('   %d robots keep real time (goal >= %d)' % (best, GOALS['robots']), flush=True)
     print()
-    print('summary: fast/raw %.2f | fast %.1fx | rtf %.3f | cpu %.0f%% | launch %.2f s | robots %d'
-          % (fast_rtf / raw, fast_rtf, rtf, cpu, launch_s, best))
+    print('summary: raw %.1fx | loop/raw %.2f | fast/raw %.2f | scale (worst N) %.2f | rtf %.3f | '
+          'cpu %.1fx physics | launch %.2f s | robots at real time %d'
+          % (raw, sim['loop'] / sim['raw'], fast_rtf / raw, worst_scale, rtf, cpu / physics_cpu,
+             launch_s, best))
     return 0
 
 
