@@ -15,9 +15,12 @@ run_one() {  # rostest says SUCCESS with "TESTS: 0" when the test node never rep
   timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$1.test" >"$logs/$1.log" 2>&1 \
     && ! grep -q 'TESTS: 0$' "$logs/$1.log"
 }
+times="$results/rostest_seconds.txt"; : >"$times"   # wall seconds per test, slowest first at the end
+suite_start=$SECONDS
 for t in "${tests[@]}"; do
   name=$(basename "$t" .test)
   echo "-- rostest $name"
+  test_start=$SECONDS
   if run_one "$name"; then
     passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
   else
@@ -31,7 +34,9 @@ for t in "${tests[@]}"; do
       failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
     fi
   fi
+  echo "$((SECONDS-test_start)) $name" >>"$times"; echo "   ($((SECONDS-test_start)) s wall)"
 done
+echo "rostest wall time: $((SECONDS-suite_start)) s; slowest: $(sort -rn "$times" | head -5 | awk '{printf "%s %ss, ", $2, $1}')"
 ((${#flaky[@]} == 0)) || echo "flaky (passed on a second run): ${flaky[*]}"
 echo "rostest: $passed passed, $failed failed"
 ((failed == 0)) || { echo "failed: ${failed_names[*]}"; exit 1; }
