@@ -30,6 +30,15 @@ import pybullet as p
 from ..sim.rig import GurdyRig
 
 
+def _stepping(cid, state, steps):
+    """Raw stepping: restore `state`, then `steps` bare pybullet steps."""
+    def run():
+        p.restoreState(state, physicsClientId=cid)
+        for _ in range(steps):
+            p.stepSimulation(physicsClientId=cid)
+    return run
+
+
 def _turns(fns, repeat):
     """Best wall time of each function, timed in turns."""
     best = [float('inf')] * len(fns)
@@ -62,10 +71,7 @@ def measure(steps=20000, repeat=3, settle=1.0):
         rig.sim.remove_hook(hook)
         efforts = efforts[1:steps + 1]
 
-        def raw():
-            p.restoreState(state, physicsClientId=cid)
-            for _ in range(steps):
-                p.stepSimulation(physicsClientId=cid)
+        raw = _stepping(cid, state, steps)
 
         def replay():
             p.restoreState(state, physicsClientId=cid)
@@ -135,15 +141,8 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
                 cid = world.client
                 state = p.saveState(physicsClientId=cid)
 
-                def raw1():
-                    p.restoreState(state1, physicsClientId=cid1)
-                    for _ in range(steps * n):
-                        p.stepSimulation(physicsClientId=cid1)
-
-                def physics():
-                    p.restoreState(state, physicsClientId=cid)
-                    for _ in range(steps):
-                        p.stepSimulation(physicsClientId=cid)
+                raw1 = _stepping(cid1, state1, steps * n)
+                physics = _stepping(cid, state, steps)
 
                 def loop():
                     p.restoreState(state, physicsClientId=cid)
