@@ -22,7 +22,6 @@ import numpy as np
 import pybullet as p
 from PIL import Image, ImageDraw
 
-from my_gurdy_description.description.urdf_model import load_urdf
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim import urdf_loader
 from my_gurdy_description.sim_math import tilt_from_quaternion
@@ -50,9 +49,12 @@ class Replay:
     nothing with ground=False, for frames whose ground GroundPainter paints)."""
 
     def __init__(self, urdf_path, ground=True):
-        self.model = load_urdf(urdf_path)
-        with open(urdf_path, encoding='utf-8') as f:
-            parsed = urdf_loader.parse_urdf(f.read())
+        try:
+            with open(urdf_path, encoding='utf-8') as f:
+                parsed = urdf_loader.parse_urdf(f.read())
+        except OSError as exc:
+            raise GurdyError('cannot read %s: %s' % (urdf_path, exc.strerror)) from None
+        self.model = parsed.model
         self.cid = p.connect(p.DIRECT)
         if self.cid < 0:
             raise GurdyError('cannot connect to pybullet')
