@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """gurdy_walker with the real simulation (gurdy_walk.launch yaw_joints:=true, real time): after
 the stand, linear.x 0.05 m/s for 10 s sim moves /gurdy/odom >= 0.12 m along the start heading
-(+x of base_link at the start) within 15 deg (bench_walk --yaw-joints, 0 deg: 0.037 m/s, +0.0
+(+x of base_link at the start) within 15 deg (bench.walk --yaw-joints, 0 deg: 0.037 m/s, +0.0
 deg over 30 s; this test: 0.225-0.349 m, -7.0..+3.0 deg in 3 runs. 6 s was too short: the start
 from the stand and the course loop's 2 s window gave -16.4 deg once); then a zero command stops it,
 and after walking again a cmd_vel that stops arriving stops it (the walker's timeout): the base
@@ -12,6 +12,8 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import Twist
+
+from my_gurdy_description.angles import normalize_angle
 
 import sim_testing as st
 
@@ -55,8 +57,7 @@ class WalkSim(unittest.TestCase):
         self.send_for(SPEED, WALK)
         x1, y1, _ = self.pose()
         distance = math.hypot(x1 - x0, y1 - y0)
-        error = math.degrees((math.atan2(y1 - y0, x1 - x0) - yaw0 + math.pi) % (2 * math.pi)
-                             - math.pi)
+        error = math.degrees(normalize_angle(math.atan2(y1 - y0, x1 - x0) - yaw0))
         rospy.loginfo('walk_sim: %.3f m in %.0f s sim, heading error %+.1f deg', distance, WALK,
                       error)
         self.assertGreaterEqual(distance, MIN_DISTANCE, 'walked only %.3f m' % distance)

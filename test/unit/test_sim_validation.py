@@ -8,9 +8,11 @@ import pytest
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.guard import SNAPSHOT_EVERY
-from my_gurdy_description.sim.rig import COURSE_FIXTURE, DEFAULT_SPAWN_Z
+from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.world import World
+
+from repo_paths import COURSE_FIXTURE
 
 with open(COURSE_FIXTURE) as f:
     GURDY = f.read()

@@ -140,6 +140,7 @@ def _attach_effort_position(controller, io, _root):
              msg.command, msg.p, msg.i, msg.d, msg.i_clamp, msg.antiwindup) = s[1:]
             pub.publish(msg)
     controller.on_state = on_state
+    controller.state_wanted = lambda: bool(impl.connections)   # no snapshot built for nobody
 
 
 def _attach_forward(controller, io, _root):
@@ -202,11 +203,6 @@ class RosControllerManager:
                               ('switch_controller', SwitchController, self._switch),
                               ('reload_controller_libraries', ReloadControllerLibraries,
                                self._reload))]
-
-    def reset(self, time=None):
-        """For /gazebo/reset_simulation: running controllers restart (stopping + starting, so
-        they hold the reset positions with zeroed PIDs) at the next update(); `time` unused."""
-        self.manager.reset(time)
 
     def shutdown(self):
         """Remove every ROS endpoint (services, controllers' topics); waiting switches fail."""

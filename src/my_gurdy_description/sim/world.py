@@ -17,6 +17,7 @@ from collections import OrderedDict
 
 import pybullet as p
 
+from ..control.bank import ControlBank
 from ..errors import GurdyError
 from .params import sim_params
 from .robot import Robot
@@ -61,6 +62,7 @@ class World:
         if self.client < 0:
             raise GurdyError('cannot connect to pybullet')
         self.models = OrderedDict()
+        self.bank = ControlBank()      # every robot's effort joints and position-controller PIDs
         self.steps = 0
         self._listeners = []
         self._setup()
@@ -99,10 +101,6 @@ class World:
     def subscribe(self, fn):
         """Call fn(event, robot) on 'spawn', 'delete', 'reset_simulation', 'reset_world'."""
         self._listeners.append(fn)
-
-    def unsubscribe(self, fn):
-        if fn in self._listeners:
-            self._listeners.remove(fn)
 
     def _emit(self, event, robot=None):
         for fn in list(self._listeners):
@@ -149,6 +147,7 @@ class World:
         """Remove model `name` (GurdyError when there is none)."""
         robot = self.model(name)
         robot.remove()
+        self.bank.remove_robot(robot.hw.bank_columns)
         del self.models[name]
         self._emit('delete', robot)
 
