@@ -1,7 +1,10 @@
 """Small rospy helpers shared by the simulator's ROS adapters."""
+import re
 import warnings
 
 import rospy
+
+_PART = re.compile(r'^[A-Za-z][A-Za-z0-9_]*$')
 
 
 def check_ros_name(name, what, private=False):
@@ -11,8 +14,11 @@ def check_ros_name(name, what, private=False):
     line."""
     import rosgraph.names
     from .errors import GurdyError
+    parts = name[1 if private and name.startswith('~') else 0:].split('/') \
+        if isinstance(name, str) else ['']
+    # rosgraph's check looks at the first character only: '/1st' would pass it
     if not isinstance(name, str) or not rosgraph.names.is_legal_name(name) or \
-            '~' in name[1 if private else 0:]:
+            not all(_PART.match(p) for p in parts if p):
         raise GurdyError("%s '%s' is not a legal ROS name (letters, digits, _ and /, each part "
                          "starting with a letter)" % (what, name))
     return name

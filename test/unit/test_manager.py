@@ -163,6 +163,25 @@ def test_switch_timeout_cancels(mgr):
     assert states(mgr)['hip_ctrl'] == 'initialized'
 
 
+@pytest.mark.parametrize('timeout', [float('nan'), float('inf'), -float('inf')])
+def test_switch_refuses_a_non_finite_timeout(mgr, timeout):
+    mgr.load('hip_ctrl')
+    assert not mgr.switch(['hip_ctrl'], [], STRICT, timeout=timeout)
+    assert mgr.log.texts('error') == [
+        'Controller Manager: switch timeout must be a finite number of seconds (0 waits '
+        'forever), got %r; nothing was switched' % timeout]
+    mgr.update(0.0, DT)
+    assert states(mgr)['hip_ctrl'] == 'initialized'
+
+
+def test_switch_refuses_an_unknown_strictness(mgr):
+    mgr.load('hip_ctrl')
+    assert mgr.request_switch(['hip_ctrl'], [], 7) is None
+    assert mgr.log.texts('error') == [
+        'Controller Manager: strictness must be 1 (BEST_EFFORT) or 2 (STRICT), got 7; nothing '
+        'was switched']
+
+
 def test_update_runs_only_running_controllers(mgr):
     mgr.load('hip_ctrl'), mgr.load('knee_ctrl')
     switch(mgr, ['hip_ctrl'], [])

@@ -103,6 +103,7 @@ def test_spawn_model_command_line():
     ('-urdf -file a -model g -robot_namespace bad+ns', "-robot_namespace 'bad\\+ns' is not a "
                                                        "legal ROS name"),
     ('-urdf -file a -model g -robot_namespace 2nd', "'2nd' is not a legal ROS name"),
+    ('-urdf -file a -model g -robot_namespace /a/1b', "'/a/1b' is not a legal ROS name"),
     ('-urdf -file a -model a::b', "model name 'a::b': no whitespace"),
     ('-urdf -file a -model g -gazebo_namespace /ga-zebo', "-gazebo_namespace '/ga-zebo'"),
 ])

@@ -237,13 +237,25 @@ class ControlBank:
         self.n_slots = 0
         self.n_joints = 0
         self.n_robots = 0
+        self._free = []                # (row, start, joints) of deleted robots
         self.controllers = []          # slot -> controller (None: free)
         self.after_compute = []        # callables run once after the next compute()
         self.any_due = False
 
     # -- robots ---------------------------------------------------------------------------------
     def add_robot(self, effort_joints):
-        """Columns for a robot's effort joints (JointData, in the order of its motor write)."""
+        """Columns for a robot's effort joints (JointData, in the order of its motor write):
+        those of a deleted robot with as many joints when there are (so spawn/delete cycles do
+        not grow the bank), else new ones."""
+        free = next((f for f in self._free if f[2] == len(effort_joints)), None)
+        if free is not None:
+            self._free.remove(free)
+            row, start, _n = free
+            self.R[:, row] = 0.0
+            self.due[row] = 0
+            cols = RobotColumns(self, row, start, list(effort_joints))
+            self._fill_columns(cols, effort_joints)
+            return cols
         start = self.n_joints
         need = start + len(effort_joints)
         if need > self.J.shape[1]:
@@ -252,6 +264,13 @@ class ControlBank:
             self.R = _grow(self.R, 2 * self.R.shape[1])
             self.due = np.zeros(self.R.shape[1], np.uint8)
         cols = RobotColumns(self, self.n_robots, start, list(effort_joints))
+        self._fill_columns(cols, effort_joints)
+        self.n_joints = need
+        self.n_robots += 1
+        return cols
+
+    def _fill_columns(self, cols, effort_joints):
+        start = cols.start
         for n, j in enumerate(effort_joints):
             c = start + n
             J = self.J
@@ -259,15 +278,14 @@ class ControlBank:
             J[J_EFFORT_LIMIT, c], J[J_VEL_LIMIT, c] = j.effort_limit, j.velocity_limit
             J[J_POS, c], J[J_VEL, c], J[J_CMD, c], J[J_EFFORT, c] = (
                 j.position, j.velocity, j.command, j.effort)
-        self.n_joints = need
-        self.n_robots += 1
-        return cols
 
     def remove_robot(self, cols):
-        """Stop every slot of a robot (its columns are not reused)."""
+        """Stop every slot of a robot; its row and columns go to the next robot added with as
+        many effort joints."""
         for k, c in enumerate(self.controllers):
             if c is not None and self.SI[ROBOT, k] == cols.row:
                 self.remove_slot(k)
+        self._free.append((cols.row, cols.start, len(cols.joints)))
 
     # -- slots ----------------------------------------------------------------------------------
     def add_slot(self, controller, cols, joint, kind, gains):

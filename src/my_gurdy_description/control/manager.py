@@ -8,6 +8,7 @@ waits (timeout 0 = forever, as upstream). reset() (for /gazebo/reset_simulation)
 update() restart every running controller first, as gazebo_ros_control's reset_controllers.
 Messages carry upstream's texts and go to `log` (error/warn/info/debug methods).
 """
+import math
 import threading
 import time as _time
 from collections import OrderedDict
@@ -174,6 +175,10 @@ class ControllerManager:
                           "(%d) or ::BEST_EFFORT (%d). Defaulting to ::BEST_EFFORT."
                           % (STRICT, BEST_EFFORT))
             strictness = BEST_EFFORT
+        if strictness not in (BEST_EFFORT, STRICT):
+            return self._fail('Controller Manager: strictness must be %d (BEST_EFFORT) or %d '
+                              '(STRICT), got %r; nothing was switched'
+                              % (BEST_EFFORT, STRICT, strictness), None)
         strict = strictness == STRICT
         with self._lock:
             stop_req = self._lookup(stop, 'stop', strict)
@@ -201,7 +206,12 @@ class ControllerManager:
             return request
 
     def switch(self, start, stop, strictness=STRICT, start_asap=False, timeout=0.0):
-        """request_switch, then wait (wall time; 0 = forever) for the loop to carry it out."""
+        """request_switch, then wait (wall time; 0 = forever) for the loop to carry it out.
+        A NaN or infinite timeout is refused (upstream's ros::Duration makes no sense of it)."""
+        if not isinstance(timeout, (int, float)) or not math.isfinite(timeout):
+            return self._fail('Controller Manager: switch timeout must be a finite number of '
+                              'seconds (0 waits forever), got %r; nothing was switched'
+                              % (timeout,))
         request = self.request_switch(start, stop, strictness, start_asap)
         return request is not None and self.wait(request, timeout)
 

@@ -15,7 +15,9 @@ every entry with a `type` in each file's section for the controller manager's na
 Unlike upstream, when none of the controllers loads (e.g. all still loaded by a spawner that
 was killed with -9, so never unloaded them), it logs one line saying so and exits 1 instead of
 printing "Failed to load" per controller, starting none and spinning; failures of some are one
-"Failed to load a, b" line.
+"Failed to load a, b" line. Once its controllers run, it also exits (1, one line) when the
+controller manager's services leave the master (the simulation was stopped or killed), where
+upstream spins on.
 """
 import argparse
 import os.path
@@ -32,6 +34,7 @@ from ..errors import GurdyError
 
 DEFAULT_TIMEOUT = 30.0   # s, as upstream
 POLL = 0.01              # s, --wait-for polling, as upstream
+WATCH_PERIOD = 1.0       # s (wall) between two looks for the controller manager once started
 NO_INTERFACE = "Controller Spawner couldn't find the expected controller_manager ROS interface."
 
 
@@ -124,7 +127,26 @@ class Spawner:
         rospy.on_shutdown(self.shutdown)
         if not self.load_and_start(names):
             return 1
-        rospy.spin()
+        return self.watch()
+
+    def watch(self):
+        """Upstream spins until killed. Here, also until the controller manager is gone (its
+        services left the master: the simulation stopped or was killed): then one line, no
+        unloading (nothing is left to unload), exit 1."""
+        service = rospy.resolve_name(self.service('load_controller'))
+        missed = 0
+        while not rospy.is_shutdown():
+            rospy.rostime.wallsleep(WATCH_PERIOD)
+            try:
+                code, _, _ = rospy.get_master().lookupService(service)
+            except OSError:          # the master itself is gone
+                code = -1
+            missed = missed + 1 if code != 1 else 0
+            if missed >= 2 and not rospy.is_shutdown():
+                rospy.logwarn('Controller Spawner: the controller manager (%s) is gone (the '
+                              'simulation stopped?); exiting' % service.rsplit('/', 1)[0])
+                self.loaded = []
+                return 1
         return 0
 
     def controller_names(self):

@@ -15,6 +15,7 @@ Actuation (gazebo_ros_control's DefaultRobotHWSim, noetic):
   none      -> a passive joint (no transmission).
 """
 import math
+import weakref
 
 import pybullet as p
 
@@ -63,6 +64,9 @@ class PybulletHW(RobotHW):
         handles = {j.name: BankJoint(j, control_bank, self.bank_columns.column[j.name])
                    for j in effort}
         super().__init__([handles.get(j.name, j) for j in joints])
+        # weak: robot -> hw -> robot would be a reference cycle, and a deleted model's whole
+        # description would wait for the cyclic GC (~9 KiB of memory per spawn/delete cycle)
+        robot = weakref.proxy(robot)
         self._robot = robot
         self.time_step = time_step
         order = list(self.joints.values())

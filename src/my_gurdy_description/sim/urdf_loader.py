@@ -17,10 +17,12 @@
 `written(parsed)` is a context manager yielding the temporary file pybullet loads (removed after).
 """
 import contextlib
+import hashlib
 import logging
 import math
 import os
 import tempfile
+import threading
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
@@ -204,17 +206,27 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
         warnings=warnings + gazebo.warnings)
 
 
+_WRITTEN_LOCK = threading.RLock()
+
+
 @contextlib.contextmanager
 def written(parsed: ParsedUrdf):
-    """The prepared URDF as a temporary file (for pybullet.loadURDF), removed afterwards."""
-    fd, path = tempfile.mkstemp(prefix='gurdy_%s_' % parsed.name, suffix='.urdf')
-    try:
-        with os.fdopen(fd, 'w') as f:
-            f.write(parsed.xml)
-        yield path
-    finally:
-        with contextlib.suppress(OSError):
-            os.remove(path)
+    """The prepared URDF as a temporary file (for pybullet.loadURDF), removed afterwards.
+
+    Its name comes from its contents (one per process and text): pybullet keeps ~10 KiB per
+    file name it has loaded, for good, so a fresh name per spawn grew the server by that much
+    per spawn/delete cycle (bench/soak.py measures it). One load at a time holds the name."""
+    digest = hashlib.sha1(parsed.xml.encode('utf-8')).hexdigest()[:16]
+    path = os.path.join(tempfile.gettempdir(), 'gurdy_%d_%s_%s.urdf'
+                        % (os.getpid(), parsed.name, digest))
+    with _WRITTEN_LOCK:
+        try:
+            with open(path, 'w') as f:
+                f.write(parsed.xml)
+            yield path
+        finally:
+            with contextlib.suppress(OSError):
+                os.remove(path)
 
 
 def check_total_mass(parsed: ParsedUrdf, loaded_mass: float):

@@ -32,10 +32,11 @@ def free_port():
 
 
 @contextlib.contextmanager
-def ensure(timeout=20.0):
-    """Yield the master URI: the running one, or a private ``rosmaster --core`` stopped on exit."""
+def ensure(timeout=20.0, private=False):
+    """Yield the master URI: the running one, or a private ``rosmaster --core`` stopped on exit
+    (always a private one with `private`: for tools that kill and restart nodes)."""
     uri = os.environ.get('ROS_MASTER_URI')
-    if uri and answers(uri):
+    if uri and answers(uri) and not private:
         yield uri
         return
     saved = {key: os.environ.get(key) for key in ('ROS_MASTER_URI', 'ROS_IP', 'ROS_HOSTNAME')}
