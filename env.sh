@@ -1,4 +1,5 @@
-# source this file: a shell where roslaunch/rosrun/rostest/xacro/check_urdf find my_gurdy_description.
+# source this file: a shell where roslaunch/rosrun/rostest/xacro/check_urdf find my_gurdy_description,
+# with rosbash (roscd my_gurdy_description, rosls).
 # (made by `make setup`)
 _gurdy_root=$(cd "$(dirname "${BASH_SOURCE[0]:-$0}")" && pwd)
 if [ ! -f "$_gurdy_root/build/.ws/devel/setup.bash" ]; then
@@ -10,5 +11,9 @@ else
   export PATH="$_gurdy_root/build/.venv/bin:$PATH"
   export ROS_HOME="${ROS_HOME:-$_gurdy_root/build/.ros_home}"
   export GURDY_ARTIFACTS="${GURDY_ARTIFACTS:-$_gurdy_root/build/artifacts}"
+  # rosbash: roscd, rosls, rosed, ... (Debian ships it as a bash completion file)
+  if [ -n "${BASH_VERSION:-}" ] && [ -f /usr/share/bash-completion/completions/rosbash ]; then
+    source /usr/share/bash-completion/completions/rosbash
+  fi
 fi
 unset _gurdy_root

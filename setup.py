@@ -1,7 +1,8 @@
-from setuptools import setup
+# catkin_python_setup() runs this: the library under src/ with every subpackage.
+from setuptools import find_packages, setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['my_gurdy_description'],
+    packages=find_packages('src'),
     package_dir={'': 'src'},
 ))
