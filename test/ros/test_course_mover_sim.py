@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The course's own joint mover (test/fixtures/course_joint_mover.py, run unchanged) against the
+"""The course's own joint mover (../shared/course/course_joint_mover.py beside the checkout, run
+unchanged; skipped where that folder is absent) against the
 real simulation: it completes its init sequence and keeps hopping (the poses it commands are
 reached, in order, within a time budget), joint_states always carry all six joints and none reads
 exactly 0.0 (the script takes 0.0 for "no data" and crashes). It loops forever: stopped at the end.
@@ -24,7 +25,8 @@ from std_msgs.msg import Float64
 import hop_checks as hc
 import sim_testing as st
 
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'fixtures', 'course_joint_mover.py')
+ROOT = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..'))
+SCRIPT = os.path.join(os.path.dirname(ROOT), 'shared', 'course', 'course_joint_mover.py')
 SEED = 9                      # c = 0.4315 (the middle of the course range)
 HOPS = 4                      # hop moves to see after the init sequence
 WALL_BUDGET = 120.0           # s
@@ -47,6 +49,9 @@ class CourseMoverSim(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
+        if not os.path.exists(SCRIPT):
+            raise unittest.SkipTest("the course's script ../shared/course/course_joint_mover.py "
+                                    'is not beside this checkout (%s)' % SCRIPT)
         rospy.init_node('course_mover_check')
         st.Recorder('/gurdy/joint_states', JointState).wait(5)     # controllers running
         knee = []

@@ -1,15 +1,20 @@
 """Our move sequences and tolerance maths against the course's own example script
-(test/fixtures/course_joint_mover.py, its logic untouched): its methods run without ROS on an
-object that skips __init__, with gurdy_movement_look recording the targets it is given."""
+(../shared/course/course_joint_mover.py beside the checkout, run unchanged): its methods run
+without ROS on an object that skips __init__, with gurdy_movement_look recording the targets it
+is given. Skipped where that folder is absent."""
 import importlib.util
 import math
+import os
 import random
 
 import pytest
 
-from mover_helpers import ROOT, gurdy_planner, gurdy_table
+from mover_helpers import gurdy_planner, gurdy_table
+from repo_paths import COURSE_SCRIPT, COURSE_SCRIPT_MISSING
 
 from my_gurdy_description.angles import within_tolerance
+
+pytestmark = pytest.mark.skipif(not os.path.exists(COURSE_SCRIPT), reason=COURSE_SCRIPT_MISSING)
 
 HIPS = ('head_upperlegM1_joint', 'head_upperlegM2_joint', 'head_upperlegM3_joint')
 KNEES = ('upperlegM1_lowerlegM1_joint', 'upperlegM2_lowerlegM2_joint', 'upperlegM3_lowerlegM3_joint')
@@ -17,14 +22,13 @@ ORDER = HIPS + KNEES          # the argument order of the course's gurdy_movemen
 
 
 def course_module():
-    spec = importlib.util.spec_from_file_location(
-        'course_joint_mover', ROOT / 'test' / 'fixtures' / 'course_joint_mover.py')
+    spec = importlib.util.spec_from_file_location('course_joint_mover', COURSE_SCRIPT)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
 
 
-COURSE = course_module()
+COURSE = course_module() if os.path.exists(COURSE_SCRIPT) else None
 
 
 def course_mover(joints=None):
