@@ -130,7 +130,7 @@ def report(results, limit):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--quick', action='store_true', help='8 cases instead of 20')
     parser.add_argument('--count', type=int, default=20)
     parser.add_argument('--limit', type=float, default=10.0, help='s sim per case')

@@ -163,7 +163,7 @@ def report(results, gain_goal=0.10, upright_goal=0.9):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--jumps', type=int, default=10)
     parser.add_argument('--limits', choices=('jump', 'course'), default='jump',
                         help="course: the base model's limits and gains (to show why jump:=true)")

@@ -77,7 +77,9 @@ def measure(steps=20000, repeat=3, settle=1.0):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description='raw pybullet stepping vs the Simulation loop')
+    parser = argparse.ArgumentParser(
+        description='Time raw pybullet stepping of Gurdy against the simulation loop with its six '
+                    'position controllers, from the same state, and print the ratios.')
     parser.add_argument('--steps', type=int, default=20000)
     parser.add_argument('--repeat', type=int, default=3)
     args = parser.parse_args(argv)

@@ -189,7 +189,7 @@ def plot_paths(results, path, title='wave gait'):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--quick', action='store_true', help='10 s per direction')
     parser.add_argument('--seconds', type=float, default=30.0)
     parser.add_argument('--yaw-joints', action='store_true',

@@ -157,7 +157,7 @@ def run(seconds, yaw_joints, rtf, directions=8, log_path=None):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--seconds', type=float, default=30.0, help='s sim per direction and turn')
     parser.add_argument('--base-model', action='store_true', help='yaw_joints:=false')
     parser.add_argument('--rtf', type=float, default=1.0, help='real_time_factor of the world')

@@ -32,7 +32,10 @@ NO_INTERFACE = "Controller Spawner couldn't find the expected controller_manager
 
 
 def parse_args(argv):
-    parser = argparse.ArgumentParser(prog='spawner', description='Controller spawner')
+    parser = argparse.ArgumentParser(
+        prog='spawner', description='Load and start controllers through the controller manager '
+                                    "(and stop and unload them at shutdown), as "
+                                    "controller_manager's spawner does.")
     parser.add_argument('--stopped', action='store_true',
                         help='loads controllers, but does not start them')
     parser.add_argument('--wait-for', metavar='topic', help='does not load or start controllers '

@@ -71,7 +71,7 @@ def draw(direction_deg, out):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--direction', type=float, default=0.0)
     parser.add_argument('--out', default=artifacts_dir('walk_gait.png'))
     args = parser.parse_args(argv)

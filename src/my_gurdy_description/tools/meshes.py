@@ -386,7 +386,7 @@ def generate(outdir, config_dir=DEFAULT_CONFIG_DIR):
 
 def main(argv=None):
     """Command line: generate the meshes into OUTDIR; errors give one line and exit status 1."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument("outdir", help="directory for the .dae files (models/gurdy/meshes)")
     parser.add_argument("--config", default=str(DEFAULT_CONFIG_DIR),
                         help="directory with geometry.yaml, joints.yaml, visual.yaml")
