@@ -37,7 +37,7 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
-## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6): ROS-free,
+## bench: the simulator's speed goals, then the locomotion benchmarks (fall, walk, jump): ROS-free,
 ## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Gurdy jumping (issue 6): spawn_gurdy.launch with the jump model (xacro jump:=true: hips and
+<!-- Gurdy jumping: spawn_gurdy.launch with the jump model (xacro jump:=true: hips and
      knees with config/gurdy/joints.yaml's jump_limits, 3 N m and 30 rad/s instead of the course's
      1 N m and 0.005 rad/s) and the jump gains (config/control/jump.yaml: p 10 instead of the
      course's 3), then gurdy_jumper running config/gait/jump.yaml. Figures: bench/jump.py. -->

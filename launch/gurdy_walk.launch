@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Gurdy walking on /gurdy/cmd_vel (issue 6): spawn_gurdy.launch (args passed through), the
+<!-- Gurdy walking on /gurdy/cmd_vel: spawn_gurdy.launch (args passed through), the
      walker (gait/walk.py, config/gait/walk.yaml) and the fall monitor (config/gait/fall.yaml),
      which pauses the walker through /gurdy/recovering while it gets Gurdy back on its feet.
      The walking model is the yaw_joints variant by default (as gurdy_jump.launch has its jump

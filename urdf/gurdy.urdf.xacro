@@ -7,7 +7,7 @@
   <xacro:arg name="gazebo" default="true"/>
   <!-- meshes:=false is the course's first stage: a basic geometric model, no dae files -->
   <xacro:arg name="meshes" default="true"/>
-  <!-- variants (issue 5), combinable: an extra yaw joint per leg about the head's Z; a pan-tilt
+  <!-- variants, combinable: an extra yaw joint per leg about the head's Z; a pan-tilt
        arm with a camera on the head; prismatic feet that change the legs' length -->
   <xacro:arg name="yaw_joints" default="false"/>
   <xacro:arg name="camera_arm" default="false"/>

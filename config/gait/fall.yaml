@@ -1,4 +1,4 @@
-# Fall detection and recovery (issue 6): gurdy_fall_monitor, gait/fall.py. Angles in degrees
+# Fall detection and recovery: gurdy_fall_monitor, gait/fall.py. Angles in degrees
 # (classifier) and radians (joint targets), times in sim seconds.
 classifier:
   # State from the tilt of base_link's Z axis against the world's Z axis (IMU orientation):

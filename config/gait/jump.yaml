@@ -1,4 +1,4 @@
-# Jumping (issue 6): gurdy_jumper, gait/jump.py, launch/gurdy_jump.launch. Joint targets in rad,
+# Jumping: gurdy_jumper, gait/jump.py, launch/gurdy_jump.launch. Joint targets in rad,
 # times in sim s. Needs the jump actuator (xacro jump:=true: config/gurdy/joints.yaml jump_limits)
 # and the jump gains (config/control/jump.yaml); with the course's limits it cannot leave the ground.
 legs: [1, 2, 3]               # leg numbers: the joints below with {n} replaced

@@ -24,7 +24,7 @@ material:
   upperleg: Gazebo/Grey
   lowerleg: Gazebo/DarkGrey
   foot: Gazebo/Red
-  yaw_link: Gazebo/Orange         # variants (issue 5), used only when their xacro arg is true
+  yaw_link: Gazebo/Orange         # variants, used only when their xacro arg is true
   camera_arm: Gazebo/Grey
   camera: Gazebo/Black
 # The course's IMU block on base_link (gaussianNoise appears twice in the course, kept so).
@@ -40,7 +40,7 @@ imu:
   update_rate: 10.0
   always_on: true
 
-# Ground truth (issue 6): libgazebo_ros_p3d.so on base_link -> nav_msgs/Odometry on /gurdy/odom at
+# Ground truth: libgazebo_ros_p3d.so on base_link -> nav_msgs/Odometry on /gurdy/odom at
 # 50 Hz, pose and twist in the world frame (what the walking benchmark measures with).
 p3d:
   plugin_name: gazebo_ros_p3d
@@ -51,7 +51,7 @@ p3d:
   frame_name: world
   update_rate: 50.0
 
-# camera_arm (issue 5): the Gazebo camera sensor on camera_link with the libgazebo_ros_camera.so
+# camera_arm variant: the Gazebo camera sensor on camera_link with the libgazebo_ros_camera.so
 # plugin. Topics: <robotNamespace>/<cameraName>/<imageTopicName> = /gurdy/camera/image_raw and
 # /gurdy/camera/camera_info. A small image at 10 Hz, for CPU rendering (pybullet's TinyRenderer).
 # horizontal_fov 80 deg (the Gazebo tutorial's 1.3962634); clip near 0.01 m is more than the camera

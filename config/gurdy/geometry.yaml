@@ -27,7 +27,7 @@ foot:
   radius: 0.008
   origin: [0, 0, 0]
 
-# --- Variants (issue 5), used only when their xacro arg is true -----------------------------------
+# --- Variants, used only when their xacro arg is true ---------------------------------------------
 # yaw_joints: the hub between the head's underside and the upper leg. Its frame is at the hip with
 # the head's orientation turned to the leg (Z up), so the hub reaches up to the head (z 0..0.008).
 yaw_link:

@@ -8,7 +8,7 @@
 # and jitter under the position controllers ("way less twitching" with the scaled values).
 # The head keeps its true inertia.
 #
-# Variants (issue 5; used only when their xacro arg is true): light parts of a few grams, so the
+# Variants (used only when their xacro arg is true): light parts of a few grams, so the
 # legs' servos (effort 1.0) and gains keep working: the three yaw hubs add 0.006 kg, the camera arm
 # 0.008 kg (8 % of the base robot's 0.10 kg; sitting on top of the head it raises the standing
 # centre of mass by ~1 cm), the prismatic feet add nothing (same foot links). Their inertias are

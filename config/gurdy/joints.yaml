@@ -51,7 +51,7 @@ jump_limits:
     effort: 3.0
     velocity: 30.0
 
-# --- Variants (issue 5), used only when their xacro arg is true -----------------------------------
+# --- Variants, used only when their xacro arg is true ---------------------------------------------
 # yaw_joints: head_upperlegM{n}_yaw_joint (revolute) sits at the hip position hip[Mn].xyz, turned by
 # the hip's yaw only (rpy 0 0 yaw), and turns about its Z, which is the head's Z there; the hip joint
 # then follows with the rest of the hip rotation (rpy roll pitch 0, xyz 0), so all joints at 0 give

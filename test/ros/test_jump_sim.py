@@ -15,7 +15,7 @@ from std_msgs.msg import String
 import sim_testing as st
 
 STRAIGHT_LEGS_Z = 0.137     # m: base height with the legs straight down, feet on the ground
-GAIN_GOAL = 0.10            # m (issue 6); bench.jump measures 0.142-0.145 m
+GAIN_GOAL = 0.10            # m, the goal; bench.jump measures 0.142-0.145 m
 
 
 class PushTimes:

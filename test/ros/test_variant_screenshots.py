@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rostest: one rviz screenshot per Gurdy variant (issue 5), as a person would look at it.
+"""rostest: one rviz screenshot per Gurdy variant, as a person would look at it.
 
 For each variant, `roslaunch my_gurdy_description urdf_visualize.launch model:=<xacro> gui:=false
 <variant>:=true` runs on a private Xvfb display; the screenshot (build/artifacts/variant_<name>.png,

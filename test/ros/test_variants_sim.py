@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The variants' joints and camera in the simulation (issue 5)."""
+"""The variants' joints and camera in the simulation."""
 import unittest
 
 import numpy as np

@@ -20,7 +20,7 @@ import sim_testing as st
 SPEED = 0.05
 WALK = 10.0             # s sim
 MIN_DISTANCE = 0.12     # m
-HEADING_TOLERANCE = 15.0  # deg (issue 6)
+HEADING_TOLERANCE = 15.0  # deg, the walking goal
 STILL = 0.005           # m
 
 

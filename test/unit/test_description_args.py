@@ -1,7 +1,7 @@
 """Every combination of urdf/gurdy.urdf.xacro's boolean args builds and passes check_urdf.
 
-The combinations come from the <xacro:arg> declarations themselves, so args added later (issue 5's
-variants) are covered without editing this file.
+The combinations come from the <xacro:arg> declarations themselves, so args added later (such as the
+variants') are covered without editing this file.
 """
 import itertools
 import os

@@ -1,4 +1,4 @@
-"""The issue 5 variants of urdf/gurdy.urdf.xacro: yaw_joints, camera_arm, prismatic_feet.
+"""The variants of urdf/gurdy.urdf.xacro: yaw_joints, camera_arm, prismatic_feet.
 
 Real xacro output read back with our reader. Expected values are written out on purpose (the xacro
 takes them from config/gurdy/*.yaml). Kinematic checks use a small forward-kinematics helper below,

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- camera_arm variant (issue 5): a pan-tilt arm on the centre of the head's top. head_link ->
+<!-- camera_arm variant: a pan-tilt arm on the centre of the head's top. head_link ->
      head_camera_arm_joint (revolute, pan about Z) -> camera_arm_link (post) -> camera_arm_tilt_joint
      (revolute, tilt about Y, + looks down) -> camera_link (the camera box; the Gazebo camera looks
      along its +X) -> camera_optical_joint (fixed) -> camera_link_optical (ROS optical frame, the

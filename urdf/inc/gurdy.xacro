@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The whole Gurdy: base_link -> head_link (fixed), three legs under the head, and with
      gazebo the ros_control plugin, the head/base Gazebo tags and the IMU.
-     Variants (issue 5), params defaulting to false, each adding only its own xacro:if blocks, so
+     Variants: params defaulting to false, each adding only its own xacro:if blocks, so
      the base output stays the same: yaw_joints (a yaw hub per leg, yaw_joint.xacro),
      prismatic_feet (prismatic foot joints, leg.xacro), camera_arm (camera_arm.xacro). -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">

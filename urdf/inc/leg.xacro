@@ -2,7 +2,7 @@
 <!-- One Gurdy leg, used three times: upperlegM{n} hangs from `parent` at (xyz, rpy), then the
      knee, the lower leg and the foot (placements and limits shared by all legs, joints.yaml).
      With gazebo: the transmissions and the Gazebo tags of the leg's links.
-     Variants (issue 5): `yaw` puts a yaw hub (yaw_joint.xacro) between `parent` and the hip joint;
+     Variants: `yaw` puts a yaw hub (yaw_joint.xacro) between `parent` and the hip joint;
      `prismatic` makes the foot joint a prismatic joint along the lower leg, with a piston rod. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:macro name="gurdy_leg"

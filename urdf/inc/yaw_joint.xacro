@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- yaw_joints variant (issue 5): per leg a hub link upperlegM{n}_yaw_link at the hip position `xyz`
+<!-- yaw_joints variant: per leg a hub link upperlegM{n}_yaw_link at the hip position `xyz`
      of `parent`, turned by the hip's `yaw`, on the revolute head_upperlegM{n}_yaw_joint about the
      head's Z (joints.yaml: yaw_axis, variant_limits.yaw). The leg's hip joint then hangs from the hub.
      With gazebo: its transmission and the hub's Gazebo tags. -->

@@ -1,4 +1,4 @@
-"""Issue 6's benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
+"""The locomotion benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
 (bench/fall.py), walking in 8 directions and turning with yaw joints (the model
 gurdy_walk.launch starts), then the base model's walking for comparison (bench/walk.py), and
 10 jumps on the jump model (bench/jump.py).
@@ -14,7 +14,7 @@ from . import fall as bench_fall, jump as bench_jump, walk as bench_walk
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--quick', action='store_true',
                         help='8 fall poses, 10 s per walking direction, 10 jumps')
     args = parser.parse_args(argv)

@@ -1,4 +1,4 @@
-"""`make bench`: the simulator's speed goals (issue 3), measured in one run, printed as ratios.
+"""`make bench`: the simulator's speed goals, measured in one run, printed as ratios.
 
     python3 -m my_gurdy_description.bench.speed [--quick] [--max-robots N]
 

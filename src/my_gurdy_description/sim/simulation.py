@@ -9,8 +9,8 @@ step, stamped with the new time.
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
 (GurdyError otherwise); a control hook with period None uses the robot's gazebo_ros_control
-<controlPeriod>, else the physics step. Hooks run in the order they were added. The lead's ROS
-node paces this loop against the wall clock; here it runs as fast as it can.
+<controlPeriod>, else the physics step. Hooks run in the order they were added. The simulation
+server (gazebo/server.py) paces this loop against the wall clock; here it runs as fast as it can.
 """
 from ..errors import GurdyError
 from ..timing import steps_in, steps_per_period
