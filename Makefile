@@ -4,7 +4,7 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/env.sh &&
 ARGS ?=
 
-.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench screenshot clean
+.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning screenshot clean
 
 setup:
 	@bash setup/setup.sh
@@ -43,6 +43,10 @@ bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.walk_ros $(WALK_ROS_ARGS)
+
+## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md
+tuning: setup
+	@$(ENV) python3 -m my_gurdy_description.bench.tuning $(ARGS)
 
 clean:
 	rm -rf build

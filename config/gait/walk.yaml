@@ -1,4 +1,4 @@
-# cmd_vel walking (issue 6): gurdy_walker, gait/walk.py. Lengths in m, angles in deg, times in s.
+# cmd_vel walking: gurdy_walker, gait/walk.py. Lengths in m, angles in deg, times in s.
 legs:
   # leg number -> direction (deg, base_link frame) of the hip from the head's centre: the plane
   # the leg swings in (hip pitch + knee, both about the hip's y axis)
@@ -24,68 +24,37 @@ limits:
   max_speed: 0.05             # m/s (commanded; what is reached: bench/walk.py): commands above are scaled down to this
   max_yaw_rate: 0.5           # rad/s
   timeout: 0.5                # s sim without cmd_vel -> stop (stand)
-# The base model turning on the spot (gait/spin.py): the wave gait above with the same radial
-# stride for every leg; the swing wave running clockwise round the body (M1 at -150 deg, then M3
-# at +90, then M2 at -30) turns it counter-clockwise, the reverse order clockwise (foot slip; the
-# rate depends on stride and period, not monotonically: bench/walk.py). The rate is
-# closed-loop on the odom yaw: turn while the body lags the commanded heading by > band, stand
-# while it is ahead; the commanded heading leads by at most max_lead.
+# The base model turning on the spot (gait/spin.py): the wave gait above with one radial stride
+# for every leg, the swing wave running against the turn (foot slip), closed-loop on the odom yaw.
+# Measurements behind these values: docs/tuning.md (python3 -m my_gurdy_description.bench.tuning).
 base_turn:
-  stride: 0.04                # m; open loop at period 0.45, 0.038..0.045 turn +0.67..+1.04 and
-                              # -0.49..-0.73 rad/s; 0.03, or period 0.5, does not turn clockwise
-  period: 0.42                # s; closed loop at +-0.3 rad/s for 6 s from 4 start phases, the
-                              # slowest turn clockwise: 1.57 rad (0.45: 1.16), counter-clockwise 1.73
-  ccw_order: [M1, M3, M2]
-  band: 0.05                  # rad
-  max_lead: 0.3               # rad
+  stride: 0.04                # m: turns both ways (0.03 does not turn clockwise)
+  period: 0.42                # s: the fastest clockwise turn closed-loop (0.45 is slower)
+  ccw_order: [M1, M3, M2]     # the swing order that turns counter-clockwise
+  band: 0.05                  # rad: turn while the body lags the commanded heading by more
+  max_lead: 0.3               # rad: the commanded heading leads the body by at most this
 # The yaw_joints variant (xacro yaw_joints:=true): head_upperlegM{n}_yaw_joint turns each leg's plane
 # about the head's Z at the hip, so every foot is placed in 2-D (gait/walk.py YawWalkGait: yaw + hip +
 # knee IK). Wave gait: one foot at a time lifts and swings forward along the commanded motion, the
 # stance feet move back together (and rotate about the body centre for angular.z): no foot slip.
 yaw_joint: 'head_upperlegM{n}_yaw_joint'
 yaw_gait:
-  # Walking. All feet are down for (1/3 - swing_share) of the period between two swings, while
-  # the body shifts from one lifted leg to the next (`shift` below): at 1.0 / 0.3 that is 0.033 s,
-  # the body is still moving towards the two stance feet at ~0.4 m/s when the next foot lifts and
-  # now and then tips over them (2 of 48 30-s walks: 16 directions x 3 gait phases); 0.9 / 0.27
-  # (0.057 s) tipped none. Slower stepping walks slower (1.0 / 0.25: 0.028 m/s at worst), a
-  # shorter swing with faster stepping (0.85 / 0.25) walked +x 15-20 deg to the left in its first
-  # 6 s (rostest walk_sim)
-  period: 0.9                 # s per cycle: every leg swings once
-  swing_share: 0.27           # share of a leg's cycle in the air
-  # the swing wave runs clockwise round the body. It yaws the body clockwise a little (the
-  # heading loop's integral takes that out); the reverse order walks no better in any of the 8
-  # directions (bench/walk.py, within the spread over gait phases)
-  order: [M1, M3, M2]
-  lift: 0.02                  # foot lift in swing
-  # taller than the base stand: the hips stop at the horizontal (-1.55), so with the course's
-  # stand (0.085, 0.069) a foot cannot reach further out; at 0.09 below base_link a foot reaches
-  # 0.02..0.11 m from the head's axis, 0.07 below (lifted) up to 0.125 m
-  stand_radius: 0.085
-  stand_height: 0.09
-  # m: every foot moved towards the leg in the air (the body away from it, over the other two
-  # feet) so the lifted foot carries less and drags less. Less walks slower, more tips over
-  # (0.0225: 1 of 48 walks)
-  shift: 0.02
-  # Turning on the spot (no linear velocity): the swing wave runs round the body in the turn's
-  # sense (clockwise: ccw_order reversed after its first leg, M1, M3, M2); against it the turn
-  # is slow (+0.2 rad/s at +0.5 commanded). The walking period / swing share turn clockwise at
-  # only 0.14..0.22 rad/s. With the wave in the turn's sense the two stance feet are 0.0035 m
-  # nearer the body centre than walking on average, so the walking shift tips Gurdy over them
-  # (0.02: 7 of 24 turns from different gait phases fell, 0.0185: 4, 0.0175: none)
-  turn:
-    period: 1.0
+  period: 0.9                 # s per cycle: long enough all-feet-down time not to tip over
+  swing_share: 0.27           # share of a leg's cycle in the air: with the period, no tip-over
+  order: [M1, M3, M2]         # swing wave clockwise (the reverse walks no better)
+  lift: 0.02                  # m: foot lift in swing
+  stand_radius: 0.085         # m: the course's stand radius
+  stand_height: 0.09          # m: taller than the base stand, so the feet reach out in 2-D
+  shift: 0.02                 # m: body away from the lifted foot (less drags, more tips over)
+  turn:                       # turning on the spot: the swing wave runs in the turn's sense
+    period: 1.0               # s: turns clockwise as fast as counter-clockwise
     swing_share: 0.3
     ccw_order: [M1, M2, M3]
-    shift: 0.0175
-  yaw_limit: 0.8              # rad, the yaw joints' URDF limit
-  # 1/s: closed-loop heading (odom/IMU yaw) -> extra yaw rate command, PI: the integral gain is
-  # heading_gain^2 / 4 (critically damped; gait/walk.py HeadingHold)
-  heading_gain: 1.0
+    shift: 0.0175             # m: the largest shift that never tipped over while turning
+  yaw_limit: 0.8              # rad: the yaw joints' URDF limit
+  heading_gain: 1.0           # 1/s: PI heading hold, integral gain heading_gain^2 / 4 (critically damped)
   max_heading_rate: 0.5       # rad/s: at most this much yaw rate from the heading loop
   max_speed: 0.065            # m/s commanded at most (stride = speed x stance time)
-  # closed-loop course on the odom position: the commanded direction turns by the integral of the
-  # travelled-vs-commanded direction error (the gait's sideways bias)
-  course_gain: 0.3            # 1/s
-  max_course_correction: 0.6  # rad
+  course_gain: 0.3            # 1/s: the commanded direction turns by the travelled-direction error
+  max_course_correction: 0.6  # rad: at most this much course correction
   course_window: 2.0          # s of odom positions for the travelled direction
