@@ -5,6 +5,8 @@
   <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible (passed to spawn_gurdy.launch)"/>
   <arg name="paused" default="false" doc="start the world paused; the mover waits until it runs (passed to spawn_gurdy.launch)"/>
   <arg name="gui" default="false" doc="pybullet GUI window, needs a display (passed to spawn_gurdy.launch)"/>
+  <arg name="web" default="false" doc="the live 3D view in a browser, http://127.0.0.1:8080/ (passed to spawn_gurdy.launch)"/>
+  <arg name="world_tf" default="false" doc="world -> base_link on /tf from the ground truth, for rviz (passed to spawn_gurdy.launch)"/>
   <arg name="x" default="0.0" doc="spawn position x in m (passed to spawn_gurdy.launch)"/>
   <arg name="y" default="0.0" doc="spawn position y in m (passed to spawn_gurdy.launch)"/>
   <arg name="z" default="0.14" doc="spawn height in m (passed to spawn_gurdy.launch)"/>
@@ -16,6 +18,8 @@
   <arg name="wait_timeout" default="60" doc="wall s the mover waits for the robot, /clock and joint_states"/>
 
   <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
+    <arg name="web" value="$(arg web)"/>
+    <arg name="world_tf" value="$(arg world_tf)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="paused" value="$(arg paused)"/>
     <arg name="gui" value="$(arg gui)"/>

@@ -8,6 +8,8 @@
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
   <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>
+  <arg name="web" default="false" doc="the live 3D view in a browser, http://127.0.0.1:8080/ (passed to spawn_gurdy.launch)"/>
+  <arg name="world_tf" default="false" doc="world -> base_link on /tf from the ground truth, for rviz (passed to spawn_gurdy.launch)"/>
   <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible"/>
   <arg name="namespace" default="gurdy" doc="robot namespace"/>
   <arg name="x" default="0.0" doc="spawn position x (m)"/>
@@ -22,6 +24,8 @@
   <arg name="fall_monitor" default="true" doc="run gurdy_fall_monitor"/>
 
   <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
+    <arg name="web" value="$(arg web)"/>
+    <arg name="world_tf" value="$(arg world_tf)"/>
     <arg name="paused" value="$(arg paused)"/>
     <arg name="gui" value="$(arg gui)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
