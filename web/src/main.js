@@ -141,5 +141,5 @@ window.gurdyView = {
   plotJoints() { return plot.joints.slice(); },
   setModelsVisible(v) { view.setModelsVisible(v); },
   resetStats() { meter.reset(); },
-  stats() { return { ...meter.report(), renderer: view.gl.name, antialias: view.antialias }; },
+  stats() { return { ...meter.report(), renderer: view.gl.name, antialias: view.antialias, scale: view.scale }; },
 };

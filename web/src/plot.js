@@ -30,6 +30,7 @@ export class JointPlot {
     this.plot = new uPlot({
       ...this.size(), series,
       scales: { x: { time: false } },
+      axes: [{}, { size: 64 }],          // room for a minus sign and four decimals
       legend: { live: true },
     }, this.data, this.container);
     this.resize();    // now that the legend's height is known

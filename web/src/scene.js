@@ -44,7 +44,12 @@ export class SceneView {
     const asked = new URLSearchParams(location.search).get('antialias');
     this.antialias = asked === null ? !this.gl.software : asked === '1';
     this.renderer = new THREE.WebGLRenderer({ antialias: this.antialias });
-    this.renderer.setPixelRatio(1);
+    // Drawing 3/4 of the pixels per side (scaled up by the browser) costs a software renderer
+    // about a quarter less CPU per frame (33 -> 25 ms measured): its default; ?scale=1 for full
+    // resolution, any 0.25..2 otherwise.
+    const scale = Number(new URLSearchParams(location.search).get('scale'));
+    this.scale = scale >= 0.25 && scale <= 2 ? scale : (this.gl.software ? 0.75 : window.devicePixelRatio || 1);
+    this.renderer.setPixelRatio(this.scale);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(BACKGROUND);

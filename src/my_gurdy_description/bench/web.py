@@ -2,6 +2,7 @@
 the picture is, in headless Chromium (Debian's, software rendering: no GPU here), at real time.
 
     python3 -m my_gurdy_description.bench.web [--seconds 10] [--size 960x720] [--gpu]
+        [--page-options '?scale=1']
 
 spawn_gurdy.launch web:=true on a private master, the legs commanded back and forth so the
 robot moves; the page open in web/driver/browser.cjs's Chromium. Printed in one run: the page's
@@ -53,7 +54,7 @@ def swing_legs(stop):
         angle = -0.2 if angle < -0.5 else -0.8
 
 
-def measure(seconds, size, disable_gpu):
+def measure(seconds, size, disable_gpu, query=''):
     import rospy
     from my_gurdy_description.web.browser import Browser
     log_path = artifacts_dir('bench_web.log')
@@ -73,7 +74,7 @@ def measure(seconds, size, disable_gpu):
             with Browser(disable_gpu=disable_gpu) as browser:
                 version = browser.open('about:blank', *size)
                 empty_fps = browser.frame_rate(3.0)
-                browser.goto(url)
+                browser.goto(url + query)
                 browser.wait('window.gurdyView && gurdyView.ready', timeout=60)
                 time.sleep(1.0)
                 browser.eval('gurdyView.resetStats()')
@@ -90,9 +91,9 @@ def measure(seconds, size, disable_gpu):
 def report(r):
     lat = r['latency_ms']
     lines = [
-        'chromium %s headless%s, %dx%d, WebGL renderer %s, antialias %s' % (
-            r['chromium'], ' --disable-gpu' if r['disable_gpu'] else '', r['size'][0], r['size'][1],
-            r['renderer'], 'on' if r['antialias'] else 'off'),
+        'chromium %s headless%s, %dx%d, WebGL renderer %s, antialias %s, drawn at %.2f of the '
+        'resolution' % (r['chromium'], ' --disable-gpu' if r['disable_gpu'] else '', r['size'][0],
+                        r['size'][1], r['renderer'], 'on' if r['antialias'] else 'off', r['scale']),
         'page %.1f fps (an empty page: %.1f frames/s in the same browser) over %.1f s; %.0f states/s received'
         % (r['fps'], r['empty_fps'], r['seconds'], r['states_per_s']),
         'behind the sim: mean %.0f ms, p50 %.0f ms, p95 %.0f ms, max %.0f ms (%d frames)'
@@ -109,6 +110,9 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--seconds', type=float, default=10.0, help='wall s measured')
     parser.add_argument('--size', default='960x720', help='browser viewport WxH')
+    parser.add_argument('--page-options', default='', metavar='QUERY',
+                        help="the page's address options, e.g. '?scale=1' (full resolution) or "
+                             "'?antialias=1'")
     parser.add_argument('--gpu', action='store_true',
                         help='leave out --disable-gpu (chromium composites with SwiftShader)')
     args = parser.parse_args(argv)
@@ -120,7 +124,7 @@ def main(argv=None):
         print('bench_web: --size must be WxH, e.g. 960x720', file=sys.stderr)
         return 2
     try:
-        result = measure(args.seconds, size, not args.gpu)
+        result = measure(args.seconds, size, not args.gpu, args.page_options)
     except GurdyError as exc:
         print('bench_web: %s' % exc, file=sys.stderr)
         return 1
