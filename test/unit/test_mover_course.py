@@ -12,7 +12,7 @@ import pytest
 from mover_helpers import gurdy_planner, gurdy_table
 from repo_paths import COURSE_SCRIPT, COURSE_SCRIPT_MISSING
 
-from my_gurdy_description.angles import within_tolerance
+from my_gurdy_description.angles import angle_error, within_tolerance
 
 pytestmark = pytest.mark.skipif(not os.path.exists(COURSE_SCRIPT), reason=COURSE_SCRIPT_MISSING)
 
@@ -130,5 +130,5 @@ def test_course_angle_maths_agree_with_ours_away_from_zero():
         for y in (-2.9, -1.55, 0.0, 1.5708, math.pi):
             theirs = course.assertAlmostEqualAngles(course.convert_angle_to_unitary(x),
                                                     course.convert_angle_to_unitary(y))
-            ours = abs(math.remainder(x - y, 2 * math.pi))
+            ours = angle_error(x, y)
             assert theirs == pytest.approx(ours, abs=1e-6)

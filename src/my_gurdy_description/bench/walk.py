@@ -20,7 +20,7 @@ import sys
 from typing import List, NamedTuple
 
 from .. import sim_math
-from ..angles import shortest_angular_distance
+from ..angles import normalize_angle, normalize_angle_positive, shortest_angular_distance
 from ..description.generate import run_xacro
 from ..gait.spin import SpinTurner, load_turn_config
 from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
@@ -86,12 +86,19 @@ def walk(rig, gait, direction_deg, seconds, speed, hold=None, course=None):
             path.append((x - x0, y - y0))
             tilt = max(tilt, math.degrees(rig.tilt()))
     (x, y, _), q = rig.robot.base_pose()
-    dx, dy = x - x0, y - y0
-    heading = math.degrees(math.atan2(dy, dx) - yaw0)
-    err = (heading - direction_deg + 180) % 360 - 180
-    drift = math.degrees(sim_math.rpy_from_quaternion(q)[2] - yaw0)
-    return WalkResult(direction_deg, math.hypot(dx, dy) / seconds, heading % 360, err,
-                      (drift + 180) % 360 - 180, tilt, path)
+    return walk_result(direction_deg, seconds, (x - x0, y - y0), yaw0,
+                       sim_math.rpy_from_quaternion(q)[2], tilt, path)
+
+
+def walk_result(direction_deg, seconds, displacement, yaw0, yaw, tilt, path):
+    """The WalkResult of a walk that moved the base by `displacement` (world x, y) in `seconds`
+    from yaw0 to yaw: heading in [0, 360) deg in the start frame, errors in [-180, 180]."""
+    dx, dy = displacement
+    heading = math.atan2(dy, dx) - yaw0
+    return WalkResult(direction_deg, math.hypot(dx, dy) / seconds,
+                      math.degrees(normalize_angle_positive(heading)),
+                      math.degrees(normalize_angle(heading - math.radians(direction_deg))),
+                      math.degrees(normalize_angle(yaw - yaw0)), tilt, path)
 
 
 def turn(rig, gait, rate, seconds):

@@ -107,11 +107,8 @@ class Session:
             tilt[0] = max(tilt[0], math.degrees(t))
         self.send(speed * math.cos(a), speed * math.sin(a), 0.0, seconds, sample)
         (x, y, _), yaw, _ = self.odom.pose()
-        heading = math.degrees(math.atan2(y - y0, x - x0) - yaw0)
-        err = (heading - direction_deg + 180) % 360 - 180
-        drift = (math.degrees(yaw - yaw0) + 180) % 360 - 180
-        return bench_walk.WalkResult(direction_deg, math.hypot(x - x0, y - y0) / seconds,
-                                     heading % 360, err, drift, tilt[0], path)
+        return bench_walk.walk_result(direction_deg, seconds, (x - x0, y - y0), yaw0, yaw,
+                                      tilt[0], path)
 
     def turn(self, rate, seconds):
         self.reset()
