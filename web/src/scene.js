@@ -37,18 +37,17 @@ function groundGrid(size, cell) {
 export class SceneView {
   constructor(container) {
     this.container = container;
-    // Antialiasing costs a software renderer about as much as the rest of a frame (measured:
-    // 58-70 ms of CPU per frame with it, 31-36 ms without, headless chromium): off there, unless
-    // the address says ?antialias=1 (or =0 to turn it off on a GPU).
+    // Antialiasing costs a software renderer about as much as the rest of a frame (bench/web.py,
+    // headless chromium: 71 ms of CPU per frame with it, 31-32 ms without): off there, unless the
+    // address says ?antialias=1 (or =0 to turn it off on a GPU).
     this.gl = glRenderer();
     const asked = new URLSearchParams(location.search).get('antialias');
     this.antialias = asked === null ? !this.gl.software : asked === '1';
     this.renderer = new THREE.WebGLRenderer({ antialias: this.antialias });
-    // Drawing 3/4 of the pixels per side (scaled up by the browser) costs a software renderer
-    // about a quarter less CPU per frame (33 -> 25 ms measured): its default; ?scale=1 for full
-    // resolution, any 0.25..2 otherwise.
+    // ?scale=0.5 draws fewer pixels (scaled up by the browser); measured on a software renderer,
+    // 0.75 saved only ~13 % of the CPU per frame (bench/web.py), so full resolution is the default.
     const scale = Number(new URLSearchParams(location.search).get('scale'));
-    this.scale = scale >= 0.25 && scale <= 2 ? scale : (this.gl.software ? 0.75 : window.devicePixelRatio || 1);
+    this.scale = scale >= 0.25 && scale <= 2 ? scale : window.devicePixelRatio || 1;
     this.renderer.setPixelRatio(this.scale);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();

@@ -8,8 +8,8 @@ spawn_gurdy.launch web:=true on a private master, the legs commanded back and fo
 robot moves; the page open in web/driver/browser.cjs's Chromium. Printed in one run: the page's
 frame rate beside the frame rate the same browser gives an empty page (its ceiling here), the
 latency (wall time a frame is drawn minus the wall time the server read the state it shows:
-mean, p95, max), the states received per second, and the simulation's real-time factor with the
-page open beside the one without it.
+mean, p95, max), the states received per second, the browser's CPU time per frame drawn (all its
+processes), and the simulation's real-time factor with the page open beside the one without it.
 """
 import argparse
 import os
@@ -54,6 +54,19 @@ def swing_legs(stop):
         angle = -0.2 if angle < -0.5 else -0.8
 
 
+def cpu_seconds(pid):
+    """CPU time (user + system) of a process and all its children: the browser's."""
+    import psutil
+    root, total = psutil.Process(pid), 0.0
+    for proc in [root] + root.children(recursive=True):
+        try:
+            t = proc.cpu_times()
+            total += t.user + t.system
+        except psutil.Error:
+            pass
+    return total
+
+
 def measure(seconds, size, disable_gpu, query=''):
     import rospy
     from my_gurdy_description.web.browser import Browser
@@ -77,10 +90,12 @@ def measure(seconds, size, disable_gpu, query=''):
                 browser.goto(url + query)
                 browser.wait('window.gurdyView && gurdyView.ready', timeout=60)
                 time.sleep(1.0)
+                cpu0 = cpu_seconds(browser.proc.pid)
                 browser.eval('gurdyView.resetStats()')
                 rtf_with = real_time_factor(seconds)
                 stats = browser.eval('gurdyView.stats()')
-            return dict(stats, chromium=version, empty_fps=empty_fps, rtf_with=rtf_with,
+                cpu = cpu_seconds(browser.proc.pid) - cpu0
+            return dict(stats, chromium=version, empty_fps=empty_fps, rtf_with=rtf_with, cpu=cpu,
                         rtf_without=rtf_without, size=size, disable_gpu=disable_gpu)
         finally:
             stop.set()
@@ -96,6 +111,8 @@ def report(r):
                         r['size'][1], r['renderer'], 'on' if r['antialias'] else 'off', r['scale']),
         'page %.1f fps (an empty page: %.1f frames/s in the same browser) over %.1f s; %.0f states/s received'
         % (r['fps'], r['empty_fps'], r['seconds'], r['states_per_s']),
+        "the browser's CPU: %.1f ms per frame drawn, %.2f cores"
+        % (1000 * r['cpu'] / max(1, r['frames']), r['cpu'] / r['seconds']),
         'behind the sim: mean %.0f ms, p50 %.0f ms, p95 %.0f ms, max %.0f ms (%d frames)'
         % (lat['mean'], lat['p50'], lat['p95'], lat['max'], lat['n']),
         'simulation real-time factor with the page open %.3f, without %.3f' % (r['rtf_with'], r['rtf_without']),
