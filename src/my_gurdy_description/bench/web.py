@@ -2,13 +2,14 @@
 the picture is, in headless Chromium (Debian's, software rendering: no GPU here), at real time.
 
     python3 -m my_gurdy_description.bench.web [--seconds 10] [--size 960x720] [--gpu]
+        [--page-options '?scale=1']
 
 spawn_gurdy.launch web:=true on a private master, the legs commanded back and forth so the
 robot moves; the page open in web/driver/browser.cjs's Chromium. Printed in one run: the page's
 frame rate beside the frame rate the same browser gives an empty page (its ceiling here), the
 latency (wall time a frame is drawn minus the wall time the server read the state it shows:
-mean, p95, max), the states received per second, and the simulation's real-time factor with the
-page open beside the one without it.
+mean, p95, max), the states received per second, the browser's CPU time per frame drawn (all its
+processes), and the simulation's real-time factor with the page open beside the one without it.
 """
 import argparse
 import os
@@ -53,7 +54,20 @@ def swing_legs(stop):
         angle = -0.2 if angle < -0.5 else -0.8
 
 
-def measure(seconds, size, disable_gpu):
+def cpu_seconds(pid):
+    """CPU time (user + system) of a process and all its children: the browser's."""
+    import psutil
+    root, total = psutil.Process(pid), 0.0
+    for proc in [root] + root.children(recursive=True):
+        try:
+            t = proc.cpu_times()
+            total += t.user + t.system
+        except psutil.Error:
+            pass
+    return total
+
+
+def measure(seconds, size, disable_gpu, query=''):
     import rospy
     from my_gurdy_description.web.browser import Browser
     log_path = artifacts_dir('bench_web.log')
@@ -73,13 +87,15 @@ def measure(seconds, size, disable_gpu):
             with Browser(disable_gpu=disable_gpu) as browser:
                 version = browser.open('about:blank', *size)
                 empty_fps = browser.frame_rate(3.0)
-                browser.goto(url)
+                browser.goto(url + query)
                 browser.wait('window.gurdyView && gurdyView.ready', timeout=60)
                 time.sleep(1.0)
+                cpu0 = cpu_seconds(browser.proc.pid)
                 browser.eval('gurdyView.resetStats()')
                 rtf_with = real_time_factor(seconds)
                 stats = browser.eval('gurdyView.stats()')
-            return dict(stats, chromium=version, empty_fps=empty_fps, rtf_with=rtf_with,
+                cpu = cpu_seconds(browser.proc.pid) - cpu0
+            return dict(stats, chromium=version, empty_fps=empty_fps, rtf_with=rtf_with, cpu=cpu,
                         rtf_without=rtf_without, size=size, disable_gpu=disable_gpu)
         finally:
             stop.set()
@@ -90,11 +106,13 @@ def measure(seconds, size, disable_gpu):
 def report(r):
     lat = r['latency_ms']
     lines = [
-        'chromium %s headless%s, %dx%d, WebGL renderer %s, antialias %s' % (
-            r['chromium'], ' --disable-gpu' if r['disable_gpu'] else '', r['size'][0], r['size'][1],
-            r['renderer'], 'on' if r['antialias'] else 'off'),
+        'chromium %s headless%s, %dx%d, WebGL renderer %s, antialias %s, drawn at %.2f of the '
+        'resolution' % (r['chromium'], ' --disable-gpu' if r['disable_gpu'] else '', r['size'][0],
+                        r['size'][1], r['renderer'], 'on' if r['antialias'] else 'off', r['scale']),
         'page %.1f fps (an empty page: %.1f frames/s in the same browser) over %.1f s; %.0f states/s received'
         % (r['fps'], r['empty_fps'], r['seconds'], r['states_per_s']),
+        "the browser's CPU: %.1f ms per frame drawn, %.2f cores"
+        % (1000 * r['cpu'] / max(1, r['frames']), r['cpu'] / r['seconds']),
         'behind the sim: mean %.0f ms, p50 %.0f ms, p95 %.0f ms, max %.0f ms (%d frames)'
         % (lat['mean'], lat['p50'], lat['p95'], lat['max'], lat['n']),
         'simulation real-time factor with the page open %.3f, without %.3f' % (r['rtf_with'], r['rtf_without']),
@@ -109,6 +127,9 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--seconds', type=float, default=10.0, help='wall s measured')
     parser.add_argument('--size', default='960x720', help='browser viewport WxH')
+    parser.add_argument('--page-options', default='', metavar='QUERY',
+                        help="the page's address options, e.g. '?scale=1' (full resolution) or "
+                             "'?antialias=1'")
     parser.add_argument('--gpu', action='store_true',
                         help='leave out --disable-gpu (chromium composites with SwiftShader)')
     args = parser.parse_args(argv)
@@ -120,7 +141,7 @@ def main(argv=None):
         print('bench_web: --size must be WxH, e.g. 960x720', file=sys.stderr)
         return 2
     try:
-        result = measure(args.seconds, size, not args.gpu)
+        result = measure(args.seconds, size, not args.gpu, args.page_options)
     except GurdyError as exc:
         print('bench_web: %s' % exc, file=sys.stderr)
         return 1
