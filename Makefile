@@ -4,7 +4,7 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/env.sh &&
 ARGS ?=
 
-.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning screenshot clean
+.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning soak screenshot clean
 
 setup:
 	@bash setup/setup.sh
@@ -49,6 +49,12 @@ bench: setup
 ## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md
 tuning: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.tuning $(ARGS)
+
+## soak: the reliability run on a private master (bad input, spawn/delete x 1000, 1 h sim standing and
+## hopping, a 10 kHz command flood, kill -9 of each node), a table of checks; ARGS="--quick" is the
+## short version make test runs (~40 s)
+soak: setup
+	@$(ENV) python3 -m my_gurdy_description.bench.soak $(ARGS)
 
 clean:
 	rm -rf build

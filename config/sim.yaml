@@ -29,7 +29,7 @@ link_defaults:                # a link without <gazebo reference> tags: ODE's su
   apply_kp_kd: false          # such links keep bullet's contact solver (true was no better)
 
 contact:
-  friction_anchor: false      # bullet's friction anchor: no ODE equivalent
+  friction_anchor: true       # bullet's friction anchor: stiction, so Gurdy standing does not creep
 
 massless_link:                # a link without <inertial> (Gazebo lumps it; pybullet would make it 1 kg)
   mass: 1.0e-6                # kg: 0.001 % of Gurdy's 0.1 kg

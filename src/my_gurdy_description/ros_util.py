@@ -1,4 +1,5 @@
 """Small rospy helpers shared by the simulator's ROS adapters."""
+import logging
 import re
 import warnings
 
@@ -36,6 +37,24 @@ def check_model_name(name):
         raise GurdyError("model name %r: no whitespace, control characters, '/' or '::' allowed"
                          % name)
     return name
+
+
+class _ShutdownRace(logging.Filter):
+    """Drops rospy's traceback of a subscriber thread reading a socket its own shutdown has just
+    closed (`OSError: [Errno 9] Bad file descriptor` in receive_once): a race inside rospy's
+    signal_shutdown, harmless, that left a traceback in a node's log on some exits."""
+
+    def filter(self, record):
+        return not (record.levelno >= logging.ERROR and rospy.core.is_shutdown()
+                    and 'Bad file descriptor' in record.getMessage())
+
+
+def init_node(name, **kwargs):
+    """rospy.init_node, with rospy's shutdown race kept out of the node's log."""
+    rospy.init_node(name, **kwargs)
+    logger = logging.getLogger('rospy.internal')
+    if not any(isinstance(f, _ShutdownRace) for f in logger.filters):
+        logger.addFilter(_ShutdownRace())
 
 
 def sim_publisher(topic, msg_type, latch=False):

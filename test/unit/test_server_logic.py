@@ -123,3 +123,18 @@ def test_spawn_model_bad_namespace_with_a_space():
 def test_legal_namespaces(name):
     from my_gurdy_description.ros_util import check_ros_name
     assert check_ros_name(name, 'ns') == name
+
+
+def test_rospys_shutdown_race_is_kept_out_of_the_node_log(monkeypatch):
+    import logging
+    import rospy
+    from my_gurdy_description.ros_util import _ShutdownRace
+    race = logging.LogRecord('rospy.internal', logging.ERROR, 'tcpros_base.py', 739,
+                             'Traceback (most recent call last):\n  ...\nOSError: [Errno 9] '
+                             'Bad file descriptor', None, None)
+    other = logging.LogRecord('rospy.internal', logging.ERROR, 'tcpros_base.py', 739,
+                              'unexpected error', None, None)
+    monkeypatch.setattr(rospy.core, 'is_shutdown', lambda: True)
+    assert not _ShutdownRace().filter(race) and _ShutdownRace().filter(other)
+    monkeypatch.setattr(rospy.core, 'is_shutdown', lambda: False)
+    assert _ShutdownRace().filter(race)           # not shutting down: it is a real error

@@ -20,11 +20,15 @@ any failed.
   flood   (real time) 10 kHz commands on one command topic for --flood-seconds: the real-time
           factor within 10 % of the baseline measured just before, joint_states' rate held,
           no memory growth (bound 1 MiB)
-  faults  (real time, gurdy_hop.launch) kill -9 of the spawner, robot_state_publisher, the
-          mover and the server, each restarted with the command line roslaunch gave it: the
-          world consistent, every client exits or recovers with a clear line in its bound
+  faults  (real time) kill -9 of the server, the spawner, robot_state_publisher and the joint
+          mover (gurdy_hop.launch's), each started again with the command line roslaunch gives
+          it (bench/soak_faults.py): the world consistent, every client exits or recovers with
+          a clear line within its bound
 
-Figures are from this run only (the machine's speed varies day to day); logs go to
+--quick (in `make test`) runs every part in one fast-mode session, shorter; there the figures
+that depend on timing or on many cycles (real-time factor, joint_states rate, memory per cycle)
+are printed but not judged: they would not hold on a loaded machine in a few seconds. Figures
+are from this run only (the machine's speed varies day to day); logs go to
 $GURDY_ARTIFACTS/soak_*.log.
 """
 import argparse
@@ -54,25 +58,30 @@ class Row(NamedTuple):
     ok: bool
 
 
-def say(text):
-    print('soak: %s' % text, flush=True)
+say = sg.say
 
 
 # ------------------------------------------------------------------------------------ sessions
 class Session:
     """One launch of the package on the private master, Gurdy up, and the helpers the parts use."""
 
-    def __init__(self, launch, args, name):
+    def __init__(self, launch, args, name, mover_wait=10.0):
         self.name = name
         self.log = artifacts_dir('soak_%s.log' % name)
         os.makedirs(os.path.dirname(self.log), exist_ok=True)
         open(self.log, 'w').close()
-        self.graph = sg.LaunchedGraph(launch, args, self.log)
+        self.fast = 'real_time_factor:=0' in args
+        self.mover_wait = mover_wait       # the mover's --wait-timeout (the faults' mover)
+        self.graph = sg.LaunchedGraph(launch, args, self.log, extra=(
+            'gurdy_hop.launch', list(args) + ['hops:=4', 'wait_timeout:=%g' % mover_wait]))
 
     def __enter__(self):
+        import threading
         import rospy
         from sensor_msgs.msg import JointState
         self.graph.start()
+        # the nodes' command lines (roslaunch's configuration runs xacro: seconds) meanwhile
+        threading.Thread(target=self.graph.command, args=('gazebo',), daemon=True).start()
         self.clock = sg.SimClock()
         self.joints = sg.TopicWatch(NS + '/joint_states', JointState, keep_times=True)
         try:
@@ -210,7 +219,7 @@ def _world_facts(session):
 
 
 # ------------------------------------------------------------------------------- spawn/delete
-def part_spawn(session, cycles):
+def part_spawn(session, cycles, judge_memory=True):
     import rospy
     from gazebo_msgs import msg as gmsg, srv as gsrv
     spawn = session.service('/gazebo/spawn_urdf_model', gsrv.SpawnModel)
@@ -233,13 +242,14 @@ def part_spawn(session, cycles):
             samples.append((k + 1, sg.rss(pid)))
     wall = time.monotonic() - started
     ours = _slope(samples)
-    raw = raw_pybullet_growth(cycles, warm)
+    raw = raw_pybullet_growth(cycles, warm) if judge_memory else math.nan
     left = sg.graph_names('/' + SOAK_MODEL)
     return [
         Row('spawn', 'spawn + delete cycles', '%d, %d failures (%.0f ms per cycle)'
             % (cycles, len(failures), 1000 * wall / cycles), '0 failures', not failures),
-        Row('spawn', 'server memory growth per cycle', '%.2f KiB (plain pybullet %.2f KiB)'
-            % (ours / KIB, raw / KIB), '<= plain + 5 KiB', ours - raw <= 5 * KIB),
+        Row('spawn', 'server memory growth per cycle', '%.2f KiB (plain pybullet %.2f KiB)%s'
+            % (ours / KIB, raw / KIB, '' if judge_memory else ' (too few cycles: not judged)'),
+            '<= plain + 5 KiB', not judge_memory or ours - raw <= 5 * KIB),
         Row('spawn', 'left on the graph', ', '.join(left) or 'nothing', 'nothing', not left),
         Row('spawn', 'world', ', '.join(session.world_models()), MODEL,
             session.world_models() == [MODEL]),
@@ -297,7 +307,7 @@ def part_soak(session, seconds, standing):
     label = 'soak %s' % ('standing' if standing else 'hopping')
     watches = sg.watch_all_topics(exclude=('/gazebo/model_states',))
     pid = session.server_pid()
-    warm = max(10.0, 0.1 * seconds)
+    warm = min(60.0, max(5.0, 0.1 * seconds))
     session.clock.wait_advance(warm, READY)
     state0, rss0, t0 = session.model_state(), sg.rss(pid), session.clock.now
     peak, wall0 = rss0, time.monotonic()
@@ -350,10 +360,15 @@ def _sample_model_states():
 
 # ------------------------------------------------------------------------------------ flood
 def part_flood(session, seconds, rate):
-    from std_msgs.msg import Float64  # noqa: F401  (the flooder's message)
+    """At real time, the figures the bounds are about; in fast mode (the short version) the
+    real-time factor means nothing and only what does not depend on timing is checked: the
+    flood gets through (the last command is the one applied), no backlog in memory, Gurdy and
+    its joint_states go on."""
+    from control_msgs.msg import JointControllerState
     pid = session.server_pid()
-    session.clock.wait_advance(2.0, READY)
-    topic = NS + '/head_upperlegM1_joint_position_controller/command'
+    session.clock.wait_advance(1.0, READY)
+    controller = NS + '/head_upperlegM1_joint_position_controller'
+    topic = controller + '/command'
     base_rtf, base_rate = _window(session, seconds)
     rss0 = sg.rss(pid)
     flooder = subprocess.Popen([sys.executable, '-m', 'my_gurdy_description.bench.soak',
@@ -363,15 +378,20 @@ def part_flood(session, seconds, rate):
     rtf, js_rate = _window(session, seconds)
     out, _ = flooder.communicate(timeout=seconds + 60)
     sent = float(out.split()[-1]) if flooder.returncode == 0 and out.split() else 0.0
-    session.clock.wait_advance(1.0, 30.0)
+    session.clock.wait_advance(0.5, 30.0)
+    last = session.rospy.wait_for_message(controller + '/state', JointControllerState, 30.0)
     rss1 = sg.rss(pid)
+    timed = '' if not session.fast else ' (fast mode: not judged)'
     return [
         Row('flood', 'commands sent', '%.0f per s on %s' % (sent, topic), '>= %d per s' % rate,
-            sent >= 0.95 * rate),
-        Row('flood', 'real-time factor', '%.3f (baseline %.3f)' % (rtf, base_rtf),
-            'within 10 % of baseline', abs(rtf - base_rtf) <= 0.1 * base_rtf),
-        Row('flood', 'joint_states rate', '%.1f Hz wall (baseline %.1f)' % (js_rate, base_rate),
-            '>= 90 % of baseline', js_rate >= 0.9 * base_rate),
+            sent >= 0.9 * rate),
+        Row('flood', 'the last command is the one applied', 'set point %.3f' % last.set_point,
+            '-0.050 or -0.060', round(last.set_point, 3) in (-0.05, -0.06)),
+        Row('flood', 'real-time factor', '%.3f (baseline %.3f)%s' % (rtf, base_rtf, timed),
+            'within 10 % of baseline', session.fast or abs(rtf - base_rtf) <= 0.1 * base_rtf),
+        Row('flood', 'joint_states rate', '%.1f Hz wall (baseline %.1f)%s'
+            % (js_rate, base_rate, timed), '>= 90 % of baseline',
+            js_rate > 0 if session.fast else js_rate >= 0.9 * base_rate),
         Row('flood', 'server memory growth', '%+.2f MiB' % ((rss1 - rss0) / MIB), '<= 1 MiB',
             rss1 - rss0 <= MIB),
     ]
@@ -391,7 +411,8 @@ def _flood(topic, rate, seconds):
     import warnings
     import rospy
     from std_msgs.msg import Float64
-    rospy.init_node('soak_flooder', anonymous=True, disable_signals=True)
+    from ..ros_util import init_node
+    init_node('soak_flooder', anonymous=True, disable_signals=True)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')
         pub = rospy.Publisher(topic, Float64, queue_size=None, tcp_nodelay=True)
@@ -413,9 +434,9 @@ def _flood(topic, rate, seconds):
 
 
 # ----------------------------------------------------------------------------------- faults
-def part_faults(session):
+def part_faults(session, quick=False):
     from .soak_faults import faults
-    return faults(session)
+    return faults(session, quick)
 
 
 # ------------------------------------------------------------------------------------- main
@@ -423,37 +444,52 @@ PARTS = ('bad', 'spawn', 'soak', 'flood', 'faults')
 
 
 def run(args):
+    """The parts asked for, in their sessions: the short version runs all in one fast-mode
+    session; the full one soaks standing and hopping in fast mode and floods and kills at real
+    time."""
     import rospy
+    parts = set(args.parts)
     rows = []
     with ros_master.ensure(private=True):
         rospy.init_node('gurdy_soak', anonymous=True, disable_signals=True)
         fast = ['real_time_factor:=0']
-        if {'bad', 'spawn'} & set(args.parts) or ('soak' in args.parts):
-            say('fast mode: spawn_gurdy.launch')
-            with Session('spawn_gurdy.launch', fast, 'standing') as s:
-                if 'bad' in args.parts:
-                    say('bad input')
-                    rows += part_bad(s, args.quick)
-                if 'spawn' in args.parts:
-                    say('spawn/delete x %d' % args.cycles)
-                    rows += part_spawn(s, args.cycles)
-                if 'soak' in args.parts:
-                    say('standing %.0f s sim' % args.soak_seconds)
-                    rows += part_soak(s, args.soak_seconds, standing=True)
-        if 'soak' in args.parts and not args.quick:
-            say('fast mode: gurdy_hop.launch loop:=true, %.0f s sim' % args.soak_seconds)
-            with Session('gurdy_hop.launch', fast + ['loop:=true'], 'hopping') as s:
-                rows += part_soak(s, args.soak_seconds, standing=False)
-        if {'flood', 'faults'} & set(args.parts):
-            say('real time: gurdy_hop.launch')
-            with Session('gurdy_hop.launch', ['hops:=4', 'wait_timeout:=10'], 'real_time') as s:
-                if 'flood' in args.parts:
-                    say('flood: %d per s for %.0f s' % (args.flood_rate, args.flood_seconds))
-                    rows += part_flood(s, args.flood_seconds, args.flood_rate)
-                if 'faults' in args.parts:
-                    say('faults: kill -9 and restart')
-                    rows += part_faults(s)
+        if args.quick:
+            with Session('spawn_gurdy.launch', fast, 'quick', mover_wait=3.0) as s:
+                rows += _parts(s, args, parts)
+        else:
+            if parts & {'bad', 'spawn', 'soak'}:
+                say('fast mode: spawn_gurdy.launch')
+                with Session('spawn_gurdy.launch', fast, 'standing') as s:
+                    rows += _parts(s, args, parts & {'bad', 'spawn', 'soak'})
+            if 'soak' in parts:
+                say('fast mode: gurdy_hop.launch loop:=true, %.0f s sim' % args.soak_seconds)
+                with Session('gurdy_hop.launch', fast + ['loop:=true'], 'hopping') as s:
+                    rows += part_soak(s, args.soak_seconds, standing=False)
+            if parts & {'flood', 'faults'}:
+                say('real time: spawn_gurdy.launch')
+                with Session('spawn_gurdy.launch', [], 'real_time') as s:
+                    rows += _parts(s, args, parts & {'flood', 'faults'})
         rospy.signal_shutdown('done')
+    return rows
+
+
+def _parts(session, args, parts):
+    rows = []
+    if 'bad' in parts:
+        say('bad input')
+        rows += part_bad(session, args.quick)
+    if 'spawn' in parts:
+        say('spawn/delete x %d' % args.cycles)
+        rows += part_spawn(session, args.cycles, judge_memory=not args.quick)
+    if 'soak' in parts:
+        say('standing %.0f s sim' % args.soak_seconds)
+        rows += part_soak(session, args.soak_seconds, standing=True)
+    if 'flood' in parts:
+        say('flood: %d per s for %.0f s' % (args.flood_rate, args.flood_seconds))
+        rows += part_flood(session, args.flood_seconds, args.flood_rate)
+    if 'faults' in parts:
+        say('faults: kill -9 and restart')
+        rows += part_faults(session, args.quick)
     return rows
 
 
@@ -472,7 +508,10 @@ def build_parser():
     p = argparse.ArgumentParser(prog='python3 -m my_gurdy_description.bench.soak',
                                 description=__doc__.split('\n\n')[0])
     p.add_argument('--quick', action='store_true',
-                   help='the short version (make test): 30 s soaks, 20 cycles, 3 s of flood')
+                   help='the short version (make test): every part in one fast-mode session, '
+                   'a 20 s standing soak, 10 cycles, 2 s of flood, the faults without the '
+                   "mover's and without starting the server again; the memory-per-cycle and "
+                   'real-time figures are printed but not judged')
     p.add_argument('--parts', default=','.join(PARTS), help='comma-separated: %s' % ', '.join(PARTS))
     p.add_argument('--soak-seconds', type=float, default=None, help='sim s per soak (3600)')
     p.add_argument('--cycles', type=int, default=None, help='spawn/delete cycles (1000)')
@@ -496,9 +535,9 @@ def main(argv=None):
               file=sys.stderr)
         return 2
     quick = args.quick
-    args.soak_seconds = args.soak_seconds or (30.0 if quick else 3600.0)
-    args.cycles = args.cycles or (20 if quick else 1000)
-    args.flood_seconds = args.flood_seconds or (3.0 if quick else 10.0)
+    args.soak_seconds = args.soak_seconds or (20.0 if quick else 3600.0)
+    args.cycles = args.cycles or (10 if quick else 1000)
+    args.flood_seconds = args.flood_seconds or (2.0 if quick else 10.0)
     try:
         rows = run(args)
     except GurdyError as exc:

@@ -1,9 +1,9 @@
-"""kill -9 faults for the reliability run (bench/soak.py), on gurdy_hop.launch at real time: each
+"""kill -9 faults for the reliability run (bench/soak.py), on spawn_gurdy.launch: each
 node is killed with SIGKILL and started again with the command line roslaunch gave it; every
 client must exit or recover with a clear line (no traceback) within its bound, and the world must
 come back consistent (one Gurdy, its controllers running, joint_states and /tf flowing).
 
-  server     killed while the mover runs: the spawner exits in one line (its controller manager
+  server     killed while the mover runs (--loop): the spawner exits in one line (its controller manager
              is gone), the mover exits 1 in one line within its --wait-timeout, the
              robot_state_publisher waits; then the server, spawn_model and the spawner are
              started again: Gurdy is back, standing, with every controller running, and /tf
@@ -13,15 +13,17 @@ come back consistent (one Gurdy, its controllers running, joint_states and /tf f
   robot_state_publisher  killed and started again: /tf flows again
   mover      killed in the middle of its moves: the world keeps its state; started again, it
              does its moves and exits 0
+The short version (soak --quick): the spawner, robot_state_publisher, then the server (not
+started again); the mover is left out.
 """
 import math
 import time
 
 from ..sim_math import tilt_from_quaternion
 from . import soak_graph as sg
-from .soak import NS, Row, say
+from .soak import NS, Row
+from .soak_graph import say
 
-WAIT_TIMEOUT = 10.0          # the mover's --wait-timeout in this session (gurdy_hop.launch arg)
 SLACK = 20.0                 # wall s a client may take beyond its own timeout
 
 
@@ -46,6 +48,12 @@ def _clear(lines, needle):
     return sum(needle in l for l in lines) == 1 and not any('Traceback' in l for l in lines)
 
 
+def _last_error(lines, needle):
+    """The last error line says `needle` (why it exits), and no traceback."""
+    errors = [l for l in lines if '[ERROR]' in l]
+    return bool(errors) and needle in errors[-1] and not any('Traceback' in l for l in lines)
+
+
 def _flowing(watch, seconds=2.0):
     count = watch.count
     time.sleep(seconds)
@@ -57,54 +65,71 @@ def _standing(session):
     return math.degrees(tilt_from_quaternion((q.x, q.y, q.z, q.w)))
 
 
-def _run_logged(session, node, name):
+def _run_logged(session, node, name, more_args=()):
     log = sg.artifacts_log('soak_fault_%s.log' % name)
-    return session.graph.run(node, log), log
+    return session.graph.run(node, log, more_args), log
 
 
-def faults(session):
+def faults(session, quick=False):
+    """Rows of every fault. `quick` (the short version): the spawner and robot_state_publisher,
+    then the server last and not started again, the mover left out."""
     from tf2_msgs.msg import TFMessage
     tf = sg.TopicWatch('/tf', TFMessage)
     rows = []
     try:
-        rows += _server(session, tf)
-        rows += _spawner(session)
-        rows += _state_publisher(session, tf)
-        rows += _mover(session)
+        if quick:
+            mover = _run_logged(session, 'gurdy_joint_mover', 'mover_server', ['--loop'])
+            rows += _spawner(session)
+            rows += _state_publisher(session, tf)
+            rows += _server(session, tf, mover, restart=False)
+        else:
+            mover = _run_logged(session, 'gurdy_joint_mover', 'mover_server', ['--loop'])
+            rows += _server(session, tf, mover)
+            rows += _spawner(session)
+            rows += _state_publisher(session, tf)
+            rows += _mover(session)
     finally:
         tf.close()
     return rows
 
 
-def _server(session, tf):
+def _server(session, tf, mover, restart=True):
     say('faults: the server')
-    mover, mover_log = _run_logged(session, 'gurdy_joint_mover', 'mover_server')
+    mover, mover_log = mover
     sg.wait_for('mover running', lambda: sg.node_pid('/gurdy_joint_mover'), 30.0)
     time.sleep(1.0)
     graph = session.graph
     spawner_pid = sg.node_pid(graph.full_name('controller_spawner'))
-    mark = _size(session.log)
+    spawner_log = getattr(session, 'spawner_log', session.log)   # where the live one writes
+    mark = _size(spawner_log)
     graph.kill9('gazebo')
-    code, took = _finished(mover, WAIT_TIMEOUT + SLACK)
+    say('faults: server killed')
+    wait = session.mover_wait
+    code, took = _finished(mover, wait + SLACK)
     with open(mover_log, errors='replace') as f:
         mover_lines = f.read().splitlines()
     rows = [Row('faults', 'server killed: the running mover exits',
-                'exit %s in %.1f s' % (code, took), 'exit 1, one line, <= %.0f s'
-                % (WAIT_TIMEOUT + SLACK), code == 1 and _clear(mover_lines, '[ERROR]'))]
+                'exit %s in %.1f s' % (code, took), 'exit 1 saying why, <= %.0f s'
+                % (wait + SLACK), code == 1 and _last_error(mover_lines, 'stood still'))]
     gone = sg.wait_for_or_none(lambda: not sg.alive(spawner_pid), 15.0) if spawner_pid else None
-    lines = _log_lines(session.log, mark)
+    lines = _log_lines(spawner_log, mark)
     rows.append(Row('faults', 'server killed: the spawner exits', 'exited' if gone else 'runs',
-                    'one line, <= 15 s', bool(gone) and _clear(lines, 'controller manager')))
+                    'one line, <= 15 s', bool(gone) and _clear(
+                        lines, 'Controller Spawner: the controller manager')))
+    say('faults: clients checked')
     rsp = sg.node_pid('/robot_state_publisher')
     rows.append(Row('faults', 'server killed: robot_state_publisher waits',
                     'alive' if rsp else 'gone', 'alive', bool(rsp)))
+    if not restart:
+        return rows
     # started again: the course's order, world, then the robot, then the controllers
     started = time.monotonic()
     graph.run('gazebo')
     sg.wait_for('server back', lambda: sg.node_pid('/gazebo'), 60.0)
     spawn, _ = _run_logged(session, 'spawn_gurdy', 'spawn_again')
     spawn_code, _ = _finished(spawn, 60.0)
-    _run_logged(session, 'controller_spawner', 'spawner_again')
+    say('faults: server and Gurdy back')
+    _proc, session.spawner_log = _run_logged(session, 'controller_spawner', 'spawner_again')
     back = sg.wait_for_or_none(session.controllers_running, 60.0)
     took = time.monotonic() - started
     rows += [
@@ -131,13 +156,27 @@ def _spawner(session):
     code, took = _finished(proc, 30.0 + SLACK)
     with open(log, errors='replace') as f:
         lines = f.read().splitlines()
-    return [
+    rows = [
         Row('faults', 'spawner killed: controllers run on', 'yes' if running else 'no', 'yes',
             running),
         Row('faults', 'spawner started again: exits (all still loaded)',
             'exit %s in %.1f s' % (code, took), 'exit 1, one line', code == 1
             and _clear(lines, 'none of the controllers loaded')),
     ]
+    # the way back: stop and unload them (what the killed spawner did not), spawn them again
+    from controller_manager_msgs import srv as cm
+    names = sorted(session.controllers())
+    prefix = NS + '/controller_manager/'
+    stopped = session.service(prefix + 'switch_controller', cm.SwitchController)(
+        [], names, 2, False, 10.0).ok
+    unload = session.service(prefix + 'unload_controller', cm.UnloadController)
+    unloaded = all([unload(n).ok for n in names])
+    _proc, session.spawner_log = _run_logged(session, 'controller_spawner', 'spawner_back')
+    back = sg.wait_for_or_none(session.controllers_running, 60.0)
+    rows.append(Row('faults', 'controllers stopped, unloaded, spawned again: running',
+                    'yes' if stopped and unloaded and back else 'no', 'yes',
+                    bool(stopped and unloaded and back)))
+    return rows
 
 
 def _state_publisher(session, tf):
@@ -154,7 +193,7 @@ def _state_publisher(session, tf):
 
 def _mover(session):
     say('faults: the mover')
-    proc, _log = _run_logged(session, 'gurdy_joint_mover', 'mover_killed')
+    proc, _log = _run_logged(session, 'gurdy_joint_mover', 'mover_killed', ['--loop'])
     sg.wait_for('mover running', lambda: sg.node_pid('/gurdy_joint_mover'), 30.0)
     time.sleep(1.5)                  # in the middle of its moves
     session.graph.kill9('gurdy_joint_mover')

@@ -14,6 +14,12 @@ from ..errors import GurdyError
 from ..resources import artifacts_dir, resource
 
 CALLER = '/gurdy_soak'
+_STARTED = time.monotonic()
+
+
+def say(text):
+    """A progress line, with the wall seconds since the run started."""
+    print('soak: [%5.1f s] %s' % (time.monotonic() - _STARTED, text), flush=True)
 
 
 def wait_for(what, check, timeout, poll=0.05):
@@ -87,13 +93,16 @@ def graph_names(prefix):
 
 class LaunchedGraph:
     """`roslaunch my_gurdy_description <launch> <args>` in its own process group; `command(node)`
-    is the command line roslaunch runs the node with (from the same launch configuration)."""
+    is the command line roslaunch runs the node with (from the same launch configuration, or
+    from `extra`, another (launch, args) whose nodes may be started alone)."""
 
-    def __init__(self, launch, args, log_path):
+    def __init__(self, launch, args, log_path, extra=None):
         self.launch, self.args, self.log_path = launch, list(args), log_path
+        self.extra = extra
         self.proc = None
         self.restarted = []
         self._config = None
+        self._lock = threading.Lock()
 
     def start(self):
         log = open(self.log_path, 'a')
@@ -106,11 +115,14 @@ class LaunchedGraph:
         return self
 
     def _nodes(self):
-        if self._config is None:
-            import roslaunch.config
-            self._config = roslaunch.config.load_config_default(
-                [(resource('launch', self.launch), self.args)], None)
-        return self._config.nodes
+        with self._lock:
+            if self._config is None:
+                import roslaunch.config
+                self._config = [roslaunch.config.load_config_default(
+                    [(resource('launch', launch), list(args))], None)
+                    for launch, args in [(self.launch, self.args)] + ([self.extra] if self.extra
+                                                                      else [])]
+        return [n for config in self._config for n in config.nodes]
 
     def full_name(self, name):
         """The node's graph name (/ns/name) of launch node `name`."""
@@ -130,11 +142,13 @@ class LaunchedGraph:
                 return args
         raise GurdyError('no node %s in %s' % (name, self.launch))
 
-    def run(self, name, log_path=None):
-        """Start launch node `name` again, alone (output to log_path, else the launch's log)."""
+    def run(self, name, log_path=None, more_args=()):
+        """Start launch node `name` again, alone (output to log_path, else the launch's log),
+        with `more_args` after its own."""
         log = open(log_path or self.log_path, 'a')
         try:
-            proc = subprocess.Popen(self.command(name), stdout=log, stderr=subprocess.STDOUT,
+            proc = subprocess.Popen(self.command(name) + list(more_args), stdout=log,
+                                    stderr=subprocess.STDOUT,
                                     start_new_session=True)
         finally:
             log.close()

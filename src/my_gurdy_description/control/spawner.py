@@ -31,6 +31,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
 
 from ..errors import GurdyError
+from ..ros_util import init_node
 
 DEFAULT_TIMEOUT = 30.0   # s, as upstream
 POLL = 0.01              # s, --wait-for polling, as upstream
@@ -134,22 +135,34 @@ class Spawner:
 
     def watch(self):
         """Upstream spins until killed. Here, also until the controller manager is gone (its
-        services left the master: the simulation stopped or was killed): then one line, no
-        unloading (nothing is left to unload), exit 1."""
-        service = rospy.resolve_name(self.service('load_controller'))
-        missed = 0
+        list_controllers does not answer twice in a row: the simulation stopped or was killed)
+        or has none of our controllers (it was restarted): then one line, no unloading (nothing
+        of ours is left to unload), exit 1."""
+        name = self.service('list_controllers')
+        proxy, missed = None, 0
         while not rospy.is_shutdown():
             rospy.rostime.wallsleep(WATCH_PERIOD)
             try:
-                code, _, _ = rospy.get_master().lookupService(service)
-            except OSError:          # the master itself is gone
-                code = -1
-            missed = missed + 1 if code != 1 else 0
-            if missed >= 2 and not rospy.is_shutdown():
-                rospy.logwarn('Controller Spawner: the controller manager (%s) is gone (the '
-                              'simulation stopped?); exiting' % service.rsplit('/', 1)[0])
+                proxy = proxy or rospy.ServiceProxy(name, ListControllers, persistent=True)
+                have = {c.name for c in proxy().controller}
+                missed = 0
+            except (rospy.ServiceException, rospy.ROSException, OSError):
+                if proxy is not None:
+                    proxy.close()
+                proxy, have = None, None
+                missed += 1
+            if rospy.is_shutdown():
+                break
+            why = ('is gone (the simulation stopped?)' if missed >= 2 else
+                   'has none of our controllers (the simulation restarted?)'
+                   if have is not None and not have & set(self.loaded) else None)
+            if why:
+                rospy.logwarn('Controller Spawner: the controller manager (%s) %s; exiting'
+                              % (rospy.resolve_name(name).rsplit('/', 1)[0], why))
                 self.loaded = []
                 return 1
+        if proxy is not None:
+            proxy.close()
         return 0
 
     def controller_names(self):
@@ -267,5 +280,5 @@ class Spawner:
 def main(argv=None):
     argv = rospy.myargv()[1:] if argv is None else argv
     args = parse_args(argv)
-    rospy.init_node('spawner', anonymous=True)
+    init_node('spawner', anonymous=True)
     return Spawner(args).run()

@@ -14,7 +14,7 @@ import sys
 import rospy
 
 from ..errors import GurdyError
-from ..ros_util import check_model_name, check_ros_name
+from ..ros_util import check_model_name, check_ros_name, init_node
 
 
 class _Parser(argparse.ArgumentParser):
@@ -168,7 +168,7 @@ def main(argv=None):
     argv = rospy.myargv(sys.argv if argv is None else argv)[1:]
     try:
         args = parse_args(argv)
-        rospy.init_node('spawn_%s' % re.sub(r'[^A-Za-z0-9_]', '_', args.model), anonymous=True)
+        init_node('spawn_%s' % re.sub(r'[^A-Za-z0-9_]', '_', args.model), anonymous=True)
         ModelSpawner(args).run()
     except GurdyError as e:
         print('spawn_model: error: %s' % e, file=sys.stderr)
