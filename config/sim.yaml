@@ -1,6 +1,6 @@
 # Physics of the pybullet stand-in for Gazebo classic (ODE): the simulator's numbers, in one place,
 # read by my_gurdy_description.sim.params. Each value is Gazebo's default, or the pybullet setting
-# that reproduces it, except joints.default_friction_share (the one tuning, see there).
+# that reproduces it, except joints.default_friction_share and contact.friction_anchor (see there).
 # Measurements behind these values: docs/tuning.md (python3 -m my_gurdy_description.bench.tuning).
 
 physics:

@@ -14,8 +14,16 @@ UPPER, LOWER = ROLES['upper'], ROLES['lower']
 
 
 def test_stands_on_its_three_feet_and_drifts_under_5mm_per_minute():
-    horizontal, vertical, tilt = standing_drift(60.0)
+    horizontal, vertical, tilt, yaw = standing_drift(60.0)
     assert horizontal < 5.0 and abs(vertical) < 5.0 and tilt < 1.0
+
+
+def test_standing_still_does_not_turn():
+    """Bullet's friction is velocity-level only: without its friction anchor the feet creep and
+    Gurdy standing still turned ~0.5 deg per minute (5 deg per 10 min); the bound is the
+    reliability run's 0.5 deg per 10 min, and 0.5 mm per minute of creep."""
+    horizontal, _vertical, _tilt, yaw = standing_drift(120.0)
+    assert abs(yaw) < 0.1 and horizontal < 1.0, (yaw, horizontal)
 
 
 def test_default_spawn_height_lands_on_the_feet():

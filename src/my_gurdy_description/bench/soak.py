@@ -6,10 +6,10 @@ any failed.
     python3 -m my_gurdy_description.bench.soak [--quick] [--parts bad,spawn,soak,flood,faults]
         [--soak-seconds 3600] [--cycles 1000] [--flood-seconds 10] [--flood-rate 10000]
 
-  bad     (fast mode) every /gazebo and controller_manager service and every command topic with
-          NaN, inf, huge finite values, wrong lengths, unknown and illegal names
-          (bench/soak_input.py): nothing reported done that was not, the server alive, Gurdy
-          where it was, its controllers running
+  bad     (fast mode) every /gazebo and controller_manager service, every controller's PID
+          reconfiguration and every command topic with NaN, inf, huge finite values, wrong
+          lengths, unknown and illegal names (bench/soak_input.py): nothing reported done that
+          was not, the server alive, Gurdy where it was, its controllers running
   spawn   (fast mode) spawn + delete of a second Gurdy N times: 0 failures, the server's memory
           growth per cycle against a plain pybullet load/remove loop measured in the same run
           (bound 5 KiB per cycle above it), nothing of the model left on the graph
@@ -182,7 +182,10 @@ def part_bad(session, quick):
     typed = [(n, rosservice.get_service_type(n)) for n in names]
     before_state, before_joints = session.model_state(), session.joint_positions()
     xml = rospy.get_param('/robot_description')
-    cases = soak_input.named_cases(world, xml) + soak_input.generic_cases(typed, world)
+    pids = sorted(n for n, _ in services if n.startswith(NS + '/') and
+                  n.endswith('/pid/set_parameters'))
+    cases = (soak_input.named_cases(world, xml) + soak_input.generic_cases(typed, world)
+             + soak_input.reconfigure_cases(pids))
     accepted, harmless = [], []
     for what, call in cases:
         if call() is not False:

@@ -214,6 +214,25 @@ def named_cases(world, xml):
     return cases
 
 
+def reconfigure_cases(services):
+    """dynamic_reconfigure set_parameters of every controller's pid with NaN / inf gains: refused
+    when the gain the server answers with is still the one it had."""
+    import rospy
+    from dynamic_reconfigure.msg import Config, DoubleParameter
+    from dynamic_reconfigure.srv import Reconfigure
+    cases = []
+    for name in services:
+        proxy = rospy.ServiceProxy(name, Reconfigure)
+        for label, value in BAD_FLOATS[:3]:
+            def call(proxy=proxy, value=value):
+                before = {d.name: d.value for d in proxy(Config()).config.doubles}
+                after = {d.name: d.value for d in
+                         proxy(Config(doubles=[DoubleParameter('p', value)])).config.doubles}
+                return after.get('p') != before.get('p')
+            cases.append(('%s p=%s' % (name, label), call))
+    return cases
+
+
 def topic_cases(topics):
     """(what, publish) for every command topic: NaN / inf / -inf (Float64), wrong lengths and
     NaN (Float64MultiArray), NaN (geometry_msgs/Twist)."""

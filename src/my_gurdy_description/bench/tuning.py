@@ -16,7 +16,7 @@ import sys
 
 from ..resources import resource
 from ..sim.params import sim_params
-from ..sim.rig import GurdyRig, hop_session
+from ..sim.rig import GurdyRig, hop_session, standing_drift
 from ..sim.world import World
 from . import walk as bench_walk
 
@@ -27,13 +27,14 @@ VARIANTS = (
     ('joints.default_friction_share 0.1', {'joints': {'default_friction_share': 0.1}}),
     ('physics.solver_iterations 20', {'physics': {'solver_iterations': 20}}),
     ('physics.solver_iterations 100', {'physics': {'solver_iterations': 100}}),
-    ('contact.friction_anchor true', {'contact': {'friction_anchor': True}}),
+    ('contact.friction_anchor false', {'contact': {'friction_anchor': False}}),
     ('link_defaults.apply_kp_kd true', {'link_defaults': {'apply_kp_kd': True}}),
     ('physics.time_step 0.0005', {'physics': {'time_step': 0.0005}}),
     ('limits.max_joint_velocity 20', {'limits': {'max_joint_velocity': 20.0}}),
 )
 QUICK_VARIANTS = 3
 UPRIGHT_GOAL = 0.95          # share of the time with tilt < 30 deg
+STANDING = 120.0             # s sim standing still, for the drift per 10 min
 MOVE_GOAL = 0.5              # s sim per move
 
 HEADER = '''# Tuning measurements
@@ -46,11 +47,12 @@ The YAML files keep each value with one line of why; this page keeps the measure
 
 SIM_TEXT = '''## Simulator (config/sim.yaml)
 
-Every value is Gazebo's default, or the pybullet setting that reproduces it, with one exception:
+Every value is Gazebo's default, or the pybullet setting that reproduces it, with two exceptions:
 `joints.default_friction_share`, a Coulomb friction in every joint whose URDF has no `<dynamics>`
 (a zero-velocity motor whose max torque is this share of the joint's effort limit, standing in for
 the servo friction the course's URDF leaves out: 5 % of Gurdy's 1 N m is 0.05 N m; a URDF's own
-`<dynamics friction>` wins where given).
+`<dynamics friction>` wins where given); and `contact.friction_anchor`, bullet's static friction
+(no ODE setting: ODE's feet do not creep), without which a standing Gurdy turns (the table).
 
 Contacts: ODE combines two surfaces' friction with min(), pybullet multiplies (and caps at 10), so
 the ground gets friction 1 and each link min(link mu, ground mu). Stiffness and damping combine as
@@ -65,10 +67,14 @@ The course's hop: the joint mover's init and {hops} hops (config/gait/hop.yaml, 
 every 0.2 s as the course's script checks), the course's controllers (p 3, i 1, d 0), angle change
 c = {changes}: one session each. A session is good when the tilt stays under 30 deg at least
 {goal:.0f} % of the time and it does not end upside down; the slowest move of all sessions is given
-(the goal: {move_goal} s).
+(the goal: {move_goal} s). Standing: Gurdy standing still {standing:.0f} s sim with its joints held
+at 0, its yaw and horizontal drift scaled to 10 min (the goals: 0.5 deg and 5 mm). Bullet's
+friction works on velocities only, so without its friction anchor (`contact.friction_anchor`:
+stiction, contact points held where they touched) the feet creep under the joints' jitter and a
+standing Gurdy turns by degrees per 10 min.
 
-| configuration | good sessions | slowest move (s) | worst upright share |
-|---|---|---|---|
+| configuration | good sessions | slowest move (s) | worst upright share | standing drift per 10 min (yaw, position) |
+|---|---|---|---|---|
 '''
 
 WALK_TEXT = '''
@@ -133,7 +139,7 @@ def contact_at_rest(seconds=8.0):
         rig.close()
 
 
-def hop_row(label, changes, cs, hops):
+def hop_row(label, changes, cs, hops, standing=STANDING):
     good, slowest, worst = 0, 0.0, 1.0
     for c in cs:
         rig_world = World(params=variant_params(changes))
@@ -141,7 +147,10 @@ def hop_row(label, changes, cs, hops):
         slowest = max([slowest] + [m.duration for m in init + moves])
         worst = min(worst, upright)
         good += upright >= UPRIGHT_GOAL and not flipped
-    return '| %s | %d/%d | %.2f | %.0f %% |' % (label, good, len(cs), slowest, 100 * worst)
+    creep, _, _, yaw = standing_drift(standing, world=World(params=variant_params(changes)))
+    per10 = 600.0 / standing
+    return '| %s | %d/%d | %.2f | %.0f %% | %.2f deg, %.2f mm |' % (
+        label, good, len(cs), slowest, 100 * worst, abs(yaw) * per10, creep * per10)
 
 
 def build_parser():
@@ -170,7 +179,8 @@ def main(argv=None):
     parts.append('Measured at rest (8 s): mean foot depth %.3f mm, weight / 3 / kp = %.3f mm.\n'
                  % (1000 * depth, 1000 * expected))
     parts.append(HOP_TEXT.format(hops=hops, changes=', '.join('%g' % c for c in cs),
-                                 goal=100 * UPRIGHT_GOAL, move_goal=MOVE_GOAL))
+                                 goal=100 * UPRIGHT_GOAL, move_goal=MOVE_GOAL,
+                                 standing=STANDING))
     for label, changes in variants:
         row = hop_row(label, changes, cs, hops)
         print(row, flush=True)

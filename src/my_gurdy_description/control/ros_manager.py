@@ -18,6 +18,7 @@ from controller_manager_msgs.srv import (
     LoadController, LoadControllerResponse, ReloadControllerLibraries,
     ReloadControllerLibrariesResponse, SwitchController, SwitchControllerResponse,
     UnloadController, UnloadControllerResponse)
+from dynamic_reconfigure.encoding import encode_config
 from dynamic_reconfigure.server import Server
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
@@ -63,15 +64,29 @@ class _Io:
             server.update_topic.unregister()
 
 
+class FiniteConfigServer(Server):
+    """dynamic_reconfigure's Server, refusing a request with a NaN or infinite double: its range
+    clamp would turn inf into the range's end (p 100000) and let NaN through, silently. The
+    answer is the configuration as it stays."""
+
+    def _set_callback(self, req):
+        bad = [(d.name, d.value) for d in req.config.doubles if not math.isfinite(d.value)]
+        if bad:
+            rospy.logwarn('%s: ignoring non-finite %s; the configuration stays as it was'
+                          % (self.ns.rstrip('/'), ', '.join('%s %r' % b for b in bad)))
+            return encode_config(self.config)
+        return super()._set_callback(req)
+
+
 class PidReconfigure:
     """dynamic_reconfigure server `<ctrl>/pid` (control_toolbox/Parameters) over a Pid: starts
-    showing the loaded gains; a set_parameters call swaps the Pid's gains live."""
+    showing the loaded gains; a set_parameters call swaps the Pid's gains live (non-finite
+    values refused, see FiniteConfigServer)."""
 
     def __init__(self, pid, namespace):
         self._pid = pid
-        self._namespace = namespace
         self._live = False
-        self.server = Server(ParametersConfig, self._callback, namespace)
+        self.server = FiniteConfigServer(ParametersConfig, self._callback, namespace)
         self.server.update_configuration(self._current())
         self._live = True
 
@@ -82,14 +97,6 @@ class PidReconfigure:
 
     def _callback(self, config, _level):
         if not self._live:
-            return config
-        values = [config[k] for k in ('p', 'i', 'd', 'i_clamp_min', 'i_clamp_max')]
-        if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in values):
-            # dynamic_reconfigure's range clamp lets NaN through: the gains stay as they were
-            rospy.logwarn('%s: ignoring non-finite PID gains (p %r, i %r, d %r, i_clamp_min %r, '
-                          'i_clamp_max %r); the gains stay as they were'
-                          % ((self._namespace,) + tuple(values)))
-            config.update(self._current())
             return config
         self._pid.set_gains(config['p'], config['i'], config['d'], config['i_clamp_max'],
                             config['i_clamp_min'], config['antiwindup'])

@@ -159,16 +159,18 @@ class GurdyRig:
 
 # --------------------------------------------------------------------------------- figures
 def standing_drift(seconds=60.0, settle=2.0, **kw):
-    """(horizontal drift mm, vertical drift mm, tilt deg) over `seconds` after `settle`, joints
-    held at 0."""
+    """(horizontal drift mm, vertical drift mm, tilt deg, yaw drift deg) over `seconds` after
+    `settle`, joints held at 0."""
     rig = GurdyRig(**kw)
     try:
         rig.run(settle)
-        p0 = rig.robot.base_pose()[0]
+        p0, q0 = rig.robot.base_pose()
         rig.run(seconds)
-        p1 = rig.robot.base_pose()[0]
+        p1, q1 = rig.robot.base_pose()
+        yaw = sim_math.rpy_from_quaternion(q1)[2] - sim_math.rpy_from_quaternion(q0)[2]
         return (1000 * math.hypot(p1[0] - p0[0], p1[1] - p0[1]), 1000 * (p1[2] - p0[2]),
-                math.degrees(rig.tilt()))
+                math.degrees(rig.tilt()),
+                math.degrees(math.atan2(math.sin(yaw), math.cos(yaw))))
     finally:
         rig.close()
 
@@ -242,9 +244,9 @@ def main(argv=None):
     print('model: urdf/gurdy.urdf%s, moves hand over every %.3f s' % (
         '' if args.friction is None else ' + joint friction %g N m' % args.friction, period))
     kw = dict(urdf_xml=xml)
-    h, v, tilt = standing_drift(args.drift_seconds, **kw)
-    print('standing %.0f s: horizontal drift %.3f mm, vertical %.3f mm, tilt %.2f deg'
-          % (args.drift_seconds, h, v, tilt))
+    h, v, tilt, yaw = standing_drift(args.drift_seconds, **kw)
+    print('standing %.0f s: horizontal drift %.3f mm, vertical %.3f mm, tilt %.2f deg, yaw drift '
+          '%+.3f deg' % (args.drift_seconds, h, v, tilt, yaw))
     rig = GurdyRig(**kw)
     roles = rig.planner().roles
     rig.close()
