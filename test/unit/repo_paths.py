@@ -20,3 +20,14 @@ def fixture(name):
 def read_fixture(name):
     with open(fixture(name), encoding='utf-8') as f:
         return f.read()
+
+
+def assert_one_line_error(proc, code, prefix, *words):
+    """A command failed as the tools should: exit `code`, one line on stderr starting with
+    `prefix` and holding every word, no traceback."""
+    assert proc.returncode == code, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(prefix), proc.stderr
+    assert 'Traceback' not in proc.stderr
+    for word in words:
+        assert word in lines[0], lines[0]

@@ -13,6 +13,8 @@ import pytest
 from my_gurdy_description.description.urdf_model import load_urdf, parse_urdf
 from my_gurdy_description.errors import GurdyError
 
+import repo_paths
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 FIXTURES = os.path.join(ROOT, 'test', 'fixtures')
 XACRO = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
@@ -26,12 +28,7 @@ def run(cmd, env=None):
 
 
 def assert_one_line_error(proc, *words):
-    assert proc.returncode == 1, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith('error: '), proc.stderr
-    assert 'Traceback' not in proc.stderr
-    for word in words:
-        assert word in lines[0]
+    repo_paths.assert_one_line_error(proc, 1, 'error: ', *words)
 
 
 def fixture(name):

@@ -9,6 +9,8 @@ import pytest
 
 from my_gurdy_description.description.xacro_cli import one_line
 
+import repo_paths
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FIXTURES = os.path.join(ROOT, 'test', 'fixtures')
 TOP = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
@@ -32,12 +34,7 @@ def reference():
 
 
 def assert_one_line_error(proc, *words):
-    assert proc.returncode == 2, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith('xacro: error: '), proc.stderr
-    assert 'Traceback' not in proc.stderr
-    for word in words:
-        assert word in lines[0], lines[0]
+    repo_paths.assert_one_line_error(proc, 2, 'xacro: error: ', *words)
 
 
 def test_a_users_own_top_level_elsewhere_includes_the_package_macros(tmp_path):

@@ -12,6 +12,7 @@ import xmlrpc.client
 
 from ..errors import GurdyError
 from ..resources import artifacts_dir, resource
+from .speed import ClockWatch
 
 CALLER = '/gurdy_soak'
 _STARTED = time.monotonic()
@@ -281,20 +282,15 @@ def watch_all_topics(exclude=()):
     return watches
 
 
-class SimClock:
-    """The latest /clock (sim seconds)."""
+class SimClock(ClockWatch):
+    """The latest /clock (sim seconds), and waiting for sim time to pass."""
 
-    def __init__(self):
-        import rospy
-        from rosgraph_msgs.msg import Clock
-        self.now = None
-        self.sub = rospy.Subscriber('/clock', Clock, self._on, queue_size=1)
-
-    def _on(self, msg):
-        self.now = msg.clock.to_sec()
+    @property
+    def now(self):
+        return self.sim
 
     def wait_advance(self, seconds, timeout):
         """Until sim time advanced `seconds` from now (GurdyError after `timeout` wall s)."""
-        start = wait_for('/clock', lambda: self.now is not None, timeout)
+        wait_for('/clock', lambda: self.now is not None, timeout)
         start = self.now
         wait_for('%g s of sim time' % seconds, lambda: self.now - start >= seconds, timeout)
