@@ -1,8 +1,11 @@
 <?xml version="1.0"?>
-<!-- Gurdy jumping (issue 6): spawn_gurdy.launch with the jump model (xacro jump:=true: hips and
-     knees with config/gurdy/joints.yaml's jump_limits, 3 N m and 30 rad/s instead of the course's
-     1 N m and 0.005 rad/s) and the jump gains (config/control/jump.yaml: p 10 instead of the
-     course's 3), then gurdy_jumper running config/gait/jump.yaml. Figures: tools/bench_jump.py. -->
+<!-- Gurdy jumping: spawn_gurdy.launch with the jump model (xacro jump:=true: hips and knees with
+     config/gurdy/joints.yaml's jump_limits, 3 N m and 30 rad/s instead of the course's 1 N m and
+     0.005 rad/s) and the jump gains (config/control/jump.yaml: p 10 instead of the course's 3),
+     then the jump controller (config/control/jump_controller.yaml, the phases of jump_config),
+     started by the behaviour spawner in place of legs_controller. It runs in the simulator's
+     control loop: every leg target changes in the same control update. Figures:
+     tools/bench_jump.py. -->
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
   <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>
@@ -15,7 +18,9 @@
   <arg name="control_config" default="$(find my_gurdy_description)/config/control/jump.yaml" doc="controllers and gains for jumping"/>
   <arg name="jump_config" default="$(find my_gurdy_description)/config/gait/jump.yaml" doc="the jump phases (targets and durations)"/>
   <arg name="jumps" default="0" doc="number of jumps (0 = keep jumping)"/>
-  <arg name="group" default="legs_controller" doc="the JointGroupPositionController of control_config the jumper commands (empty: the six per-joint controllers)"/>
+  <arg name="controller_config" default="$(find my_gurdy_description)/config/control/jump_controller.yaml" doc="the jump controller: gains"/>
+  <arg name="fall_config" default="$(find my_gurdy_description)/config/gait/fall.yaml" doc="fall classifier and recovery routine"/>
+  <arg name="fall_recovery" default="true" doc="recover a landing on the side (then jump on)"/>
 
   <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
     <arg name="paused" value="$(arg paused)"/>
@@ -30,10 +35,13 @@
     <arg name="xacro_args" value="jump:=true"/>
   </include>
 
-  <node name="gurdy_jumper" pkg="my_gurdy_description" type="gurdy_jumper" output="screen">
-    <param name="namespace" value="/$(arg namespace)"/>
-    <param name="config" value="$(arg jump_config)"/>
+  <rosparam file="$(arg controller_config)" command="load"/>
+  <group ns="$(arg namespace)/jump_controller">
+    <rosparam file="$(arg jump_config)" command="load" ns="jump"/>
+    <rosparam file="$(arg fall_config)" command="load" ns="fall"/>
     <param name="jumps" value="$(arg jumps)"/>
-    <param name="group" value="$(arg group)"/>
-  </node>
+    <param name="fall_recovery" value="$(arg fall_recovery)"/>
+  </group>
+  <node name="jump_controller_spawner" pkg="my_gurdy_description" type="behaviour_spawner"
+        output="screen" ns="/$(arg namespace)" args="--timeout 30 jump_controller"/>
 </launch>

@@ -1,10 +1,12 @@
 <?xml version="1.0"?>
-<!-- Gurdy walking on /gurdy/cmd_vel (issue 6): spawn_gurdy.launch (args passed through), the
-     walker (gait/walk.py, config/gait/walk.yaml) and the fall monitor (config/gait/fall.yaml),
-     which pauses the walker through /gurdy/recovering while it gets Gurdy back on its feet.
+<!-- Gurdy walking on /gurdy/cmd_vel: spawn_gurdy.launch (args passed through), then the walking
+     controller (config/control/walk_controller.yaml: my_gurdy_description/WalkController, with the
+     gait numbers of walk_config and the fall routine of fall_config), started by the behaviour
+     spawner, which stops the position controllers on the leg joints in the same switch. The
+     controller runs in the simulator's control loop: the same walking at any real_time_factor.
      The walking model is the yaw_joints variant by default (as gurdy_jump.launch has its jump
-     model): the base model's legs swing only in their own planes and its wave gait does not
-     walk where commanded (tools/bench_walk.py measures both); yaw_joints:=false gives it. -->
+     model): the base model's legs swing only in their own planes and it only turns on the spot;
+     yaw_joints:=false gives it. -->
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
   <arg name="gui" default="false" doc="pybullet GUI window (needs a display)"/>
@@ -14,12 +16,13 @@
   <arg name="y" default="0.0" doc="spawn position y (m)"/>
   <arg name="z" default="0.14" doc="spawn height (m)"/>
   <arg name="yaw" default="0.0" doc="spawn heading (rad)"/>
-  <arg name="yaw_joints" default="true" doc="variant: a yaw joint per leg (the walking model; false = the base model, which walks only roughly)"/>
+  <arg name="yaw_joints" default="true" doc="variant: a yaw joint per leg (the walking model; false = the base model, which only turns on the spot)"/>
   <arg name="camera_arm" default="false" doc="variant: pan-tilt camera arm"/>
   <arg name="prismatic_feet" default="false" doc="variant: prismatic feet"/>
-  <arg name="walk_config" default="$(find my_gurdy_description)/config/gait/walk.yaml" doc="gait parameters and limits"/>
+  <arg name="controller_config" default="$(find my_gurdy_description)/config/control/walk_controller.yaml" doc="the walking controller: gains, cmd_vel timeout, velocity and acceleration limits"/>
+  <arg name="walk_config" default="$(find my_gurdy_description)/config/gait/walk.yaml" doc="gait numbers"/>
   <arg name="fall_config" default="$(find my_gurdy_description)/config/gait/fall.yaml" doc="fall classifier and recovery routine"/>
-  <arg name="fall_monitor" default="true" doc="run gurdy_fall_monitor"/>
+  <arg name="fall_recovery" default="true" doc="detect falls on the IMU and get back on the feet (pre-empting walking)"/>
 
   <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
     <arg name="paused" value="$(arg paused)"/>
@@ -35,13 +38,12 @@
     <arg name="prismatic_feet" value="$(arg prismatic_feet)"/>
   </include>
 
-  <node name="gurdy_walker" pkg="my_gurdy_description" type="gurdy_walker" output="screen">
-    <param name="namespace" value="/$(arg namespace)"/>
-    <param name="config" value="$(arg walk_config)"/>
-  </node>
-  <node name="gurdy_fall_monitor" pkg="my_gurdy_description" type="gurdy_fall_monitor" output="screen"
-        if="$(arg fall_monitor)">
-    <param name="namespace" value="/$(arg namespace)"/>
-    <param name="config" value="$(arg fall_config)"/>
-  </node>
+  <rosparam file="$(arg controller_config)" command="load"/>
+  <group ns="$(arg namespace)/walk_controller">
+    <rosparam file="$(arg walk_config)" command="load" ns="gait"/>
+    <rosparam file="$(arg fall_config)" command="load" ns="fall"/>
+    <param name="fall_recovery" value="$(arg fall_recovery)"/>
+  </group>
+  <node name="walk_controller_spawner" pkg="my_gurdy_description" type="behaviour_spawner"
+        output="screen" ns="/$(arg namespace)" args="--timeout 30 walk_controller"/>
 </launch>

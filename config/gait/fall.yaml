@@ -1,5 +1,5 @@
-# Fall detection and recovery (issue 6): gurdy_fall_monitor, gait/fall.py. Angles in degrees
-# (classifier) and radians (joint targets), times in sim seconds.
+# Fall detection and recovery (gait/fall.py), run by the behaviour controllers
+# (control/legged.py). Angles in degrees (classifier) and radians (joint targets), times in sim s.
 classifier:
   # State from the tilt of base_link's Z axis against the world's Z axis (IMU orientation):
   #   upright [0, tilted), tilted [tilted, on_side), on_side [on_side, upside_down),
@@ -10,12 +10,10 @@ classifier:
 
 recovery:
   fallen_states: [upside_down, on_side]   # states that start the recovery routine
-  legs: [1, 2, 3]             # leg numbers: the joints below with {n} replaced
-  upper_joint: 'head_upperlegM{n}_joint'
-  lower_joint: 'upperlegM{n}_lowerlegM{n}_joint'
-  # One attempt = these steps in order, each held for its duration. Leg targets per group: `odd`
-  # is one leg (attempt k uses legs[k % 3], so a retry pushes from another side), `pushers` are
-  # the other two. Why it works upside down: the head is a flat disc lying on its top; with the
+  # One attempt = these steps in order, each held for its duration. Leg targets (upper = the hip,
+  # lower = the knee, of the robot's legs as its URDF has them) per group: `odd` is one leg
+  # (attempt k leaves out the k-th leg in name order, so a retry pushes from another side),
+  # `pushers` are the other two. Why it works upside down: the head is a flat disc lying on its top; with the
   # legs straight (pointing up) the two pushers swing out and fold their knees over the rim
   # (+1.57), pressing that side of the disc up while the odd leg stays up as a lever arm whose
   # weight (legs are 90 % of Gurdy's mass) tips the body over the third side.

@@ -1,10 +1,8 @@
-# Jumping (issue 6): gurdy_jumper, gait/jump.py, launch/gurdy_jump.launch. Joint targets in rad,
+# Jumping (gait/jump.py): the jump controller of launch/gurdy_jump.launch. Joint targets in rad,
 # times in sim s. Needs the jump actuator (xacro jump:=true: config/gurdy/joints.yaml jump_limits)
 # and the jump gains (config/control/jump.yaml); with the course's limits it cannot leave the ground.
-legs: [1, 2, 3]               # leg numbers: the joints below with {n} replaced
-upper_joint: 'head_upperlegM{n}_joint'
-lower_joint: 'upperlegM{n}_lowerlegM{n}_joint'
-# One jump = these phases in order, each held for its duration (every leg the same targets).
+# One jump = these phases in order, each held for its duration (every leg the same targets:
+# upper = the hip, lower = the knee, of the legs the robot's URDF has).
 phases:
   - name: crouch              # the course's stand (end of its init): body low, knees up and out
     duration: 1.0

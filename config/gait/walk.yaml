@@ -1,17 +1,6 @@
-# cmd_vel walking (issue 6): gurdy_walker, gait/walk.py. Lengths in m, angles in deg, times in s.
-legs:
-  # leg number -> direction (deg, base_link frame) of the hip from the head's centre: the plane
-  # the leg swings in (hip pitch + knee, both about the hip's y axis)
-  M1: -150.0
-  M2: -30.0
-  M3: 90.0
-upper_joint: 'head_upperlegM{n}_joint'
-lower_joint: 'upperlegM{n}_lowerlegM{n}_joint'
-kinematics:                   # the leg in its plane (urdf: config/gurdy/geometry.yaml)
-  hip_radius: 0.025           # hip distance from the head's axis
-  hip_z: -0.008               # hip below base_link
-  upper: 0.06                 # upper leg length (hip to knee)
-  lower: 0.06                 # lower leg length (knee to foot centre)
+# The walking gaits' numbers (gait/walk_config.py), read by the walking controller
+# (config/control/walk_controller.yaml). Lengths in m, angles in rad, times in s. The legs themselves (names,
+# directions, link lengths, joint limits) come from the robot's URDF (gait/legs.py).
 gait:
   period: 0.45                # s per cycle: every leg swings once (wave gait)
   swing_share: 0.3            # share of a leg's cycle spent in the air
@@ -20,10 +9,7 @@ gait:
   stand_height: 0.069         # foot centre below base_link (the course's stand pose)
   lift: 0.03                  # foot lift in swing
   stride: 0.08                # radial stride of a leg pointing along the commanded direction
-limits:
-  max_speed: 0.05             # m/s (commanded; what is reached: tools/bench_walk.py): commands above are scaled down to this
-  max_yaw_rate: 0.5           # rad/s
-  timeout: 0.5                # s sim without cmd_vel -> stop (stand)
+  max_speed: 0.05             # m/s: the stride is stride x speed / max_speed (faster commands are cut)
 # The base model turning on the spot (gait/spin.py): the wave gait above with the same radial
 # stride for every leg; the swing wave running clockwise round the body (M1 at -150 deg, then M3
 # at +90, then M2 at -30) turns it counter-clockwise, the reverse order clockwise (foot slip; the
@@ -42,7 +28,6 @@ base_turn:
 # about the head's Z at the hip, so every foot is placed in 2-D (gait/walk.py YawWalkGait: yaw + hip +
 # knee IK). Wave gait: one foot at a time lifts and swings forward along the commanded motion, the
 # stance feet move back together (and rotate about the body centre for angular.z): no foot slip.
-yaw_joint: 'head_upperlegM{n}_yaw_joint'
 yaw_gait:
   # Walking. All feet are down for (1/3 - swing_share) of the period between two swings, while
   # the body shifts from one lifted leg to the next (`shift` below): at 1.0 / 0.3 that is 0.033 s,
@@ -67,6 +52,12 @@ yaw_gait:
   # feet) so the lifted foot carries less and drags less. Less walks slower, more tips over
   # (0.0225: 1 of 48 walks)
   shift: 0.02
+  # walking slowly the stance feet stay near their neutral spots and the full shift tipped Gurdy
+  # over them (0.01 and 0.02 m/s: 2 of 16 30-s walks fell, tilts up to 42 deg; 0.015: none, 14
+  # deg at most), but the smaller shift walks slower (0.04 m/s commanded: 0.027 m/s reached):
+  # the shift grows with the speed sent to the gait from slow_shift to shift at shift_speed
+  slow_shift: 0.015
+  shift_speed: 0.05           # m/s
   # Turning on the spot (no linear velocity): the swing wave runs round the body in the turn's
   # sense (clockwise: ccw_order reversed after its first leg, M1, M3, M2); against it the turn
   # is slow (+0.2 rad/s at +0.5 commanded). The walking period / swing share turn clockwise at
@@ -78,14 +69,13 @@ yaw_gait:
     swing_share: 0.3
     ccw_order: [M1, M2, M3]
     shift: 0.0175
-  yaw_limit: 0.8              # rad, the yaw joints' URDF limit
   # 1/s: closed-loop heading (odom/IMU yaw) -> extra yaw rate command, PI: the integral gain is
-  # heading_gain^2 / 4 (critically damped; gait/walk.py HeadingHold)
+  # heading_gain^2 / 4 (critically damped; gait/holds.py HeadingHold)
   heading_gain: 1.0
   max_heading_rate: 0.5       # rad/s: at most this much yaw rate from the heading loop
   max_speed: 0.065            # m/s commanded at most (stride = speed x stance time)
-  # closed-loop course on the odom position: the commanded direction turns by the integral of the
-  # travelled-vs-commanded direction error (the gait's sideways bias)
-  course_gain: 0.3            # 1/s
-  max_course_correction: 0.6  # rad
-  course_window: 2.0          # s of odom positions for the travelled direction
+  # closed-loop velocity on the base state (gait/holds.py VelocityHold): the command sent to the
+  # gait is the commanded velocity times a factor (speed scale and course rotation) that
+  # integrates velocity_gain x the relative error of the velocity achieved over velocity_window s
+  velocity_gain: 0.5          # 1/s
+  velocity_window: 1.8        # s: two walking periods (the body's speed pulses with the steps)

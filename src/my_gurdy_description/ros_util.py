@@ -15,21 +15,3 @@ def sim_publisher(topic, msg_type, latch=False):
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')   # rospy warns about queue_size=None
         return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
-
-
-def run_timer_node(node_name, make, default_rate=50.0):
-    """init_node, build the node object with make() (GurdyError -> one logged line, exit 1),
-    then call its tick() at ~rate Hz (ROS time) until shutdown. Returns the exit code."""
-    from .errors import GurdyError
-    rospy.init_node(node_name)
-    try:
-        rate = float(rospy.get_param('~rate', default_rate))
-        if not rate > 0:
-            raise GurdyError('~rate must be > 0, got %r' % rate)
-        node = make()
-    except GurdyError as exc:
-        rospy.logerr('%s: %s', node_name, exc)
-        return 1
-    rospy.Timer(rospy.Duration(1.0 / rate), node.tick)
-    rospy.spin()
-    return 0

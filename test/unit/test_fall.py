@@ -9,8 +9,10 @@ from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait import fall
 from my_gurdy_description.gait.config import read_yaml
+from my_gurdy_description.gait.legs import model_legs
 
 CONFIG = fall.load_fall_config()
+LEGS = model_legs()
 DATA = read_yaml(fall.FALL_YAML)
 
 
@@ -88,7 +90,7 @@ def _run(machine, states, until, dt=0.02):
 
 
 def test_recovery_runs_the_steps_in_time_then_hands_back():
-    m = fall.RecoveryMachine(CONFIG.recovery)
+    m = fall.RecoveryMachine(CONFIG.recovery, LEGS)
     assert m.update(0.0, 'upright') is None and not m.recovering
     steps = CONFIG.recovery.steps
     total = CONFIG.recovery.attempt_duration()
@@ -101,26 +103,26 @@ def test_recovery_runs_the_steps_in_time_then_hands_back():
     odd = m.odd_leg(1)
     for (_, targets), step in zip(commands, steps):
         assert len(targets) == 6
-        assert (targets['head_upperlegM%d_joint' % odd],
-                targets['upperlegM%d_lowerlegM%d_joint' % (odd, odd)]) == step.odd
-        for n in set(CONFIG.recovery.legs) - {odd}:
-            assert targets['head_upperlegM%d_joint' % n] == step.pushers[0]
+        assert (targets[LEGS[odd].hip.name], targets[LEGS[odd].knee.name]) == step.odd
+        for leg in LEGS:
+            if leg.name != odd:
+                assert (targets[leg.hip.name], targets[leg.knee.name]) == step.pushers
     assert m.phase == 'idle' and not m.recovering
     assert m.log[-1][1] == 'upright after 1 attempt(s)'
 
 
 def test_retries_with_another_odd_leg_then_cooldown_then_again():
     cfg = CONFIG.recovery
-    m = fall.RecoveryMachine(cfg)
+    m = fall.RecoveryMachine(cfg, LEGS)
     total = cfg.attempt_duration()
     late = 0.02 * len(cfg.steps) * cfg.max_attempts      # each step starts at the next tick
     t_end = cfg.max_attempts * total + late
     commands = _run(m, lambda t: 'upside_down', t_end)
     assert len(commands) == cfg.max_attempts * len(cfg.steps)
     odd_legs = [m.odd_leg(k) for k in range(1, cfg.max_attempts + 1)]
-    assert len(set(odd_legs)) == min(cfg.max_attempts, len(cfg.legs))
+    assert odd_legs == ['M1', 'M2', 'M3'][:cfg.max_attempts]
     first_push = [targets for _, targets in commands[1::len(cfg.steps)]]
-    assert [min(n for n in cfg.legs if targets['head_upperlegM%d_joint' % n] == 0.0)
+    assert [min(leg.name for leg in LEGS if targets[leg.hip.name] == 0.0)
             for targets in first_push] == odd_legs       # the odd leg stays straight in 'push'
     assert m.phase == 'cooldown' and not m.recovering
     assert m.update(t_end + cfg.cooldown / 2, 'upside_down') is None
@@ -129,13 +131,13 @@ def test_retries_with_another_odd_leg_then_cooldown_then_again():
 
 
 def test_tilted_alone_does_not_start_a_recovery():
-    m = fall.RecoveryMachine(CONFIG.recovery)
+    m = fall.RecoveryMachine(CONFIG.recovery, LEGS)
     assert _run(m, lambda t: 'tilted', 5.0) == []
 
 
 def test_unknown_state_is_an_error():
     with pytest.raises(GurdyError, match='unknown fall state'):
-        fall.RecoveryMachine(CONFIG.recovery).update(0.0, 'sideways')
+        fall.RecoveryMachine(CONFIG.recovery, LEGS).update(0.0, 'sideways')
 
 
 @pytest.mark.parametrize('path,value,message', [
@@ -143,7 +145,7 @@ def test_unknown_state_is_an_error():
     (('classifier', 'hysteresis_deg'), 50.0, 'hysteresis_deg'),
     (('recovery', 'fallen_states'), ['falling'], 'not one of'),
     (('recovery', 'steps', 0, 'duration'), 0, 'must be > 0'),
-    (('recovery', 'upper_joint'), 'head_joint', 'with {n}'),
+    (('recovery', 'steps', 1, 'odd'), {'upper': 0.0}, 'missing key lower'),
     (('recovery', 'max_attempts'), 0, 'max_attempts'),
 ])
 def test_config_errors_name_the_key(path, value, message):

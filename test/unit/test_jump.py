@@ -6,6 +6,9 @@ from my_gurdy_description.gait.jump import (REST, JumpSequence, load_jump_config
                                             parse_jump_config)
 from my_gurdy_description.gait.config import read_yaml
 from my_gurdy_description.gait.jump import JUMP_YAML
+from my_gurdy_description.gait.legs import model_legs
+
+LEGS = model_legs(jump=True)
 
 
 def _data(**changes):
@@ -17,13 +20,13 @@ def _data(**changes):
 def test_shipped_config_phases_in_order():
     c = load_jump_config()
     assert [p.name for p in c.phases] == ['crouch', 'extend', 'tuck', 'land']
-    assert len(c.joints()) == 6
+    assert len(JumpSequence(c, LEGS).joints()) == 6
     assert c.cycle() == pytest.approx(sum(p.duration for p in c.phases) + c.rest)
 
 
 def test_phase_at_times_and_repeat():
     c = load_jump_config()
-    seq = JumpSequence(c)
+    seq = JumpSequence(c, LEGS)
     assert seq.at(0.0)[:2] == (0, 'crouch')
     push = seq.phase_start('extend')
     assert push == pytest.approx(c.phases[0].duration)
@@ -38,7 +41,7 @@ def test_phase_at_times_and_repeat():
 
 
 def test_pose_names_every_hip_and_knee():
-    seq = JumpSequence(load_jump_config())
+    seq = JumpSequence(load_jump_config(), LEGS)
     pose = seq.pose(-1.0, -2.0)
     assert pose['head_upperlegM2_joint'] == -1.0
     assert pose['upperlegM3_lowerlegM3_joint'] == -2.0
@@ -48,7 +51,7 @@ def test_pose_names_every_hip_and_knee():
     (dict(phases=[{'name': 'crouch', 'duration': 1.0, 'upper': 0, 'lower': 0}]), 'two phases'),
     (dict(phases=[{'name': 'rest', 'duration': 1.0, 'upper': 0, 'lower': 0}] * 2), 'reserved'),
     (dict(rest=-1.0), 'rest'),
-    (dict(legs=[]), 'legs'),
+    (dict(phases=[]), 'phases'),
 ])
 def test_bad_configs(changes, words):
     with pytest.raises(GurdyError, match=words):
@@ -57,7 +60,7 @@ def test_bad_configs(changes, words):
 
 def test_negative_time_rejected():
     with pytest.raises(GurdyError):
-        JumpSequence(load_jump_config()).at(-0.1)
+        JumpSequence(load_jump_config(), LEGS).at(-0.1)
 
 
 def test_jump_model_limits_only_with_the_arg():

@@ -1,7 +1,7 @@
 """The gait figure (tools/gait_figure.py) draws the walking model's gait from config/gait/walk.yaml."""
 from PIL import Image
 
-from my_gurdy_description.gait.walk import load_walk_config
+from my_gurdy_description.gait.walk_config import load_walk_config
 from my_gurdy_description.tools import gait_figure
 
 

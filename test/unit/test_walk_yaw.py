@@ -6,48 +6,38 @@ import math
 
 import pytest
 
-from my_gurdy_description.gait import walk
-from test_walk import fk
+from my_gurdy_description.gait import holds, ik, walk
+from my_gurdy_description.gait.legs import model_legs
+from my_gurdy_description.gait.walk_config import WALK_YAML, load_walk_config, parse_walk_config
 
-CFG = walk.load_walk_config()
-GAIT = walk.YawWalkGait(CFG)
-YAW_JOINTS = [CFG.yaw_joint_of(leg) for leg in CFG.legs]
-BASE_JOINTS = [j for leg in CFG.legs for j in CFG.joints(leg)]
-
-
-def foot_from_angles(leg, yaw, hip, knee):
-    """base_link (x, y, depth) of a foot from its joint angles (forward kinematics)."""
-    radius, depth = fk(CFG, hip, knee)
-    d = CFG.legs[leg]
-    hx, hy = CFG.hip_radius * math.cos(d), CFG.hip_radius * math.sin(d)
-    reach = radius - CFG.hip_radius
-    return hx + reach * math.cos(d + yaw), hy + reach * math.sin(d + yaw), depth
+CFG = load_walk_config()
+LEGS = model_legs(yaw_joints=True)
+GAIT = walk.YawWalkGait(CFG, LEGS)
+YAW_JOINTS = LEGS.joints('yaw')
 
 
 def feet(time, vx, vy, wz=0.0):
     targets = GAIT.targets(time, vx, vy, wz)
-    out = {}
-    for leg in CFG.legs:
-        upper, lower = CFG.joints(leg)
-        out[leg] = foot_from_angles(leg, targets[CFG.yaw_joint_of(leg)], targets[upper],
-                                    targets[lower])
-    return out
+    return {leg.name: ik.foot_position(leg, targets[leg.hip.name], targets[leg.knee.name],
+                                       targets[leg.yaw.name]) for leg in LEGS}
 
 
 def test_gait_follows_the_robot_joints():
-    assert isinstance(walk.gait_for_joints(CFG, BASE_JOINTS + YAW_JOINTS), walk.YawWalkGait)
-    base = walk.gait_for_joints(CFG, BASE_JOINTS)
+    assert isinstance(walk.gait_for_legs(CFG, LEGS), walk.YawWalkGait)
+    base = walk.gait_for_legs(CFG, model_legs())
     assert type(base) is walk.WalkGait
     assert len(base.stand()) == 6 and len(GAIT.stand()) == 9
 
 
-@pytest.mark.parametrize('leg', sorted(CFG.legs))
+@pytest.mark.parametrize('leg', ['M1', 'M2', 'M3'])
 @pytest.mark.parametrize('x,y', [(0.0, 0.0), (0.02, -0.01), (-0.015, 0.02)])
 def test_leg_angles_round_trip(leg, x, y):
-    d = CFG.legs[leg]
+    d = LEGS[leg].direction
     r = CFG.yaw_gait.stand_radius
     target = (r * math.cos(d) + x, r * math.sin(d) + y, CFG.yaw_gait.stand_height)
-    assert foot_from_angles(leg, *GAIT.leg_angles(leg, *target)) == pytest.approx(target, abs=1e-9)
+    angles = ik.leg_angles(LEGS[leg], *target)
+    assert ik.foot_position(LEGS[leg], angles[1], angles[2], angles[0]) == pytest.approx(
+        target, abs=1e-6)
 
 
 def test_one_foot_in_the_air_at_a_time():
@@ -64,17 +54,18 @@ def stance_samples(vx, vy, wz, samples=60):
     step = GAIT.stepping(vx, vy, wz)
     for k in range(samples):
         t = step.period * k / samples
-        for leg in CFG.legs:
+        for leg in LEGS.names:
             if not any(walk.wave_phase(step.period, step.swing_share, step.order, leg, u)[0]
                        for u in (t, t + 1e-4)):
                 yield leg, t
 
 
-def within_reach(leg, x, y, depth):
-    d = CFG.legs[leg]
-    hx, hy = x - CFG.hip_radius * math.cos(d), y - CFG.hip_radius * math.sin(d)
-    z = depth + CFG.hip_z
-    return math.hypot(hx, hy) <= math.sqrt((walk.REACH_SHARE * (CFG.upper + CFG.lower)) ** 2 - z * z)
+def within_reach(name, x, y, depth):
+    leg = LEGS[name]
+    d = leg.direction
+    hx, hy = x - leg.hip_radius * math.cos(d), y - leg.hip_radius * math.sin(d)
+    z = depth + leg.hip_z
+    return math.hypot(hx, hy) <= math.sqrt((ik.REACH_SHARE * (leg.upper + leg.lower)) ** 2 - z * z)
 
 
 @pytest.mark.parametrize('vx,vy,wz', [(0.03, 0.0, 0.0), (-0.02, 0.025, 0.0), (0.0, 0.0, 0.4),
@@ -116,6 +107,14 @@ def test_at_max_speed_few_stance_feet_are_beyond_reach(direction):
     assert out / len(samples) <= 0.04
 
 
+def test_the_body_shift_grows_with_the_speed():
+    g = CFG.yaw_gait
+    assert GAIT.stepping().shift == g.slow_shift
+    assert GAIT.stepping(0.0, -g.shift_speed / 2).shift == pytest.approx(
+        (g.slow_shift + g.shift) / 2)
+    assert GAIT.stepping(g.max_speed, 0.0).shift == g.shift
+
+
 def test_stand_and_zero_command():
     stand = GAIT.stand()
     assert GAIT.targets(0.3, 0.0, 0.0, 0.0) == stand
@@ -125,8 +124,8 @@ def test_stand_and_zero_command():
 
 
 def test_commands_are_clamped():
-    vx, vy, wz = GAIT.clamp(1.0, 0.0, 9.0)
-    assert (vx, vy, wz) == (pytest.approx(CFG.yaw_gait.max_speed), 0.0, CFG.max_yaw_rate)
+    vx, vy = GAIT.clamp(1.0, 0.0)
+    assert (vx, vy) == (pytest.approx(CFG.yaw_gait.max_speed), 0.0)
 
 
 @pytest.mark.parametrize('wz', [0.3, -0.3])
@@ -137,12 +136,12 @@ def test_turning_on_the_spot_steps_as_yaw_gait_turn(wz):
     g, turn = CFG.yaw_gait, CFG.yaw_gait.turn
     step = GAIT.stepping(0.0, 0.0, wz)
     assert (step.period, step.swing_share, step.shift) == (turn.period, turn.swing_share, turn.shift)
-    assert sorted(step.order) == sorted(CFG.legs) and step.order[0] == turn.order[0]
+    assert sorted(step.order) == sorted(LEGS.names) and step.order[0] == turn.order[0]
     for a, b in zip(step.order, step.order[1:] + step.order[:1]):
-        step_deg = math.degrees(walk._wrap(CFG.legs[b] - CFG.legs[a]))
+        step_deg = math.degrees(math.remainder(LEGS[b].direction - LEGS[a].direction, 2 * math.pi))
         assert step_deg == pytest.approx(120.0 if wz > 0 else -120.0)
-    assert GAIT.stepping(0.03, 0.0, wz) == (g.period, g.swing_share, g.order, g.shift)
-    assert GAIT.stepping() == GAIT.stepping(0.03, 0.0, wz)
+    assert GAIT.stepping(0.06, 0.0, wz) == (g.period, g.swing_share, g.order, g.shift)
+    assert GAIT.stepping(0.03, 0.0, wz) == GAIT.stepping(0.0, 0.03, 0.0)
     lifted = []
     for k in range(300):
         t = turn.period * k / 300
@@ -161,7 +160,7 @@ def test_body_shift_towards_the_lifted_leg(vx, wz):
         t = step.period * k / 50
         assert math.hypot(*GAIT.body_shift(t, vx, 0.0, wz)) <= step.shift + 1e-12
     # mid-swing of the first leg the feet are `shift` towards it
-    d = CFG.legs[step.order[0]]
+    d = LEGS[step.order[0]].direction
     assert GAIT.body_shift(0.5 * step.swing_share * step.period, vx, 0.0, wz) == pytest.approx(
         (step.shift * math.cos(d), step.shift * math.sin(d)))
 
@@ -173,10 +172,10 @@ def test_body_shift_towards_the_lifted_leg(vx, wz):
 def test_turn_config_errors(key, value, message):
     import copy
     from my_gurdy_description.gait.config import read_yaml
-    data = copy.deepcopy(read_yaml(walk.WALK_YAML))
+    data = copy.deepcopy(read_yaml(WALK_YAML))
     data['yaw_gait']['turn'][key] = value
     with pytest.raises(walk.GurdyError, match=message):
-        walk.parse_walk_config(data, 'walk.yaml')
+        parse_walk_config(data, 'walk.yaml')
 
 
 def test_heading_hold_integral_takes_out_a_steady_yaw_drift():
@@ -189,11 +188,11 @@ def test_heading_hold_integral_takes_out_a_steady_yaw_drift():
             rate = hold.rate(0.02 * k, yaw, 0.0)
             yaw += 0.02 * (0.4 * rate - 0.08)
         return yaw
-    assert walk.HeadingHold(1.0, 0.5).integral_gain == pytest.approx(0.25)
-    assert settle(walk.HeadingHold(1.0, 0.5, integral_gain=0.0)) == pytest.approx(-0.2, abs=1e-3)
-    assert settle(walk.HeadingHold(1.0, 0.5)) == pytest.approx(0.0, abs=1e-3)
+    assert holds.HeadingHold(1.0, 0.5).integral_gain == pytest.approx(0.25)
+    assert settle(holds.HeadingHold(1.0, 0.5, integral_gain=0.0)) == pytest.approx(-0.2, abs=1e-3)
+    assert settle(holds.HeadingHold(1.0, 0.5)) == pytest.approx(0.0, abs=1e-3)
     # the integral is bounded by max_rate: a drift the loop cannot match leaves it there
-    hold = walk.HeadingHold(1.0, 0.5)
+    hold = holds.HeadingHold(1.0, 0.5)
     hold.rate(0.0, 0.0, 0.0)
     for k in range(1, 2000):
         assert hold.rate(0.02 * k, -1.0, 0.0) == pytest.approx(0.5)
@@ -201,7 +200,7 @@ def test_heading_hold_integral_takes_out_a_steady_yaw_drift():
 
 
 def test_heading_hold_turns_back_to_the_start_heading():
-    hold = walk.HeadingHold(1.0, 0.5)
+    hold = holds.HeadingHold(1.0, 0.5)
     assert hold.rate(0.0, 0.2, 0.0) == 0.0                     # the reference is set here
     assert hold.rate(1.0, 0.3, 0.0) == pytest.approx(-0.1)     # yawed left: turn right
     assert hold.rate(2.0, 1.5, 0.0) == pytest.approx(-0.5)     # capped
@@ -211,24 +210,34 @@ def test_heading_hold_turns_back_to_the_start_heading():
     assert hold.rate(1.0, 0.2, 0.2) == pytest.approx(0.2)
 
 
-def test_course_hold_cancels_a_sideways_bias():
-    """A body that travels 10 deg right of the command gets a command turned left until it
-    travels as commanded."""
-    course = walk.CourseHold(0.3, 0.6, 2.0)
+@pytest.mark.parametrize('gain_error', [0.6, 1.4])
+def test_velocity_hold_reaches_the_commanded_velocity(gain_error):
+    """A body that travels at 60 % (or 140 %) of what the gait is sent, 10 deg right of it: the
+    command sent is scaled and turned until the body travels as commanded."""
+    hold = holds.VelocityHold(0.5, 1.8, 0.065)
     x = y = 0.0
     bias = math.radians(-10)
-    cmd = (0.05, 0.0)
-    for k in range(1000):
+    for k in range(2000):
         t = 0.02 * k
-        cmd = course.command(t, x, y, 0.0, 0.05, 0.0)
-        heading = math.atan2(cmd[1], cmd[0]) + bias
-        x += 0.02 * 0.05 * math.cos(heading)
-        y += 0.02 * 0.05 * math.sin(heading)
-    assert math.atan2(cmd[1], cmd[0]) == pytest.approx(-bias, abs=math.radians(1))
-    assert math.hypot(*cmd) == pytest.approx(0.05)
+        ux, uy = hold.command(t, x, y, 0.3, 0.03, 0.0)
+        heading, speed = 0.3 + math.atan2(uy, ux) + bias, gain_error * math.hypot(ux, uy)
+        x += 0.02 * speed * math.cos(heading)
+        y += 0.02 * speed * math.sin(heading)
+    assert math.hypot(ux, uy) * gain_error == pytest.approx(0.03, rel=0.01)
+    assert math.atan2(uy, ux) == pytest.approx(-bias, abs=math.radians(1))
+
+
+def test_velocity_hold_stops_at_max_speed():
+    hold = holds.VelocityHold(0.5, 1.8, 0.065)
+    for k in range(2000):                  # a body that does not move at all
+        ux, uy = hold.command(0.02 * k, 0.0, 0.0, 0.0, 0.03, 0.0)
+    assert math.hypot(ux, uy) == pytest.approx(0.065)
+    assert abs(hold.factor) * 0.03 <= 0.065 + 1e-9      # no wind-up beyond the limit
+    hold.reset()
+    assert hold.command(0.0, 0.0, 0.0, 0.0, 0.03, 0.0) == (0.03, 0.0)
 
 
 def test_no_yaw_gait_section_is_a_clear_error():
     import dataclasses
     with pytest.raises(walk.GurdyError, match='yaw_gait'):
-        walk.YawWalkGait(dataclasses.replace(CFG, yaw_gait=None))
+        walk.YawWalkGait(dataclasses.replace(CFG, yaw_gait=None), LEGS)

@@ -4,7 +4,7 @@ A robot's joints are `JointData` records with plain attributes (fast to read and
 1 kHz Python loop). The simulator fills position/velocity/effort in `RobotHW.read()` and applies
 `command` in `RobotHW.write()`; controllers read the state and set `command`.
 
-Sensor handles (read-only, filled by read() once a controller has asked for them):
+Sensor handles (read-only; after read() their first access reads the simulator):
   ImuSensorData    hardware_interface::ImuSensorHandle: orientation (world, x y z w), angular
                    velocity and linear acceleration (body frame, gravity included: REP 145)
   BaseStateData    the base link's ground-truth pose and twist in the world (what the p3d
@@ -63,27 +63,49 @@ class JointData:
         return self.type != 'continuous' and self.lower < self.upper
 
 
-@dataclass(eq=False)
-class ImuSensorData:
+class _SensorHandle:
+    """A read-only handle whose values the hardware fills on demand: read() only marks them
+    stale, the first access after it reads them (the simulator's cost stays with the
+    controllers that look, at the rate they look)."""
+    FIELDS = ()
+
+    def __init__(self, name, values):
+        self.name = name
+        self._values = values
+        self._stale = False
+        self.active = False
+        self.source = None           # fn(handle) -> values, set by the hardware
+
+    def _get(self, index):
+        if self._stale:
+            self._stale = False
+            self._values = self.source(self)
+        return self._values[index]
+
+
+class ImuSensorData(_SensorHandle):
     """hardware_interface::ImuSensorHandle's data (see the module docstring)."""
-    name: str
-    frame_id: str
-    body: str = ''                                  # the link the IMU is fixed to
-    orientation: Tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
-    angular_velocity: Vec3 = (0.0, 0.0, 0.0)
-    linear_acceleration: Vec3 = (0.0, 0.0, 0.0)
-    active: bool = False                            # read() fills it only when True
+
+    def __init__(self, name, frame_id, body=''):
+        super().__init__(name, ((0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+        self.frame_id, self.body = frame_id, body      # body: the link the IMU is fixed to
+
+    orientation = property(lambda self: self._get(0))            # x, y, z, w (world)
+    angular_velocity = property(lambda self: self._get(1))       # rad/s, body frame
+    linear_acceleration = property(lambda self: self._get(2))    # m/s^2, body frame, + gravity
 
 
-@dataclass(eq=False)
-class BaseStateData:
+class BaseStateData(_SensorHandle):
     """The base link's ground truth in the world frame (see the module docstring)."""
-    name: str
-    position: Vec3 = (0.0, 0.0, 0.0)
-    orientation: Tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
-    linear_velocity: Vec3 = (0.0, 0.0, 0.0)
-    angular_velocity: Vec3 = (0.0, 0.0, 0.0)
-    active: bool = False
+
+    def __init__(self, name):
+        super().__init__(name, ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0),
+                                (0.0, 0.0, 0.0)))
+
+    position = property(lambda self: self._get(0))
+    orientation = property(lambda self: self._get(1))
+    linear_velocity = property(lambda self: self._get(2))
+    angular_velocity = property(lambda self: self._get(3))
 
 
 class RobotHW:
@@ -140,7 +162,9 @@ def _handle(handles, name, interface):
         name = next(iter(handles))
     handle = handles.get(name)
     if handle is None:
-        raise GurdyError("Could not find resource '%s' in '%s'." % (name or '', interface)
-                         + ('' if handles else ' (the robot has none)'))
+        if name is None:
+            raise GurdyError("No resource in '%s': the robot has %s" % (
+                interface, 'none' if not handles else 'several (%s): name one' % ', '.join(handles)))
+        raise GurdyError("Could not find resource '%s' in '%s'." % (name, interface))
     handle.active = True
     return handle

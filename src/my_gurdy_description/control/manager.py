@@ -14,7 +14,8 @@ from collections import OrderedDict
 from typing import List, NamedTuple, Tuple
 
 from ..errors import GurdyError
-from .controllers import BASE_CLASS, CONTROLLER_TYPES, RUNNING, STOPPED
+from .controllers import BASE_CLASS, RUNNING, STOPPED
+from .types import ALL_TYPES
 
 BEST_EFFORT, STRICT = 1, 2     # controller_manager_msgs/SwitchController
 WAIT_SLICE = 0.05              # s, how often a waiting switch checks for close()
@@ -74,7 +75,7 @@ class ControllerManager:
         self.namespace = '/'.join(p for p in namespace.split('/') if p)
         self.get_params = get_params or (lambda ns: None)
         self.log = log if log is not None else RecordingLog()
-        self.types = dict(types or CONTROLLER_TYPES)
+        self.types = dict(ALL_TYPES if types is None else types)
         self.on_load = None
         self.on_unload = None
         self._controllers = OrderedDict()

@@ -27,6 +27,7 @@ from .controllers import (EffortJointGroupPositionController, EffortJointPositio
                           ForwardCommandController,
                           JointStateController, to_nsec)
 from .manager import ControllerManager
+from .ros_behaviours import ATTACH as BEHAVIOUR_ATTACH
 
 WARN_PERIOD = 5.0        # s (wall) between two warnings about ignored NaN/inf commands
 
@@ -146,7 +147,8 @@ def _attach_joint_state(controller, io, root):
     controller.on_publish = on_publish
 
 
-ATTACH = ((EffortJointPositionController, _attach_effort_position),
+ATTACH = BEHAVIOUR_ATTACH + (
+          (EffortJointPositionController, _attach_effort_position),
           (EffortJointGroupPositionController, _attach_group_position),
           (ForwardCommandController, _attach_forward),
           (JointStateController, _attach_joint_state))
@@ -166,6 +168,7 @@ class RosControllerManager:
       effort_controllers/JointEffortController, position_controllers/JointPositionController:
         sub <ns>/<ctrl>/command (std_msgs/Float64).
       joint_state_controller/JointStateController: pub <ns>/joint_states (sensor_msgs/JointState).
+      the behaviour controllers: see control/ros_behaviours.py.
     Stamps are sim time (the `time` given to update())."""
 
     def __init__(self, namespace, hw, manager=None):

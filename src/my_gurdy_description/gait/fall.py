@@ -7,6 +7,7 @@ the current state) and a hold time (a new state must persist before it is report
 RecoveryMachine: idle -> recovering (attempts of timed joint-target steps, the odd leg rotating
 between attempts) -> idle once upright after an attempt, or -> cooldown after max_attempts.
 `update(time, state)` returns the joint targets to command at that time (None = nothing new).
+The legs and their hip (`upper`) and knee (`lower`) joints come from the leg map (gait/legs.py).
 """
 import math
 from dataclasses import dataclass
@@ -38,15 +39,9 @@ class RecoveryStep:
 @dataclass(frozen=True)
 class RecoveryConfig:
     fallen_states: Tuple[str, ...]
-    legs: Tuple[int, ...]
-    upper_joint: str
-    lower_joint: str
     steps: Tuple[RecoveryStep, ...]
     max_attempts: int
     cooldown: float
-
-    def leg_joints(self, n):
-        return self.upper_joint.format(n=n), self.lower_joint.format(n=n)
 
     def attempt_duration(self):
         return sum(s.duration for s in self.steps)
@@ -84,21 +79,11 @@ def parse_fall_config(data, source='<dict>'):
     for s in fallen:
         if s not in STATES[1:]:
             raise GurdyError('%s.fallen_states: %r is not one of %s' % (rec.where, s, STATES[1:]))
-    legs = rec.list('legs')
-    if not all(isinstance(n, int) and not isinstance(n, bool) for n in legs) or len(set(legs)) < 2:
-        raise GurdyError('%s.legs: expected two or more distinct leg numbers, got %r'
-                         % (rec.where, legs))
     steps = []
     for i, entry in enumerate(rec.list('steps')):
         step = _Reader(entry, '%s.steps[%d]' % (rec.where, i))
         steps.append(RecoveryStep(str(step.get('name')), step.number('duration', positive=True),
                                   _leg_pose(step, 'odd'), _leg_pose(step, 'pushers')))
-    templates = []
-    for key in ('upper_joint', 'lower_joint'):
-        value = rec.get(key)
-        if not isinstance(value, str) or '{n}' not in value:
-            raise GurdyError('%s.%s: expected a joint name with {n}, got %r' % (rec.where, key, value))
-        templates.append(value)
     attempts = rec.count('max_attempts')
     if attempts < 1:
         raise GurdyError('%s.max_attempts: must be >= 1' % rec.where)
@@ -106,8 +91,7 @@ def parse_fall_config(data, source='<dict>'):
     if cooldown < 0:
         raise GurdyError('%s.cooldown: must be >= 0, got %r' % (rec.where, cooldown))
     return FallConfig(ClassifierConfig(b, hyst, hold),
-                      RecoveryConfig(fallen, tuple(legs), templates[0], templates[1], tuple(steps),
-                                     attempts, cooldown), source)
+                      RecoveryConfig(fallen, tuple(steps), attempts, cooldown), source)
 
 
 def load_fall_config(path=FALL_YAML):
@@ -174,10 +158,12 @@ class FallClassifier:
 class RecoveryMachine:
     """The recovery routine's state machine; see the module docstring.
 
-    phase: 'idle' | 'recovering' | 'cooldown'; `recovering` is True in 'recovering'."""
+    phase: 'idle' | 'recovering' | 'cooldown'; `recovering` is True in 'recovering'. `legs` is
+    the robot's leg map: attempt k leaves out (as the odd leg) its k-th leg, in name order."""
 
-    def __init__(self, config: RecoveryConfig):
+    def __init__(self, config: RecoveryConfig, legs):
         self.config = config
+        self.legs = legs
         self.phase = 'idle'
         self.attempt = 0           # attempts made in this recovery (1-based while recovering)
         self.step = 0
@@ -190,23 +176,22 @@ class RecoveryMachine:
         return self.phase == 'recovering'
 
     def odd_leg(self, attempt=None):
-        legs = self.config.legs
-        return legs[((self.attempt if attempt is None else attempt) - 1) % len(legs)]
+        names = self.legs.names
+        return names[((self.attempt if attempt is None else attempt) - 1) % len(names)]
 
     def targets(self, step_index, attempt=None) -> Dict[str, float]:
         """Joint targets of step `step_index` in attempt `attempt` (default: the current one)."""
         step = self.config.steps[step_index]
         odd = self.odd_leg(attempt)
         out = {}
-        for n in self.config.legs:
-            upper, lower = self.config.leg_joints(n)
-            out[upper], out[lower] = step.odd if n == odd else step.pushers
+        for leg in self.legs:
+            out[leg.hip.name], out[leg.knee.name] = step.odd if leg.name == odd else step.pushers
         return out
 
     def _start_step(self, time, index):
         self.step = index
         self._step_end = time + self.config.steps[index].duration
-        self.log.append((time, 'attempt %d step %s (odd leg M%d)'
+        self.log.append((time, 'attempt %d step %s (odd leg %s)'
                          % (self.attempt, self.config.steps[index].name, self.odd_leg())))
         return self.targets(index)
 

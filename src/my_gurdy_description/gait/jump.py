@@ -24,16 +24,9 @@ class JumpPhase:
 
 @dataclass(frozen=True)
 class JumpConfig:
-    legs: Tuple[int, ...]
-    upper_joint: str
-    lower_joint: str
     phases: Tuple[JumpPhase, ...]
     rest: float
     source: str = '<dict>'
-
-    def joints(self):
-        return [j for n in self.legs
-                for j in (self.upper_joint.format(n=n), self.lower_joint.format(n=n))]
 
     def jump_duration(self):
         return sum(p.duration for p in self.phases)
@@ -44,9 +37,6 @@ class JumpConfig:
 
 def parse_jump_config(data, source='<dict>'):
     top = _Reader(data, source)
-    legs = tuple(int(v) for v in top.list('legs'))
-    if not legs:
-        raise GurdyError('%s.legs: expected at least one leg' % source)
     phases = []
     for k, item in enumerate(top.list('phases')):
         ph = _Reader(item, '%s.phases[%d]' % (source, k))
@@ -60,8 +50,7 @@ def parse_jump_config(data, source='<dict>'):
     rest = top.number('rest')
     if rest < 0:
         raise GurdyError('%s.rest: must be >= 0, got %r' % (source, rest))
-    return JumpConfig(legs, str(top.get('upper_joint')), str(top.get('lower_joint')),
-                      tuple(phases), rest, source)
+    return JumpConfig(tuple(phases), rest, source)
 
 
 def load_jump_config(path=JUMP_YAML):
@@ -69,16 +58,21 @@ def load_jump_config(path=JUMP_YAML):
 
 
 class JumpSequence:
-    """Joint targets of repeated jumps at a time since the first jump's start."""
+    """Joint targets of repeated jumps at a time since the first jump's start; every leg of the
+    leg map (gait/legs.py) gets the phase's hip (`upper`) and knee (`lower`) targets."""
 
-    def __init__(self, config: JumpConfig):
+    def __init__(self, config: JumpConfig, legs):
         self.config = config
+        self.legs = legs
+
+    def joints(self):
+        return self.legs.joints('upper', 'lower')
 
     def pose(self, upper, lower) -> Dict[str, float]:
-        c, out = self.config, {}
-        for n in c.legs:
-            out[c.upper_joint.format(n=n)] = upper
-            out[c.lower_joint.format(n=n)] = lower
+        out = {}
+        for leg in self.legs:
+            out[leg.hip.name] = upper
+            out[leg.knee.name] = lower
         return out
 
     def phase_start(self, name):

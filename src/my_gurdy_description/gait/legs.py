@@ -224,3 +224,14 @@ def _leg(model, poses, leaf, chain, axes, hip, knee):
         return Leg(label, math.atan2(u[1], u[0]), hip_radius, h[2], kd, fd - kd, foot_radius,
                    leaf, hip_joint, knee_joint, yaw_joint, foot_joint)
     return hip, make
+
+
+def model_legs(**xacro_args):
+    """The leg map of this package's model (urdf/gurdy.urdf.xacro with these xacro args, e.g.
+    yaw_joints='true')."""
+    from ..description.generate import run_xacro
+    root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
+                                         '..'))
+    return LegMap.from_urdf(run_xacro(os.path.join(root, 'urdf', 'gurdy.urdf.xacro'),
+                                      {k: str(v).lower() for k, v in xacro_args.items()}),
+                            'urdf/gurdy.urdf.xacro')

@@ -1,10 +1,14 @@
-"""Fall-recovery benchmark (ROS-free, the real simulation): Gurdy standing, set into a fall pose
-(as /gazebo/set_model_state does: teleport, zero twist), then the gurdy_fall_monitor core
-(gait/fall.py: FallClassifier fed at the IMU's 10 Hz, RecoveryMachine at 50 Hz) drives the six
-course position controllers. A case succeeds when the monitor is idle again and upright (tilt
-< the 'tilted' bound) within `limit` s sim of the pose being set.
+"""Fall-recovery benchmark without ROS: the walking controller of gurdy_walk.launch (the yaw_joints
+model, config/control/walk_controller.yaml) standing in the ROS-free harness, its fall detection
+and recovery in the control loop. Each case: /gazebo/reset_simulation, 1.5 s standing, then the
+base put into a fall pose (as /gazebo/set_model_state does: teleport, zero twist). A case succeeds
+when the controller has detected the fall and is back on its feet (recovery over, fall state
+upright, tilt < the 'tilted' bound) within `limit` s sim of the pose being set.
 
-    python3 -m my_gurdy_description.tools.bench_fall [--quick] [--limit 10]
+    python3 -m my_gurdy_description.tools.bench_fall [--quick] [--count 20] [--limit 10]
+
+tools/bench_fall_ros.py measures the same through ROS (gurdy_walk.launch, /gazebo/set_model_state,
+/gurdy/fall_state).
 """
 import argparse
 import logging
@@ -14,13 +18,11 @@ import sys
 from typing import List, NamedTuple
 
 from .. import sim_math
-from ..gait.fall import FallClassifier, RecoveryMachine, load_fall_config
-from ..sim.rig import GurdyRig
+from .bench_walk import HarnessWalker
 
-IMU_PERIOD = 0.1          # s: /gurdy/imu/data at 10 Hz
-MONITOR_PERIOD = 0.02     # s: the monitor's update timer
-STAND = (-1.55, -1.55)    # the pose Gurdy stands in when it is knocked over
-DROP_Z = 0.16             # m: high enough for every orientation with the legs in STAND
+DROP_Z = 0.16             # m: high enough for every orientation from the stand
+CHECK_EVERY = 0.02        # s sim between two looks at the controller
+UPRIGHT_DEG = 30.0        # fall.yaml's 'tilted' bound
 
 
 class FallCase(NamedTuple):
@@ -33,7 +35,7 @@ class FallResult(NamedTuple):
     detected: str            # first fallen state reported (or the state at the end)
     detect_time: float       # s from the pose being set (nan if never fallen)
     recovered: bool
-    time: float              # s until idle and upright (nan if not within the limit)
+    time: float              # s until back on its feet (nan if not within the limit)
     attempts: int
     final_tilt: float        # deg
 
@@ -44,8 +46,7 @@ def fall_cases(count=20, seed=0) -> List[FallCase]:
     cases = [FallCase('upside_down yaw %d' % y, (math.pi, 0.0, math.radians(y)))
              for y in (0, 45, 90, 135)]
     for a in range(0, 360, 60):
-        axis = math.radians(a)      # roll 90 deg about a horizontal axis at `a`
-        cases.append(FallCase('on_side axis %d' % a, _tilt_rpy(axis, math.pi / 2)))
+        cases.append(FallCase('on_side axis %d' % a, _tilt_rpy(math.radians(a), math.pi / 2)))
     rng = random.Random(seed)
     while len(cases) < count:
         axis, tilt = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(30, 180))
@@ -61,56 +62,53 @@ def _tilt_rpy(axis, angle):
     return sim_math.rpy_from_quaternion(q)
 
 
-def run_case(case, config, limit=10.0, rig=None) -> FallResult:
-    own = rig is None
-    rig = rig or GurdyRig()
+class Watch:
+    """What a fall case reports, from the fall state and recovering flag as they change."""
+
+    def __init__(self, fallen_states, t0):
+        self.fallen_states, self.t0 = fallen_states, t0
+        self.detected, self.detect_time, self.done_at = None, math.nan, math.nan
+        self.seen_recovering = False
+
+    def update(self, t, state, recovering, attempts=0):
+        if self.detected is None and state in self.fallen_states:
+            self.detected, self.detect_time = state, t - self.t0
+        self.seen_recovering |= recovering
+        if (self.seen_recovering and not recovering and state == 'upright'
+                and math.isnan(self.done_at)):
+            self.done_at = t - self.t0
+        elif self.detected is None and not recovering and state == 'upright' \
+                and t - self.t0 > 1.0 and math.isnan(self.done_at):
+            self.done_at = t - self.t0        # a small tilt that landed on its feet
+        return not math.isnan(self.done_at)
+
+    def result(self, case, state, attempts, tilt):
+        ok = not math.isnan(self.done_at) and tilt < UPRIGHT_DEG
+        return FallResult(case, self.detected or state, self.detect_time, ok,
+                          self.done_at if ok else math.nan, attempts, tilt)
+
+
+def run_case(walker, case, limit=10.0) -> FallResult:
+    walker.reset()
+    robot, controller = walker.harness.robot, walker.controller
+    robot.set_base_pose((0.0, 0.0, DROP_Z), case.rpy)
+    robot.set_base_twist((0, 0, 0), (0, 0, 0))
+    watch = Watch(controller.fall.config.recovery.fallen_states, walker.harness.time)
+    end = walker.harness.time + limit
+    while walker.harness.time < end - 1e-9:
+        walker.harness.run(CHECK_EVERY)
+        if watch.update(walker.harness.time, controller.fall.state, controller.recovering):
+            break
+    attempts = controller.fall.machine.attempt if watch.detected else 0
+    return watch.result(case, controller.fall.state, attempts, walker.pose()[3])
+
+
+def run_bench(count=20, limit=10.0, seed=0):
+    walker = HarnessWalker(yaw_joints=True)
     try:
-        rig.world.reset_simulation()       # every case from the same state, independent of order
-        stand = {j: v for j, v in zip(rig.controllers, _stand_targets(rig))}
-        rig.robot.set_joint_positions(stand)
-        rig.restart_controllers()
-        rig.command(stand)
-        rig.robot.set_base_pose((0.0, 0.0, DROP_Z), case.rpy)
-        rig.robot.set_base_twist((0, 0, 0), (0, 0, 0))
-        classifier = FallClassifier(config.classifier)
-        machine = RecoveryMachine(config.recovery)
-        t0 = rig.world.time
-        detected, detect_time, state, done_at = None, math.nan, None, math.nan
-        ticks = int(round(limit / MONITOR_PERIOD))
-        every_imu = int(round(IMU_PERIOD / MONITOR_PERIOD))
-        for k in range(ticks + 1):
-            t = rig.world.time - t0
-            if k % every_imu == 0:
-                state = classifier.update(rig.robot.base_pose()[1], t)
-            if detected is None and state in config.recovery.fallen_states:
-                detected, detect_time = state, t
-            targets = machine.update(t, state)
-            if targets:
-                rig.command(targets)
-            if k and machine.phase == 'idle' and state == 'upright':   # (a small tilt may land upright)
-                done_at = t
-                break
-            rig.run(MONITOR_PERIOD)
-        tilt = math.degrees(rig.tilt())
-        ok = not math.isnan(done_at) and tilt < config.classifier.bounds_deg[0]
-        return FallResult(case, detected or state, detect_time, ok, done_at if ok else math.nan,
-                          machine.attempt if detected else 0, tilt)
+        return [run_case(walker, c, limit) for c in fall_cases(count, seed)]
     finally:
-        if own:
-            rig.close()
-
-
-def _stand_targets(rig):
-    return [STAND[0] if name.startswith('head_upperleg') else STAND[1] for name in rig.controllers]
-
-
-def run_bench(count=20, limit=10.0, seed=0, config=None):
-    config = config or load_fall_config()
-    rig = GurdyRig()
-    try:
-        return [run_case(c, config, limit, rig) for c in fall_cases(count, seed)]
-    finally:
-        rig.close()
+        walker.close()
 
 
 def report(results, limit):
@@ -129,16 +127,23 @@ def report(results, limit):
     return lines
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def parse_args(argv, description):
+    parser = argparse.ArgumentParser(description=description)
     parser.add_argument('--quick', action='store_true', help='8 cases instead of 20')
-    parser.add_argument('--count', type=int, default=20)
+    parser.add_argument('--count', type=int, default=20, help='fall poses')
     parser.add_argument('--limit', type=float, default=10.0, help='s sim per case')
-    parser.add_argument('--seed', type=int, default=0)
+    parser.add_argument('--seed', type=int, default=0, help='seed of the random tilts')
     args = parser.parse_args(argv)
+    if args.quick:
+        args.count = 8
+    return args
+
+
+def main(argv=None):
+    args = parse_args(argv, 'Fall recovery without ROS: the walking controller standing, Gurdy '
+                      'put into fall poses, back on its feet within the limit.')
     logging.basicConfig(level=logging.ERROR)
-    results = run_bench(8 if args.quick else args.count, args.limit, args.seed)
-    print('\n'.join(report(results, args.limit)))
+    print('\n'.join(report(run_bench(args.count, args.limit, args.seed), args.limit)))
     return 0
 
 

@@ -1,46 +1,53 @@
-"""Walking benchmark (ROS-free, the real simulation): the gurdy_walker core (gait/walk.py) at
-50 Hz on the six course position controllers, 8 commanded directions (base_link frame, max
-speed), `seconds` s sim each from a settled stand. Achieved: base_link displacement (the
-/gurdy/odom pose) over the run, its heading against the commanded one expressed in the world at
-the start; also the yaw drift. Plot of the paths: build/artifacts/walk_paths.png.
+"""Walking benchmark without ROS: the walking controller users run (config/control/walk_controller.yaml,
+control/walk_controller.py) in the ROS-free harness (sim/harness.py), commanded as cmd_vel would
+(set_command every 0.1 s sim). For each commanded speed, 8 directions (base_link frame at the
+start), `seconds` s sim each from a settled stand after /gazebo/reset_simulation; then turning on
+the spot at +-angular/z/max_velocity. Achieved: the base's net displacement over the run / time,
+its direction against the commanded one (world, start heading); turning: the unwrapped yaw
+change / time.
 
-    python3 -m my_gurdy_description.tools.bench_walk [--quick] [--seconds 30] [--yaw-joints]
+    python3 -m my_gurdy_description.tools.bench_walk [--quick] [--seconds 30] [--base-model]
+        [--speeds 0.01 0.02 0.03 max] [--directions 8]
 
---yaw-joints: the yaw_joints variant (xacro yaw_joints:=true) with the 2-D gait (YawWalkGait)
-and its closed-loop heading on the base yaw (what the walker reads from /gurdy/odom), plus
-turning on the spot at +-max_yaw_rate (commanded vs achieved yaw rate).
-Without it, the base model: its wave gait, and turning on the spot with gait/spin.py's SpinGait
-closed-loop on the base yaw (TurnHold).
+tools/bench_walk_ros.py measures the same through ROS (gurdy_walk.launch, cmd_vel, /gurdy/odom).
 """
 import argparse
 import logging
 import math
 import os
 import sys
-from typing import List, NamedTuple
+from typing import NamedTuple
 
 from .. import sim_math
 from ..description.generate import run_xacro
-from ..gait.spin import SpinTurner, load_turn_config
-from ..gait.walk import CourseHold, HeadingHold, WalkGait, YawWalkGait, load_walk_config
-from ..sim.rig import PACKAGE_ROOT, GurdyRig
+from ..sim.harness import Harness
+from ..sim.rig import PACKAGE_ROOT
 from . import figures
 
-TICK = 0.02
+SEND_EVERY = 0.1          # s sim between two commands (a cmd_vel publisher at 10 Hz)
+SETTLE = 1.5              # s sim standing before each run
 XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
+CONFIGS = [os.path.join(PACKAGE_ROOT, 'config', 'gurdy_control.yaml'),
+           os.path.join(PACKAGE_ROOT, 'config', 'control', 'walk_controller.yaml')]
+CONTROLLER = 'walk_controller'
+SPEED_TOLERANCE = 0.2     # achieved within 20 % of the commanded speed
+HEADING_GOAL = 15.0       # deg
+MAX_SPEED_GOAL = 0.03     # m/s at max speed
+TURN_GOAL = 0.2           # rad/s
 # the checkout's build/artifacts (realpath: the workspace's package folder is made of links)
 ARTIFACTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..', 'build',
                          'artifacts')
 
 
 class WalkResult(NamedTuple):
+    commanded: float          # m/s
     direction: float          # deg, commanded (base_link at the start)
     speed: float              # m/s achieved (net displacement / time)
     heading: float            # deg, achieved (world, start frame)
     heading_error: float      # deg
     yaw_drift: float          # deg
     max_tilt: float           # deg
-    path: list                # [(x, y)] every 0.1 s
+    path: list                # [(x, y)] every 0.5 s
 
 
 class TurnResult(NamedTuple):
@@ -50,133 +57,156 @@ class TurnResult(NamedTuple):
     max_tilt: float           # deg
 
 
-def _yaw(rig):
-    return sim_math.rpy_from_quaternion(rig.robot.base_pose()[1])[2]
+def walk_result(commanded, direction, seconds, start, end, path, tilt):
+    """WalkResult from the start and end base (x, y, yaw) of a run."""
+    (x0, y0, yaw0), (x, y, yaw) = start, end
+    heading = math.degrees(math.atan2(y - y0, x - x0) - yaw0)
+    err = (heading - direction + 180) % 360 - 180
+    drift = (math.degrees(yaw - yaw0) + 180) % 360 - 180
+    return WalkResult(commanded, direction, math.hypot(x - x0, y - y0) / seconds, heading % 360,
+                      err, drift, tilt, path)
 
 
-def _settle(rig, gait):
-    rig.world.reset_simulation()
-    rig.restart_controllers()
-    rig.command(gait.stand())
-    rig.run(1.5)
+def speeds_of(names, max_velocity):
+    return [max_velocity if s == 'max' else float(s) for s in names]
 
 
-def walk(rig, gait, direction_deg, seconds, speed, hold=None, course=None):
-    _settle(rig, gait)
-    (x0, y0, _), q0 = rig.robot.base_pose()
-    yaw0 = sim_math.rpy_from_quaternion(q0)[2]
-    a = math.radians(direction_deg)
-    vx, vy = speed * math.cos(a), speed * math.sin(a)
-    t, path, tilt = 0.0, [(0.0, 0.0)], 0.0
-    for loop in (hold, course):
-        if loop:
-            loop.reset()
-    for k in range(int(round(seconds / TICK))):
-        yaw = _yaw(rig)
-        wz = hold.rate(t, yaw, 0.0) if hold else 0.0
-        cx, cy = vx, vy
-        if course:
-            (px, py, _), _ = rig.robot.base_pose()
-            cx, cy = course.command(t, px, py, yaw, vx, vy)
-        rig.command(gait.targets(t, cx, cy, wz))
-        rig.run(TICK)
-        t += TICK
-        if k % 5 == 4:
-            (x, y, _), _ = rig.robot.base_pose()
-            path.append((x - x0, y - y0))
-            tilt = max(tilt, math.degrees(rig.tilt()))
-    (x, y, _), q = rig.robot.base_pose()
-    dx, dy = x - x0, y - y0
-    heading = math.degrees(math.atan2(dy, dx) - yaw0)
-    err = (heading - direction_deg + 180) % 360 - 180
-    drift = math.degrees(sim_math.rpy_from_quaternion(q)[2] - yaw0)
-    return WalkResult(direction_deg, math.hypot(dx, dy) / seconds, heading % 360, err,
-                      (drift + 180) % 360 - 180, tilt, path)
+class HarnessWalker:
+    """The walking controller in the ROS-free harness, driven as cmd_vel drives it."""
+
+    def __init__(self, yaw_joints=True):
+        self.harness = Harness(run_xacro(XACRO, {'yaw_joints': 'true' if yaw_joints else 'false'}))
+        for path in CONFIGS:
+            self.harness.load_params(path)
+        self.controller, = self.harness.start(CONTROLLER)
+        self.max_velocity = self.controller.limits[0].max_velocity
+        self.max_yaw_rate = self.controller.limits[2].max_velocity
+
+    def pose(self):
+        (x, y, _), q = self.harness.robot.base_pose()
+        return x, y, sim_math.rpy_from_quaternion(q)[2], math.degrees(sim_math.tilt_from_quaternion(q))
+
+    def reset(self):
+        self.harness.reset_simulation()
+        self.harness.run(SETTLE)
+
+    def send(self, vx, vy, wz, seconds, each=None):
+        for _ in range(int(round(seconds / SEND_EVERY))):
+            self.controller.set_command(vx, vy, wz)
+            self.harness.run(SEND_EVERY)
+            if each:
+                each()
+
+    def close(self):
+        self.harness.close()
 
 
-def turn(rig, gait, rate, seconds):
-    """Turning on the spot at `rate` with the yaw gait, or with SpinTurner on the base model."""
-    _settle(rig, gait)
-    (x0, y0, _), _ = rig.robot.base_pose()
-    last, total, tilt, t = _yaw(rig), 0.0, 0.0, 0.0
-    turner = None if isinstance(gait, YawWalkGait) else SpinTurner(
-        gait.config, load_turn_config(gait.config.legs), gait.stand)
-    for _ in range(int(round(seconds / TICK))):
-        if turner:
-            rig.command(turner.targets(t, last, rate))
-        else:
-            rig.command(gait.targets(t, 0.0, 0.0, rate))
-        rig.run(TICK)
-        t += TICK
-        yaw = _yaw(rig)
-        total += (yaw - last + math.pi) % (2 * math.pi) - math.pi
-        last = yaw
-        tilt = max(tilt, math.degrees(rig.tilt()))
-    (x, y, _), _ = rig.robot.base_pose()
-    return TurnResult(rate, total / seconds, math.hypot(x - x0, y - y0), tilt)
+def walk(walker, speed, direction, seconds):
+    walker.reset()
+    x0, y0, yaw0, _ = walker.pose()
+    a = math.radians(direction)
+    path, tilt = [(0.0, 0.0)], [0.0]
+
+    def sample():
+        x, y, _, t = walker.pose()
+        path.append((x - x0, y - y0))
+        tilt[0] = max(tilt[0], t)
+    walker.send(speed * math.cos(a), speed * math.sin(a), 0.0, seconds, sample)
+    x, y, yaw, _ = walker.pose()
+    return walk_result(speed, direction, seconds, (x0, y0, yaw0), (x, y, yaw), path, tilt[0])
 
 
-def make_rig(yaw_joints=False):
-    if yaw_joints:
-        return GurdyRig(urdf_xml=run_xacro(XACRO, {'yaw_joints': 'true'}))
-    return GurdyRig()
+def turn(walker, rate, seconds):
+    walker.reset()
+    x0, y0, last, _ = walker.pose()
+    total, tilt = [0.0, last], [0.0]
+
+    def sample():
+        _, _, yaw, t = walker.pose()
+        total[0] += math.remainder(yaw - total[1], 2 * math.pi)
+        total[1] = yaw
+        tilt[0] = max(tilt[0], t)
+    walker.send(0.0, 0.0, rate, seconds, sample)
+    x, y, _, _ = walker.pose()
+    return TurnResult(rate, total[0] / seconds, math.hypot(x - x0, y - y0), tilt[0])
 
 
-def run_bench(seconds=30.0, directions=8, config=None, yaw_joints=False):
-    """([WalkResult] per direction, [TurnResult] at +- max_yaw_rate)."""
-    config = config or load_walk_config()
-    rig = make_rig(yaw_joints)
-    gait = YawWalkGait(config) if yaw_joints else WalkGait(config)
-    hold = course = None
-    speed = config.max_speed
-    if yaw_joints:
-        g = config.yaw_gait
-        hold = HeadingHold(g.heading_gain, g.max_heading_rate)
-        course = CourseHold(g.course_gain, g.max_course_correction, g.course_window)
-        speed = g.max_speed
+def run_cases(walker, speeds, directions, seconds, say=None):
+    """([WalkResult] for every speed and direction, [TurnResult] both ways) on one walker (an
+    object with walk(speed, direction, seconds), turn(rate, seconds), max_yaw_rate)."""
+    walks = []
+    for speed in speeds:
+        for i in range(directions):
+            walks.append(walker.walk(speed, 360.0 * i / directions, seconds))
+            if say:
+                say(report(walks[-1:])[0])
+    turns = [walker.turn(sign * walker.max_yaw_rate, seconds) for sign in (1, -1)]
+    return walks, turns
+
+
+class _Bench(HarnessWalker):
+    walk = walk
+    turn = turn
+
+
+def run_bench(seconds=30.0, speeds=('0.01', '0.02', '0.03', 'max'), directions=8,
+              yaw_joints=True):
+    """(walks, turns, max velocity)."""
+    bench = _Bench(yaw_joints)
     try:
-        walks = [walk(rig, gait, 360.0 * i / directions, seconds, speed, hold, course)
-                 for i in range(directions)]
-        turns = [turn(rig, gait, sign * config.max_yaw_rate, seconds) for sign in (1, -1)]
-        return walks, turns
+        if not yaw_joints:       # the base model does not walk where commanded: turning only
+            return [], [bench.turn(s * bench.max_yaw_rate, seconds) for s in (1, -1)], None
+        return run_cases(bench, speeds_of(speeds, bench.max_velocity), directions,
+                         seconds) + (bench.max_velocity,)
     finally:
-        rig.close()
+        bench.close()
 
 
-def report_turns(turns, rate_goal=0.2):
+def meets(r):
+    return (abs(r.speed - r.commanded) <= SPEED_TOLERANCE * r.commanded
+            and abs(r.heading_error) <= HEADING_GOAL)
+
+
+def report(results):
+    return ['walk %.3f m/s dir %3.0f deg: %.4f m/s (%+5.1f %%), heading error %+6.1f deg, yaw '
+            'drift %+6.1f deg, max tilt %4.1f deg%s'
+            % (r.commanded, r.direction, r.speed, 100 * (r.speed / r.commanded - 1),
+               r.heading_error, r.yaw_drift, r.max_tilt, '' if meets(r) else '  NOT MET')
+            for r in results]
+
+
+def report_turns(turns):
     lines = ['turn %+.2f rad/s: achieved %+.3f rad/s, drift %.3f m, max tilt %4.1f deg'
              % (r.commanded, r.achieved, r.drift, r.max_tilt) for r in turns]
-    ok = sum(abs(r.achieved) >= rate_goal and r.achieved * r.commanded > 0 for r in turns)
-    lines.append('turn: %d/%d meet >= %.2f rad/s in the commanded sense' % (ok, len(turns), rate_goal))
+    ok = sum(abs(r.achieved) >= TURN_GOAL and r.achieved * r.commanded > 0 for r in turns)
+    lines.append('turn: %d/%d >= %.2f rad/s in the commanded sense' % (ok, len(turns), TURN_GOAL))
     return lines
 
 
-def report(results, speed_goal=0.03, heading_goal=15.0, turning=None):
-    lines = ['walk dir %3.0f deg: %.4f m/s, heading %5.1f deg (error %+6.1f), yaw drift %+6.1f deg, '
-             'max tilt %4.1f deg' % (r.direction, r.speed, r.heading, r.heading_error, r.yaw_drift,
-                                    r.max_tilt) for r in results]
-    ok = sum(r.speed >= speed_goal and abs(r.heading_error) <= heading_goal for r in results)
-    lines.append('walk: %d/%d directions meet >= %.2f m/s and <= %.0f deg heading error; speed '
-                 'min %.4f mean %.4f m/s; |heading error| max %.1f deg%s' % (
-                     ok, len(results), speed_goal, heading_goal, min(r.speed for r in results),
-                     sum(r.speed for r in results) / len(results),
-                     max(abs(r.heading_error) for r in results),
-                     '; turning: %s' % turning if turning else ''))
-    return lines
+def summary(walks, turns, max_velocity=None):
+    """The result lines: every walk, the goals per commanded speed, the turns."""
+    lines = report(walks)
+    for speed in sorted({r.commanded for r in walks}):
+        rs = [r for r in walks if r.commanded == speed]
+        goal = meets if speed != max_velocity else (
+            lambda r: r.speed >= MAX_SPEED_GOAL and abs(r.heading_error) <= HEADING_GOAL)
+        lines.append('walk %.3f m/s%s: %d/%d directions %s and |heading error| <= %.0f deg; '
+                     'speed min %.4f max %.4f m/s, |heading error| max %.1f deg' % (
+                         speed, ' (max)' if speed == max_velocity else '',
+                         sum(goal(r) for r in rs), len(rs),
+                         'at >= %.2f m/s' % MAX_SPEED_GOAL if speed == max_velocity
+                         else 'within %.0f %%' % (100 * SPEED_TOLERANCE), HEADING_GOAL,
+                         min(r.speed for r in rs), max(r.speed for r in rs),
+                         max(abs(r.heading_error) for r in rs)))
+    return lines + report_turns(turns)
 
 
-def summary(walks, turns):
-    """The report lines of a run: turns first (yaw gait), then the directions."""
-    turn_lines = report_turns(turns)
-    return turn_lines[:-1] + report(walks, turning=turn_lines[-1].split(': ', 1)[1])
-
-
-def plot_paths(results, path, title='wave gait'):
+def plot_paths(results, path, title='2-D wave gait (yaw joints)'):
     plt = figures.pyplot()
     fig, ax = plt.subplots(figsize=(5, 5))
     for r in results:
         xs, ys = zip(*r.path)
-        line, = ax.plot(xs, ys, label='%d deg' % r.direction)
+        line, = ax.plot(xs, ys, label='%.3f m/s %d deg' % (r.commanded, r.direction))
         ax.annotate('', xy=(0.1 * math.cos(math.radians(r.direction)),
                             0.1 * math.sin(math.radians(r.direction))), xytext=(0, 0),
                     arrowprops=dict(arrowstyle='->', color=line.get_color(), alpha=0.5))
@@ -184,26 +214,33 @@ def plot_paths(results, path, title='wave gait'):
     ax.set_xlabel('x (m)')
     ax.set_ylabel('y (m)')
     ax.set_title('Gurdy %s: paths (lines) vs commanded directions (arrows)' % title, fontsize=9)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=5, ncol=2)
     return figures.save(fig, path)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument('--quick', action='store_true', help='10 s per direction')
-    parser.add_argument('--seconds', type=float, default=30.0)
-    parser.add_argument('--yaw-joints', action='store_true',
-                        help='the yaw_joints variant with the 2-D gait (and turning)')
-    parser.add_argument('--plot', default=None,
-                        help='paths plot (default build/artifacts/walk_paths[_yaw].png)')
+def parse_args(argv, description=None, parser=None):
+    parser = parser or argparse.ArgumentParser(description=description)
+    parser.add_argument('--quick', action='store_true', help='10 s per case, 4 directions')
+    parser.add_argument('--seconds', type=float, default=30.0, help='s sim per case')
+    parser.add_argument('--speeds', nargs='+', default=['0.01', '0.02', '0.03', 'max'],
+                        help="commanded speeds in m/s ('max': linear/x/max_velocity)")
+    parser.add_argument('--directions', type=int, default=8, help='directions, 360 / N deg apart')
+    parser.add_argument('--base-model', action='store_true',
+                        help='yaw_joints:=false (it turns on the spot only)')
     args = parser.parse_args(argv)
+    if args.quick:
+        args.seconds, args.directions = 10.0, 4
+    return args
+
+
+def main(argv=None):
+    args = parse_args(argv, 'The walking controller without ROS: commanded vs achieved speed, '
+                      'heading and turning rate, in the ROS-free harness.')
     logging.basicConfig(level=logging.ERROR)
-    walks, turns = run_bench(10.0 if args.quick else args.seconds, yaw_joints=args.yaw_joints)
-    print('\n'.join(summary(walks, turns)))
-    plot = args.plot or os.path.join(
-        ARTIFACTS, 'walk_paths_yaw.png' if args.yaw_joints else 'walk_paths.png')
-    print('paths: %s' % plot_paths(walks, plot, '2-D wave gait (yaw joints)' if args.yaw_joints
-                                   else 'wave gait'))
+    walks, turns, top = run_bench(args.seconds, args.speeds, args.directions, not args.base_model)
+    print('\n'.join(summary(walks, turns, top)))
+    if walks:
+        print('paths: %s' % plot_paths(walks, os.path.join(ARTIFACTS, 'walk_paths.png')))
     return 0
 
 

@@ -10,7 +10,9 @@ import math
 import os
 import sys
 
-from ..gait.walk import YawWalkGait, load_walk_config, wave_phase
+from ..gait.legs import model_legs
+from ..gait.walk import YawWalkGait, wave_phase
+from ..gait.walk_config import load_walk_config
 from . import figures
 from .bench_walk import ARTIFACTS
 
@@ -34,7 +36,8 @@ def _runs(ts, flags):
 def draw(direction_deg, out):
     plt = figures.pyplot()
     cfg = load_walk_config()
-    gait, g = YawWalkGait(cfg), cfg.yaw_gait
+    legs = model_legs(yaw_joints=True)
+    gait, g = YawWalkGait(cfg, legs), cfg.yaw_gait
     a = math.radians(direction_deg)
     vx, vy = g.max_speed * math.cos(a), g.max_speed * math.sin(a)
     ts = [g.period * k / SAMPLES for k in range(SAMPLES + 1)]
@@ -47,8 +50,8 @@ def draw(direction_deg, out):
         for i in range(len(ts) - 1):
             top.plot([feet[i][0], feet[i + 1][0]], [feet[i][1], feet[i + 1][1]], color=colour,
                      ls=":" if swing[i] else "-", lw=1.5 if swing[i] else 3)
-        d = cfg.legs[leg]
-        top.plot([0, cfg.hip_radius * math.cos(d)], [0, cfg.hip_radius * math.sin(d)], color=colour)
+        d, hip = legs[leg].direction, legs[leg].hip_radius
+        top.plot([0, hip * math.cos(d)], [0, hip * math.sin(d)], color=colour)
         top.annotate(leg, (0.5 * g.stand_radius * math.cos(d), 0.5 * g.stand_radius * math.sin(d)),
                      color=colour, ha='center', va='center')
         for start, end in _runs(ts, swing):

@@ -1,0 +1,100 @@
+"""`behaviour_spawner`: start behaviour controllers on joints other controllers hold, as
+ros_control does it: ONE switch_controller that starts them and stops the running controllers
+that claim any of their joints. On shutdown it switches back and unloads them.
+
+    behaviour_spawner [--namespace NS] [--timeout T] [--stopped] controller ...
+
+The spawner's command line (control/spawner.py). After loading, it waits (up to T s) until every
+controller configured on the parameter server under the manager's namespace with a `joint` or
+`joints` parameter on those joints runs (the robot's own spawner starts them; a switch before
+that would leave them to fail on the resource conflict), then switches (STRICT).
+"""
+import time
+
+import rospy
+from controller_manager_msgs.srv import (ListControllers, LoadController, SwitchController,
+                                         SwitchControllerRequest, UnloadController)
+
+from .spawner import Spawner, parse_args
+
+POLL = 0.05      # s wall between two looks at the running controllers
+
+
+def configured_on(params, joints, exclude):
+    """Names of the controllers in a namespace's parameters that drive one of `joints`."""
+    found = []
+    for name, entry in sorted((params or {}).items()):
+        if name in exclude or not isinstance(entry, dict) or 'type' not in entry:
+            continue
+        driven = entry.get('joints') or [entry.get('joint')]
+        if isinstance(driven, list) and set(driven) & set(joints):
+            found.append(name)
+    return found
+
+
+class TakeOver(Spawner):
+    """See the module docstring."""
+
+    def __init__(self, args):
+        super().__init__(args)
+        self.stopped_others = []
+        self.started = []
+
+    def claimed(self, states, names):
+        return {r for c in states if c.name in names
+                for res in c.claimed_resources for r in res.resources}
+
+    def load_and_start(self, names):
+        load = rospy.ServiceProxy(self.service('load_controller'), LoadController)
+        listing = rospy.ServiceProxy(self.service('list_controllers'), ListControllers)
+        for name in names:
+            rospy.loginfo('Loading controller: ' + name)
+            if load(name).ok:
+                self.loaded.append(name)
+            else:
+                rospy.logerr('Failed to load %s' % name)
+        if not self.loaded or rospy.is_shutdown() or self.args.stopped:
+            return
+        joints = self.claimed(listing().controller, self.loaded)
+        manager_ns = rospy.resolve_name(self.prefix).rstrip('/').rsplit('/', 1)[0]
+        expected = configured_on(rospy.get_param(manager_ns or '/', {}), joints, self.loaded)
+        deadline = time.monotonic() + (self.timeout or 0)
+        while True:
+            states = listing().controller
+            running = {c.name for c in states if c.state == 'running'}
+            missing = [n for n in expected if n not in running]
+            if not missing or rospy.is_shutdown() or (self.timeout and time.monotonic() > deadline):
+                break
+            rospy.rostime.wallsleep(POLL)
+        if missing:
+            rospy.logwarn('Controller Spawner: %s not running after %g s; switching anyway'
+                          % (', '.join(missing), self.timeout or 0))
+        others = [c.name for c in states if c.state == 'running' and c.name not in self.loaded
+                  and self.claimed([c], [c.name]) & joints]
+        switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
+        if switch(self.loaded, others, SwitchControllerRequest.STRICT, False, 0.0).ok:
+            self.started, self.stopped_others = list(self.loaded), others
+            rospy.loginfo('Started controllers: %s%s' % (', '.join(self.loaded), (
+                ' (stopped %s: same joints)' % ', '.join(others)) if others else ''))
+        else:
+            rospy.logerr('Failed to start controllers: %s' % ', '.join(self.loaded))
+
+    def shutdown(self):
+        rospy.loginfo('Shutting down behaviour spawner: handing the joints back...')
+        try:
+            switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
+            unload = rospy.ServiceProxy(self.service('unload_controller'), UnloadController)
+            if self.started:
+                switch(self.stopped_others, self.started, SwitchControllerRequest.STRICT, False,
+                       0.0)
+            for name in reversed(self.loaded):
+                unload(name)
+        except (rospy.ServiceException, rospy.ROSException) as exc:
+            rospy.logwarn('Controller Spawner error while taking down controllers: %s' % exc)
+
+
+def main(argv=None):
+    argv = rospy.myargv()[1:] if argv is None else argv
+    args = parse_args(argv)
+    rospy.init_node('behaviour_spawner', anonymous=True)
+    return TakeOver(args).run()

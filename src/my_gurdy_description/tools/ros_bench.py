@@ -1,0 +1,187 @@
+"""Driving a launch file through ROS for the behaviour benchmarks, as a user would: a private
+master, `roslaunch my_gurdy_description <launch>`, /gazebo services, /gurdy topics.
+
+Two ways to let sim time pass (advance()):
+  stepped    the world paused, /gazebo/step_physics in chunks (fast mode: as fast as the physics
+             goes, and the same inputs at the same sim times every run)
+  streaming  the world running at its real_time_factor, the bench waiting on /clock (how a user
+             drives it at real time)
+Before each chunk a callback may publish; a changed message is given DELIVERY s of wall time to
+arrive while the world is paused. After each chunk the bench waits for the /gurdy/odom message
+of the chunk's end (stepped) so what it reads belongs to that sim time.
+"""
+import math
+import os
+import time
+
+from my_gurdy_description import sim_math
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.tools import launching, ros_master, screenshot
+
+DELIVERY = 0.1            # s wall for a changed command to reach the paused simulation
+ODOM_PERIOD = 0.02        # s sim: the p3d plugin's 50 Hz
+WALL_TIMEOUT = 60.0
+
+
+def say(text):
+    print('bench: %s' % text, flush=True)
+
+
+class RosBench:
+    """A running launch file and the ROS handles a benchmark needs (see the module docstring)."""
+
+    def __init__(self, launch_file, args, log_path, stepped, controller):
+        self.launch_file, self.args, self.log_path = launch_file, list(args), log_path
+        self.stepped, self.controller = stepped, controller
+        self._master = self.sim = None
+        self.sim_elapsed = 0.0          # s sim the benchmark let pass (advance)
+        self.started = None             # wall time when the robot was ready
+
+    def __enter__(self):
+        os.makedirs(os.path.dirname(self.log_path), exist_ok=True)
+        os.environ.pop('ROS_MASTER_URI', None)                  # always a private master
+        self._master = ros_master.ensure()
+        uri = self._master.__enter__()
+        say('private ROS master at %s' % uri)
+        self.sim = launching.start_launch(self.launch_file, self.args, self.log_path, say)
+        try:
+            self._connect()
+        except BaseException:
+            self.__exit__(None, None, None)
+            raise
+        return self
+
+    def _connect(self):
+        import rospy
+        from gazebo_msgs.srv import SetModelState
+        from gurdy_msgs.srv import StepPhysics
+        from nav_msgs.msg import Odometry
+        from std_srvs.srv import Empty
+        launching.wait_sim_time_param(self.sim, self.log_path)
+        rospy.init_node('gurdy_bench', anonymous=True, disable_signals=True)
+        launching.wait_ready(self.sim, self.log_path, say=say)
+        self.rospy = rospy
+        self.odom = None
+        rospy.Subscriber('/gurdy/odom', Odometry, self._on_odom, queue_size=10)
+        names = ('reset_simulation', 'pause_physics', 'unpause_physics', 'set_model_state',
+                 'step_physics')
+        for name in names:
+            rospy.wait_for_service('/gazebo/' + name, timeout=WALL_TIMEOUT)
+        self.reset_simulation = rospy.ServiceProxy('/gazebo/reset_simulation', Empty)
+        self.pause = rospy.ServiceProxy('/gazebo/pause_physics', Empty)
+        self.unpause = rospy.ServiceProxy('/gazebo/unpause_physics', Empty)
+        self.set_model_state = rospy.ServiceProxy('/gazebo/set_model_state', SetModelState)
+        self.step = rospy.ServiceProxy('/gazebo/step_physics', StepPhysics)
+        self.wait_for(lambda: self.odom is not None, 'no /gurdy/odom')
+        self.wait_running(self.controller)
+        if self.stepped:
+            self.pause()
+        self.time = self.sim_time()
+        self.started = time.monotonic()
+
+    def speed(self):
+        """(sim s let pass, wall s since ready, their ratio)."""
+        wall = time.monotonic() - self.started
+        return self.sim_elapsed, wall, self.sim_elapsed / wall
+
+    def wait_running(self, name):
+        """Until controller `name` runs (its behaviour spawner has switched it in)."""
+        from controller_manager_msgs.srv import ListControllers
+        service = '/gurdy/controller_manager/list_controllers'
+        self.rospy.wait_for_service(service, timeout=WALL_TIMEOUT)
+        listing = self.rospy.ServiceProxy(service, ListControllers)
+        self.wait_for(lambda: any(c.name == name and c.state == 'running'
+                                  for c in listing().controller), '%s running' % name)
+        say('%s runs' % name)
+
+    def __exit__(self, *exc):
+        if self.sim is not None:
+            if hasattr(self, 'rospy'):
+                self.rospy.signal_shutdown('bench done')
+            screenshot.stop_process_group(self.sim)
+            self.sim = None
+        if self._master is not None:
+            self._master.__exit__(None, None, None)
+            self._master = None
+
+    # -- waiting ---------------------------------------------------------------------------
+    def _on_odom(self, msg):
+        self.odom = msg
+
+    def wait_for(self, check, what, timeout=WALL_TIMEOUT):
+        deadline = time.monotonic() + timeout
+        while not check():
+            if self.sim.poll() is not None:
+                raise GurdyError('the simulation exited; see %s' % self.log_path)
+            if time.monotonic() > deadline:
+                raise GurdyError('%s within %.0f s wall; see %s' % (what, timeout, self.log_path))
+            time.sleep(0.001)
+
+    def sim_time(self):
+        return self.rospy.get_rostime().to_sec()
+
+    def subscriber_ready(self, publisher):
+        self.wait_for(lambda: publisher.get_num_connections() > 0,
+                      '%s has no subscriber' % publisher.name)
+
+    # -- sim time ----------------------------------------------------------------------------
+    def restart(self):
+        """/gazebo/reset_simulation: time 0, the robot at its spawn state, every controller
+        restarted (so a behaviour starts afresh at a known sim time)."""
+        self.reset_simulation()
+        self.time = 0.0
+        if not self.stepped:
+            self.wait_for(lambda: self.sim_time() < 1.0, '/clock back to 0 after the reset')
+
+    def advance(self, seconds, before=None, after=None, chunk=0.1):
+        """Let `seconds` of sim time pass in chunks; before() may publish (returns True when
+        what it sent changed), after() reads."""
+        for _ in range(max(1, int(round(seconds / chunk)))):
+            self.sim_elapsed += chunk
+            changed = before() if before else False
+            target = self.time + chunk
+            if self.stepped:
+                if changed:
+                    time.sleep(DELIVERY)
+                reply = self.step(int(round(chunk * 1000)))
+                if not reply.success:
+                    raise GurdyError('step_physics: %s' % reply.status_message)
+                self.time = reply.sim_time.to_sec()
+                last = math.floor(self.time / ODOM_PERIOD - 1e-6) * ODOM_PERIOD
+                self.wait_for(lambda: self.odom.header.stamp.to_sec() >= last - 1e-6,
+                              '/gurdy/odom at %.3f s sim' % last)
+            else:
+                self.wait_for(lambda: self.sim_time() >= target - 1e-9,
+                              'sim time %.2f s' % target)
+                self.time = self.sim_time()
+            if after:
+                after()
+
+    # -- readings ----------------------------------------------------------------------------
+    def pose(self):
+        """(x, y, yaw, tilt deg) of base_link from the latest /gurdy/odom."""
+        p, q = self.odom.pose.pose.position, self.odom.pose.pose.orientation
+        quat = (q.x, q.y, q.z, q.w)
+        return (p.x, p.y, sim_math.rpy_from_quaternion(quat)[2],
+                math.degrees(sim_math.tilt_from_quaternion(quat)))
+
+    def put(self, z, rpy):
+        """/gazebo/set_model_state: Gurdy at (0, 0, z) in orientation rpy, at rest."""
+        from gazebo_msgs.msg import ModelState
+        state = ModelState(model_name='gurdy', reference_frame='world')
+        state.pose.position.z = z
+        q = sim_math.quaternion_from_rpy(*rpy)
+        o = state.pose.orientation
+        o.x, o.y, o.z, o.w = q
+        reply = self.set_model_state(state)
+        if not reply.success:
+            raise GurdyError('set_model_state: %s' % reply.status_message)
+
+
+def mode_args(stepped):
+    """The launch args of a mode: fast (real_time_factor 0) when stepped, else real time."""
+    return ['gui:=false', 'real_time_factor:=%s' % ('0' if stepped else '1')]
+
+
+def mode_name(stepped):
+    return 'fast mode (stepped)' if stepped else 'real time'
