@@ -10,7 +10,14 @@ mkdir -p "$results" "$logs"   # each test overwrites its own files: runs may ove
 shopt -s nullglob
 tests=(test/ros/*.test)
 [[ -n "${ROSTEST_ONLY:-}" ]] && tests=(test/ros/${ROSTEST_ONLY}.test)
-passed=0; failed=0; failed_names=(); flaky=()
+passed=0; failed=0; failed_names=()
+# No test is run twice: a rostest that fails, fails the suite. The behaviour tests (walk_sim,
+# turn_base_sim, fall_recovery_sim, jump_sim, bench_walk_ros) step the paused world with
+# /gazebo/step_physics and repeat bit for bit. One test stays timing-dependent: course_mover_sim
+# runs the course's own script unchanged in its own process (it paces itself with rospy.Rate and
+# reacts to joint_states as they come; nothing can step it), against a world at 3x real time and
+# within a wall-time budget, so its timing depends on the machine's load. Its first failure is
+# printed below like any other.
 run_one() {  # rostest says SUCCESS with "TESTS: 0" when the test node never reported: a failure
   timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$1.test" >"$logs/$1.log" 2>&1 \
     && ! grep -q 'TESTS: 0$' "$logs/$1.log"
@@ -21,17 +28,11 @@ for t in "${tests[@]}"; do
   if run_one "$name"; then
     passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
   else
-    # Physics driven from other processes has timing jitter: one more run, reported as flaky.
-    cp "$logs/$name.log" "$logs/$name.first.log"
-    echo "   failed once (log: build/test_logs/$name.first.log); running it again"
-    grep -A1 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.first.log" | head -6 | sed 's/^/   | /' 
-    if run_one "$name"; then
-      passed=$((passed+1)); flaky+=("$name"); echo "   passed on the second run: FLAKY"
-    else
-      failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
-    fi
+    failed=$((failed+1)); failed_names+=("$name")
+    echo "   FAILED (log: build/test_logs/$name.log); first failure:"
+    grep -m1 -A12 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.log" | sed 's/^/   | /'
+    tail -20 "$logs/$name.log" | sed 's/^/   : /'
   fi
 done
-((${#flaky[@]} == 0)) || echo "flaky (passed on a second run): ${flaky[*]}"
 echo "rostest: $passed passed, $failed failed"
 ((failed == 0)) || { echo "failed: ${failed_names[*]}"; exit 1; }

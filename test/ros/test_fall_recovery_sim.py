@@ -1,71 +1,58 @@
 #!/usr/bin/env python3
-"""gurdy_fall_monitor with the real simulation: standing Gurdy reads upright; set upside down with
-/gazebo/set_model_state it reports upside_down, raises /gurdy/recovering, and is back upright
-(model state tilt < 30 deg, fall_state upright, recovering False) within 10 s sim."""
+"""Fall recovery through ROS (gurdy_walk.launch, fast mode, stepped): standing Gurdy reads
+upright; set upside down with /gazebo/set_model_state while cmd_vel asks it to walk, it reports
+upside_down on /gurdy/fall_state and True on /gurdy/recovering within 1 s sim, is back upright
+(tilt < 30 deg, fall_state upright, recovering False) within 10 s sim, stays so, and then walks
+on cmd_vel again (the walking controller got the legs back)."""
 import math
-import time
 import unittest
 
 import rospy
 import rostest
-from gazebo_msgs import msg as gmsg, srv as gsrv
 from std_msgs.msg import Bool, String
 
 import sim_testing as st
+from my_gurdy_description.tools.bench_walk_ros import RosWalker
+from my_gurdy_description.tools.ros_bench import SimDriver
 
 LIMIT = 10.0        # s sim
 
 
 class FallRecoverySim(unittest.TestCase):
 
-    @classmethod
-    def setUpClass(cls):
+    def test_upside_down_is_detected_and_recovered_then_it_walks(self):
         rospy.init_node('fall_recovery_check')
-        cls.states = st.Recorder('/gurdy/fall_state', String)
-        cls.recovering = st.Recorder('/gurdy/recovering', Bool)
-        cls.states.wait(1)
+        states = st.Recorder('/gurdy/fall_state', String)
+        recovering = st.Recorder('/gurdy/recovering', Bool)
+        walker = RosWalker(SimDriver(stepped=True, controller='walk_controller'))
+        walker.reset()
+        self.assertEqual(states.wait()[-1].data, 'upright')
+        self.assertFalse(recovering.wait()[-1].data)
+        walker.bench.put(0.16, (math.pi, 0.0, 0.0))
+        t0, seen = walker.bench.time, {}
 
-    def wait_for(self, what, check, sim_limit):
-        start = st.sim_now()
-        deadline = time.time() + st.WALL_TIMEOUT * 3
-        while time.time() < deadline:
-            if check():
-                return st.sim_now() - start
-            if st.sim_now() - start > sim_limit:
-                break
-            time.sleep(0.01)
-        self.fail('%s: not within %.1f s sim' % (what, sim_limit))
-
-    def test_upside_down_is_detected_and_recovered(self):
-        self.assertEqual(self.states.last().data, 'upright')
-        self.assertFalse(self.recovering.last().data)
-        self.states.clear()
-        self.recovering.clear()
-        state = gmsg.ModelState(model_name='gurdy')
-        state.pose.position.z = 0.16
-        state.pose.orientation.x, state.pose.orientation.w = 1.0, 0.0   # roll 180 deg
-        t0 = st.sim_now()
-        resp = st.gazebo('set_model_state', gsrv.SetModelState)(state)
-        self.assertTrue(resp.success, resp.status_message)
-        detect = self.wait_for('fall_state upside_down',
-                               lambda: any(m.data == 'upside_down' for m in self.states.msgs), 2.0)
-        self.wait_for('recovering True', lambda: any(m.data for m in self.recovering.msgs), 1.0)
-
-        def recovered():
-            last_r, last_s = self.recovering.last(), self.states.last()
-            return (last_r is not None and not last_r.data and
-                    any(m.data for m in self.recovering.msgs) and last_s.data == 'upright')
-        self.wait_for('back upright', recovered, LIMIT)
-        took = st.sim_now() - t0
-        final = st.model_state('gurdy')
-        tilt = st.tilt_deg(final.pose.orientation)
-        print('detected after %.2f s, upright again after %.2f s sim, tilt %.1f deg'
-              % (detect, took, tilt))
-        self.assertLess(took, LIMIT)
-        self.assertLess(tilt, 30.0)
-        st.wait_sim(1.0)
-        self.assertEqual(self.states.last().data, 'upright')       # and it stays on its feet
-        self.assertFalse(self.recovering.last().data)
+        def look():
+            t = walker.bench.time - t0
+            if states.last().data == 'upside_down':
+                seen.setdefault('detected', t)
+            if recovering.last().data:
+                seen.setdefault('recovering', t)
+            if 'recovering' in seen and not recovering.last().data and \
+                    states.last().data == 'upright':
+                seen.setdefault('upright', t)
+        while 'upright' not in seen and walker.bench.time - t0 < LIMIT:
+            walker.send(0.03, 0.0, 0.0, 0.1, look)
+        print('fall_recovery_sim: %s' % ', '.join('%s at %.2f s sim' % kv for kv in seen.items()))
+        self.assertLess(seen.get('detected', math.inf), 1.0, seen)
+        self.assertLess(seen.get('recovering', math.inf), 1.0, seen)
+        self.assertIn('upright', seen, 'not back upright within %.0f s sim: %s' % (LIMIT, seen))
+        self.assertLess(walker.pose()[3], 30.0)
+        x0, y0, _, _ = walker.pose()
+        walker.send(0.03, 0.0, 0.0, 3.0)
+        self.assertEqual(states.last().data, 'upright')
+        self.assertFalse(recovering.last().data)
+        x1, y1, _, _ = walker.pose()
+        self.assertGreater(math.hypot(x1 - x0, y1 - y0), 0.04, 'does not walk after recovering')
 
 
 if __name__ == '__main__':

@@ -1,75 +1,63 @@
 #!/usr/bin/env python3
-"""gurdy_jumper with the real simulation (gurdy_jump.launch, 2 jumps): per jump /gurdy/odom's
-base height rises above 0.137 m + 0.02 (with straight legs the feet touch the ground at 0.137: any
-higher means airborne) and >= 0.10 m above the crouch height at the push-off; after the jumps the
-base is upright (tilt < 30 deg), every value finite, and the joints are within 0.1 rad of the
-landing targets (controllers still tracking)."""
+"""The jump controller through ROS (gurdy_jump.launch, 2 jumps, fast mode, stepped from
+/gazebo/reset_simulation): per jump /gurdy/odom's base height rises >= 0.10 m above its crouch
+height at the push-off and above 0.157 m (with straight legs the feet touch the ground at 0.137:
+higher is airborne); /gurdy/jump_phase says each phase and then 'done'; after the jumps the base
+is upright (tilt < 30 deg), every value finite, and the joints within 0.1 rad of the landing
+targets (tracking)."""
 import math
 import unittest
 
 import rospy
 import rostest
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
 import sim_testing as st
+from my_gurdy_description.gait.jump import load_jump_config
+from my_gurdy_description.tools.ros_bench import SimDriver
 
 STRAIGHT_LEGS_Z = 0.137     # m: base height with the legs straight down, feet on the ground
-GAIN_GOAL = 0.10            # m (issue 6); bench_jump measures 0.142-0.145 m
-
-
-class PushTimes:
-    """Sim time of each 'jump k extend' on /gurdy/jump_phase, and every phase message."""
-
-    def __init__(self):
-        self.times, self.phases = [], []
-        rospy.Subscriber('/gurdy/jump_phase', String, self._cb, queue_size=10)
-
-    def _cb(self, msg):
-        self.phases.append(msg.data)
-        if msg.data.endswith(' extend'):
-            self.times.append(rospy.get_time())
+GAIN_GOAL = 0.10            # m
 
 
 class JumpSim(unittest.TestCase):
 
-    @classmethod
-    def setUpClass(cls):
-        rospy.init_node('jump_check')
-        cls.odom = st.Recorder('/gurdy/odom', Odometry)
-        cls.pushes = PushTimes()
-
     def test_jumps_leave_the_ground_and_land_upright(self):
-        for _ in range(int(st.WALL_TIMEOUT * 3 / 0.05)):
-            if 'done' in self.pushes.phases:
-                break
-            rospy.sleep(0.05)
-        self.assertIn('done', self.pushes.phases)
-        st.wait_sim(0.2)
-        pushes = list(self.pushes.times)
-        self.assertEqual(len(pushes), 2, self.pushes.phases)
-        zs = [(m.header.stamp.to_sec(), m.pose.pose.position.z) for m in self.odom.msgs]
+        rospy.init_node('jump_check')
+        driver = SimDriver(stepped=True, controller='jump_controller')
+        phases = st.Recorder('/gurdy/jump_phase', String)
+        phases.wait_connected()
+        odom = st.Recorder('/gurdy/odom', Odometry)
+        odom.wait_connected()
+        joints = st.Recorder('/gurdy/joint_states', JointState)
+        joints.wait_connected()
+        config = load_jump_config()
+        driver.restart()                        # the jump controller starts again at 0
+        odom.clear()
+        phases.clear()
+        driver.advance(2 * config.cycle() + 0.3, chunk=0.02)
+        seen = [m.data for m in phases.msgs]
+        self.assertEqual(seen[-1], 'done', seen)
+        self.assertEqual(sum(p.endswith(' extend') for p in seen), 2, seen)
+        zs = [(m.header.stamp.to_sec(), m.pose.pose.position.z) for m in odom.msgs]
         self.assertTrue(all(math.isfinite(z) for _, z in zs))
-        crouches, apexes = [], []
-        for k, t0 in enumerate(pushes):
-            t1 = pushes[k + 1] if k + 1 < len(pushes) else float('inf')
-            before = [z for t, z in zs if t0 - 0.3 <= t <= t0]
-            during = [z for t, z in zs if t0 <= t < t1]
-            self.assertTrue(before and during, 'no odometry around the push-off at %.2f s' % t0)
-            crouches.append(before[-1])
-            apexes.append(max(during))
-        gains = [a - c for a, c in zip(apexes, crouches)]
-        final = st.model_state('gurdy')
-        tilt = st.tilt_deg(final.pose.orientation)
-        print('crouch z %s, apex z %s, gains %s m, tilt after landing %.1f deg' % (
-            ['%.3f' % z for z in crouches], ['%.3f' % z for z in apexes],
-            ['%.3f' % g for g in gains], tilt))
-        for a, g in zip(apexes, gains):
-            self.assertGreater(a, STRAIGHT_LEGS_Z + 0.02)       # left the ground
-            self.assertGreaterEqual(g, GAIN_GOAL)
+        push = config.phases[0].duration
+        for k in range(2):
+            t0 = k * config.cycle() + push
+            crouch = [z for t, z in zs if t0 - 0.1 <= t <= t0][-1]
+            apex = max(z for t, z in zs if t0 <= t < t0 + config.cycle() - push)
+            print('jump %d: crouch z %.3f, apex z %.3f, gain %.3f m' % (k + 1, crouch, apex,
+                                                                       apex - crouch))
+            self.assertGreater(apex, STRAIGHT_LEGS_Z + 0.02)
+            self.assertGreaterEqual(apex - crouch, GAIN_GOAL)
+        tilt = st.tilt_deg(odom.last().pose.pose.orientation)
         self.assertLess(tilt, 30.0)
-        self.assertTrue(all(math.isfinite(v) for v in st.joint_positions()[0].values()))
-        st.wait_joints_at({j: -1.55 for j in st.JOINTS}, tolerance=0.1, sim_timeout=0.5)
+        positions = dict(zip(joints.last().name, joints.last().position))
+        self.assertTrue(all(math.isfinite(v) for v in positions.values()))
+        for joint in st.JOINTS:
+            self.assertLess(abs(positions[joint] + 1.55), 0.1, joint)
 
 
 if __name__ == '__main__':

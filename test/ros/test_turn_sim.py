@@ -1,65 +1,37 @@
 #!/usr/bin/env python3
-"""gurdy_walker turning on the spot in the real simulation (gurdy_walk.launch): angular.z
-+~rate then -~rate on /gurdy/cmd_vel, each for ~seconds s sim; /gurdy/odom's yaw turns in the
-commanded sense by at least ~min_share of rate x seconds, the base stays within ~max_drift m,
-and a zero command stops the turning. The base model turns with gait/spin.py (closed-loop on
-odom; bench_walk: +-0.2 rad/s commanded -> +0.2 / -0.18 rad/s), the yaw variant with its gait."""
+"""The base model turning on the spot through ROS (gurdy_walk.launch yaw_joints:=false, fast
+mode, stepped): angular.z +0.3 then -0.3 rad/s for 6 s sim each turns /gurdy/odom's yaw in the
+commanded sense at >= 0.6 of the rate (ROS-free: +0.20 / -0.20 at +-0.2), the base stays within
+0.15 m, and a zero command stands."""
 import math
 import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import Twist
 
-import sim_testing as st
+from my_gurdy_description.tools import bench_walk
+from my_gurdy_description.tools.bench_walk_ros import RosWalker
+from my_gurdy_description.tools.ros_bench import SimDriver
+
+RATE, SECONDS = 0.3, 6.0
 
 
 class TurnSim(unittest.TestCase):
 
-    @classmethod
-    def setUpClass(cls):
+    def test_turns_both_ways_then_stands(self):
         rospy.init_node('turn_check')
-        cls.rate = float(rospy.get_param('~rate', 0.3))
-        cls.seconds = float(rospy.get_param('~seconds', 6.0))
-        cls.min_share = float(rospy.get_param('~min_share', 0.5))
-        cls.max_drift = float(rospy.get_param('~max_drift', 0.15))
-        cls.odom, cls.cmd = st.walker_session()
-
-    def state(self):
-        m = self.odom.last()
-        return m.pose.pose.position, st.yaw_of(m.pose.pose.orientation)
-
-    def turn_for(self, wz, seconds):
-        """Unwrapped yaw change (rad) while sending angular.z = wz for `seconds` s sim."""
-        msg = Twist()
-        msg.angular.z = wz
-        _, last = self.state()
-        total, start = 0.0, st.sim_now()
-        while st.sim_now() < start + seconds:
-            self.cmd.publish(msg)
-            st.wait_sim(0.05)
-            _, yaw = self.state()
-            total += math.remainder(yaw - last, 2 * math.pi)
-            last = yaw
-        return total
-
-    def test_turns_both_ways_then_stops(self):
-        p0, _ = self.state()
-        for sense in (1, -1):
-            turned = self.turn_for(sense * self.rate, self.seconds)
-            rospy.loginfo('turn_sim: angular.z %+.2f for %.0f s sim: turned %+.2f rad', sense * self.rate,
-                          self.seconds, turned)
-            self.assertGreaterEqual(sense * turned, self.min_share * self.rate * self.seconds,
-                                    'angular.z %+.2f for %.0f s turned only %+.2f rad'
-                                    % (sense * self.rate, self.seconds, turned))
-        p1, _ = self.state()
-        drift = math.hypot(p1.x - p0.x, p1.y - p0.y)
-        rospy.loginfo('turn_sim: the base moved %.3f m while turning', drift)
-        self.assertLess(drift, self.max_drift, 'the base drifted %.3f m while turning' % drift)
-        self.turn_for(0.0, 1.5)                         # zero command: stand
-        still = self.turn_for(0.0, 2.0)
-        self.assertLess(abs(still), 0.03, 'still turning (%.3f rad in 2 s) after a zero command' % still)
+        walker = RosWalker(SimDriver(stepped=True, controller='walk_controller'))
+        for rate in (RATE, -RATE):
+            r = bench_walk.turn(walker, rate, SECONDS)
+            rospy.loginfo('turn_base_sim: %s', bench_walk.report_turns([r])[0])
+            self.assertGreaterEqual(r.achieved / rate, 0.6, r)
+            self.assertLess(r.drift, 0.15, r)
+        walker.send(0.0, 0.0, 0.0, 1.5)
+        _, _, yaw0, _ = walker.pose()
+        walker.send(0.0, 0.0, 0.0, 2.0)
+        _, _, yaw1, _ = walker.pose()
+        self.assertLess(abs(math.remainder(yaw1 - yaw0, 2 * math.pi)), 0.03)
 
 
 if __name__ == '__main__':
-    rostest.rosrun('my_gurdy_description', 'turn_sim', TurnSim)
+    rostest.rosrun('my_gurdy_description', 'turn_base_sim', TurnSim)

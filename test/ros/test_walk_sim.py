@@ -1,25 +1,26 @@
 #!/usr/bin/env python3
-"""gurdy_walker with the real simulation (gurdy_walk.launch yaw_joints:=true, real time): after
-the stand, linear.x 0.05 m/s for 10 s sim moves /gurdy/odom >= 0.12 m along the start heading
-(+x of base_link at the start) within 15 deg (bench_walk --yaw-joints, 0 deg: 0.037 m/s, +0.0
-deg over 30 s; this test: 0.225-0.349 m, -7.0..+3.0 deg in 3 runs. 6 s was too short: the start
-from the stand and the course loop's 2 s window gave -16.4 deg once); then a zero command stops it,
-and after walking again a cmd_vel that stops arriving stops it (the walker's timeout): the base
-moves < 5 mm in the 2 s after the stop has settled."""
+"""The walking controller through ROS (gurdy_walk.launch, fast mode, stepped): it owns the nine
+leg joints while the position controllers on them are stopped; cmd_vel 0.03 m/s walks
+/gurdy/odom at 0.03 m/s within 20 % and 15 deg (the controller closes the loop on the base
+state); a zero command and a command that stops arriving (cmd_vel_timeout, sim time) stand;
+angular.z +-0.4 turns at >= 0.2 rad/s both ways; NaN is ignored with a warning; a stepped script
+of cmd_vel commands gives bit-identical /gurdy/odom in two runs."""
 import math
 import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import Twist
+from controller_manager_msgs.srv import ListControllers
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Log
 
 import sim_testing as st
+from my_gurdy_description.tools import bench_walk
+from my_gurdy_description.tools.bench_walk_ros import RosWalker
+from my_gurdy_description.tools.ros_bench import SimDriver
 
-SPEED = 0.05
-WALK = 10.0             # s sim
-MIN_DISTANCE = 0.12     # m
-HEADING_TOLERANCE = 15.0  # deg (issue 6)
-STILL = 0.005           # m
+LEGS = [j for n in (1, 2, 3) for j in ('head_upperlegM%d_yaw_joint' % n, 'head_upperlegM%d_joint' % n,
+                                       'upperlegM%d_lowerlegM%d_joint' % (n, n))]
 
 
 class WalkSim(unittest.TestCase):
@@ -27,49 +28,77 @@ class WalkSim(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('walk_check')
-        cls.odom, cls.cmd = st.walker_session()
+        cls.rosout = st.Recorder('/rosout', Log)
+        cls.driver = SimDriver(stepped=True, controller='walk_controller')
+        cls.walker = RosWalker(cls.driver)
 
-    def pose(self):
-        m = self.odom.last()
-        p = m.pose.pose.position
-        return p.x, p.y, st.yaw_of(m.pose.pose.orientation)
+    def still(self, seconds=1.5):
+        x0, y0, _, _ = self.walker.pose()
+        self.driver.advance(seconds)
+        x1, y1, _, _ = self.walker.pose()
+        return math.hypot(x1 - x0, y1 - y0)
 
-    def send_for(self, vx, seconds):
-        msg = Twist()
-        msg.linear.x = vx
-        start = st.sim_now()
-        while st.sim_now() < start + seconds:
-            self.cmd.publish(msg)
-            st.wait_sim(0.1)
+    def test_a_the_walking_controller_owns_the_legs(self):
+        states = st.service('/gurdy/controller_manager/list_controllers', ListControllers)()
+        by_name = {c.name: c for c in states.controller}
+        walk = by_name['walk_controller']
+        self.assertEqual(walk.state, 'running')
+        self.assertEqual(walk.type, 'my_gurdy_description/WalkController')
+        self.assertEqual([(r.hardware_interface, list(r.resources)) for r in walk.claimed_resources],
+                         [('hardware_interface::EffortJointInterface', LEGS)])
+        for joint in LEGS:
+            self.assertEqual(by_name[joint + '_position_controller'].state, 'stopped', joint)
+        self.assertEqual(by_name['joint_state_controller'].state, 'running')
 
-    def assert_still(self, what):
-        st.wait_sim(1.0)            # the stand pose reached
-        x0, y0, _ = self.pose()
-        st.wait_sim(2.0)
-        x1, y1, _ = self.pose()
-        moved = math.hypot(x1 - x0, y1 - y0)
-        self.assertLess(moved, STILL, '%s: base moved %.4f m in 2 s after stopping' % (what, moved))
+    def test_b_walks_at_the_commanded_velocity(self):
+        r = bench_walk.walk(self.walker, 0.03, 0.0, 10.0)
+        rospy.loginfo('walk_sim: %s', bench_walk.report([r])[0])
+        self.assertLessEqual(abs(r.speed - 0.03), 0.2 * 0.03, bench_walk.report([r])[0])
+        self.assertLessEqual(abs(r.heading_error), 15.0, bench_walk.report([r])[0])
 
-    def test_walks_forward_then_stops(self):
-        x0, y0, yaw0 = self.pose()
-        self.send_for(SPEED, WALK)
-        x1, y1, _ = self.pose()
-        distance = math.hypot(x1 - x0, y1 - y0)
-        error = math.degrees((math.atan2(y1 - y0, x1 - x0) - yaw0 + math.pi) % (2 * math.pi)
-                             - math.pi)
-        rospy.loginfo('walk_sim: %.3f m in %.0f s sim, heading error %+.1f deg', distance, WALK,
-                      error)
-        self.assertGreaterEqual(distance, MIN_DISTANCE, 'walked only %.3f m' % distance)
-        self.assertLessEqual(abs(error), HEADING_TOLERANCE,
-                             'heading error %+.1f deg (walked %.3f m)' % (error, distance))
-        self.send_for(0.0, 0.5)                # zero command
-        self.assert_still('zero cmd_vel')
-        self.send_for(SPEED, 2.0)
-        x2, y2, _ = self.pose()
-        st.wait_sim(0.5)                       # cmd_vel stops arriving: the walker's timeout
-        self.assert_still('absent cmd_vel')
-        x3, y3, _ = self.pose()
-        self.assertGreater(math.hypot(x3 - x1, y3 - y1), 0.02, 'did not walk again')
+    def test_c_zero_and_missing_commands_stand(self):
+        self.walker.reset()
+        self.walker.send(0.03, 0.0, 0.0, 2.0)
+        self.walker.send(0.0, 0.0, 0.0, 1.0)
+        self.assertLess(self.still(2.0), 0.005, 'zero cmd_vel')
+        self.walker.send(0.03, 0.0, 0.0, 2.0)
+        x, y, _, _ = self.walker.pose()
+        self.assertGreater(math.hypot(x, y), 0.02, 'did not walk again')
+        self.driver.advance(1.5)                       # nothing sent for longer than the timeout
+        self.assertLess(self.still(2.0), 0.005, 'absent cmd_vel')
+
+    def test_d_turns_both_ways(self):
+        for rate in (0.4, -0.4):
+            r = bench_walk.turn(self.walker, rate, 5.0)
+            rospy.loginfo('walk_sim: %s', bench_walk.report_turns([r])[0])
+            self.assertGreater(r.achieved * rate, 0, r)
+            self.assertGreaterEqual(abs(r.achieved), 0.2, r)
+
+    def test_e_nan_is_ignored_and_it_keeps_standing(self):
+        self.walker.reset()
+        self.walker.send(math.nan, 0.0, 0.0, 2.0)
+        self.assertLess(self.still(), 0.005)
+        self.assertTrue(any('/gurdy/cmd_vel: ignoring a non-finite command' in m.msg
+                            for m in self.rosout.wait()), 'no warning on /rosout')
+
+    def script(self):
+        """reset, then cmd_vel changes between steps; every /gurdy/odom message of the run."""
+        odom = st.Recorder('/gurdy/odom', Odometry)
+        odom.wait_connected()
+        self.walker.reset()
+        for command, seconds in (((0.03, 0.0, 0.0), 2.0), ((0.0, 0.02, 0.3), 1.5),
+                                 ((0.0, 0.0, 0.0), 0.5)):
+            self.walker.send(*command, seconds)
+        odom.unregister()
+        return [(m.header.stamp.to_nsec(), m.pose.pose, m.twist.twist) for m in odom.msgs]
+
+    def test_f_a_stepped_script_repeats_bit_for_bit(self):
+        first, second = self.script(), self.script()
+        self.assertGreater(len(first), 150)           # 50 Hz over 5.5 s sim
+        self.assertEqual(first, second)
+        moved = math.hypot(first[-1][1].position.x - first[0][1].position.x,
+                           first[-1][1].position.y - first[0][1].position.y)
+        self.assertGreater(moved, 0.02)
 
 
 if __name__ == '__main__':

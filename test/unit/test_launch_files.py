@@ -155,3 +155,40 @@ def test_gurdy_walk_starts_the_walking_model_by_default():
     base = parse_urdf(load(os.path.join(LAUNCH, 'gurdy_walk.launch'), 'yaw_joints:=false')
                       .params['/robot_description'].value)
     assert sorted(base.movable_joints()) == sorted(REVOLUTE)
+
+
+def param_tree(config):
+    """roslaunch's params as a nested dict, as the parameter server holds them."""
+    tree = {}
+    for key, param in config.params.items():
+        node = tree
+        parts = [p for p in key.split('/') if p]
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+        node[parts[-1]] = param.value
+    return tree
+
+
+@pytest.mark.parametrize('launch,controller,type_', [
+    ('gurdy_walk.launch', 'walk_controller', 'my_gurdy_description/WalkController'),
+    ('gurdy_jump.launch', 'jump_controller', 'my_gurdy_description/JumpController'),
+])
+def test_behaviour_launch_files_start_their_controller_from_its_params(launch, controller, type_):
+    """The launch loads the controller's parameters (type, gait numbers, fall routine) and starts
+    it with the behaviour spawner (no node of its own drives the legs); the controller manager
+    loads it from exactly those parameters."""
+    from my_gurdy_description.sim.harness import Harness
+    config = load(os.path.join(LAUNCH, launch))
+    params = param_tree(config)
+    assert params['gurdy'][controller]['type'] == type_
+    assert 'fall' in params['gurdy'][controller]
+    spawners = [n for n in config.nodes if n.type == 'behaviour_spawner']
+    assert [(n.namespace, n.args) for n in spawners] == [('/gurdy/', '--timeout 30 %s' % controller)]
+    assert not [n for n in config.nodes if n.type in ('gurdy_walker', 'gurdy_jumper',
+                                                      'gurdy_fall_monitor')]
+    h = Harness(params['robot_description'], params=params)
+    try:
+        h.load(controller)
+        assert h.controller(controller).TYPE == type_
+    finally:
+        h.close()

@@ -20,7 +20,8 @@ from my_gurdy_description.tools.ros_bench import RosBench, mode_args, mode_name,
 
 
 class RosWalker:
-    """The walking controller through ROS, with the interface bench_walk's cases use."""
+    """The walking controller through ROS (a ros_bench.SimDriver), with the interface
+    bench_walk's cases use."""
 
     def __init__(self, bench):
         import rospy
@@ -60,8 +61,8 @@ def run(stepped, seconds=30.0, speeds=('0.01', '0.02', '0.03', 'max'), direction
     """(walks, turns, (sim s, wall s, ratio), max velocity) of one run through gurdy_walk.launch."""
     log_path = log_path or os.path.join(bench_walk.ARTIFACTS, 'bench_walk_ros.log')
     args = mode_args(stepped) + ['yaw_joints:=%s' % ('true' if yaw_joints else 'false')]
-    with RosBench('gurdy_walk.launch', args, log_path, stepped, 'walk_controller') as bench:
-        walker = RosWalker(bench)
+    with RosBench('gurdy_walk.launch', args, log_path, stepped, 'walk_controller') as driver:
+        walker = RosWalker(driver)
         if yaw_joints:
             walks, turns = bench_walk.run_cases(
                 walker, bench_walk.speeds_of(speeds, walker.max_velocity), directions, seconds,
@@ -69,7 +70,7 @@ def run(stepped, seconds=30.0, speeds=('0.01', '0.02', '0.03', 'max'), direction
         else:
             walks = []
             turns = [walker.turn(s * walker.max_yaw_rate, seconds) for s in (1, -1)]
-        return walks, turns, bench.speed(), walker.max_velocity
+        return walks, turns, driver.speed(), walker.max_velocity
 
 
 def main(argv=None):

@@ -28,14 +28,12 @@ def say(text):
 
 
 class RosBench:
-    """A running launch file and the ROS handles a benchmark needs (see the module docstring)."""
+    """A launch file on a private master and a SimDriver for it (a context manager)."""
 
     def __init__(self, launch_file, args, log_path, stepped, controller):
         self.launch_file, self.args, self.log_path = launch_file, list(args), log_path
         self.stepped, self.controller = stepped, controller
-        self._master = self.sim = None
-        self.sim_elapsed = 0.0          # s sim the benchmark let pass (advance)
-        self.started = None             # wall time when the robot was ready
+        self._master = self.sim = self.driver = None
 
     def __enter__(self):
         os.makedirs(os.path.dirname(self.log_path), exist_ok=True)
@@ -45,22 +43,43 @@ class RosBench:
         say('private ROS master at %s' % uri)
         self.sim = launching.start_launch(self.launch_file, self.args, self.log_path, say)
         try:
-            self._connect()
+            import rospy
+            launching.wait_sim_time_param(self.sim, self.log_path)
+            rospy.init_node('gurdy_bench', anonymous=True, disable_signals=True)
+            launching.wait_ready(self.sim, self.log_path, say=say)
+            self.driver = SimDriver(self.stepped, self.controller, self._check)
         except BaseException:
             self.__exit__(None, None, None)
             raise
-        return self
+        return self.driver
 
-    def _connect(self):
+    def _check(self):
+        if self.sim.poll() is not None:
+            raise GurdyError('the simulation exited; see %s' % self.log_path)
+
+    def __exit__(self, *exc):
+        if self.sim is not None:
+            import rospy
+            rospy.signal_shutdown('bench done')
+            screenshot.stop_process_group(self.sim)
+            self.sim = None
+        if self._master is not None:
+            self._master.__exit__(None, None, None)
+            self._master = None
+
+
+class SimDriver:
+    """The /gazebo services, /gurdy/odom and the sim clock of a running simulation with Gurdy
+    and its behaviour controller `controller` (see the module docstring); rospy is initialised."""
+
+    def __init__(self, stepped, controller=None, check=lambda: None):
         import rospy
         from gazebo_msgs.srv import SetModelState
         from gurdy_msgs.srv import StepPhysics
         from nav_msgs.msg import Odometry
         from std_srvs.srv import Empty
-        launching.wait_sim_time_param(self.sim, self.log_path)
-        rospy.init_node('gurdy_bench', anonymous=True, disable_signals=True)
-        launching.wait_ready(self.sim, self.log_path, say=say)
-        self.rospy = rospy
+        self.rospy, self.stepped, self._check = rospy, stepped, check
+        self.sim_elapsed = 0.0          # s sim the benchmark let pass (advance)
         self.odom = None
         rospy.Subscriber('/gurdy/odom', Odometry, self._on_odom, queue_size=10)
         names = ('reset_simulation', 'pause_physics', 'unpause_physics', 'set_model_state',
@@ -73,16 +92,12 @@ class RosBench:
         self.set_model_state = rospy.ServiceProxy('/gazebo/set_model_state', SetModelState)
         self.step = rospy.ServiceProxy('/gazebo/step_physics', StepPhysics)
         self.wait_for(lambda: self.odom is not None, 'no /gurdy/odom')
-        self.wait_running(self.controller)
+        if controller:
+            self.wait_running(controller)
         if self.stepped:
             self.pause()
         self.time = self.sim_time()
         self.started = time.monotonic()
-
-    def speed(self):
-        """(sim s let pass, wall s since ready, their ratio)."""
-        wall = time.monotonic() - self.started
-        return self.sim_elapsed, wall, self.sim_elapsed / wall
 
     def wait_running(self, name):
         """Until controller `name` runs (its behaviour spawner has switched it in)."""
@@ -92,17 +107,11 @@ class RosBench:
         listing = self.rospy.ServiceProxy(service, ListControllers)
         self.wait_for(lambda: any(c.name == name and c.state == 'running'
                                   for c in listing().controller), '%s running' % name)
-        say('%s runs' % name)
 
-    def __exit__(self, *exc):
-        if self.sim is not None:
-            if hasattr(self, 'rospy'):
-                self.rospy.signal_shutdown('bench done')
-            screenshot.stop_process_group(self.sim)
-            self.sim = None
-        if self._master is not None:
-            self._master.__exit__(None, None, None)
-            self._master = None
+    def speed(self):
+        """(sim s let pass, wall s since ready, their ratio)."""
+        wall = time.monotonic() - self.started
+        return self.sim_elapsed, wall, self.sim_elapsed / wall
 
     # -- waiting ---------------------------------------------------------------------------
     def _on_odom(self, msg):
@@ -111,10 +120,9 @@ class RosBench:
     def wait_for(self, check, what, timeout=WALL_TIMEOUT):
         deadline = time.monotonic() + timeout
         while not check():
-            if self.sim.poll() is not None:
-                raise GurdyError('the simulation exited; see %s' % self.log_path)
+            self._check()
             if time.monotonic() > deadline:
-                raise GurdyError('%s within %.0f s wall; see %s' % (what, timeout, self.log_path))
+                raise GurdyError('%s within %.0f s wall' % (what, timeout))
             time.sleep(0.001)
 
     def sim_time(self):
