@@ -37,12 +37,13 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
-## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6): ROS-free,
-## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min)
+## bench: the simulator's speed goals, then the behaviour benchmarks without ROS
+## (LOCOMOTION_ARGS, e.g. --quick), then through ROS in fast mode and at real time, side by side
+## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.bench $(ARGS)
 	@$(ENV) python3 -m my_gurdy_description.tools.bench_locomotion $(LOCOMOTION_ARGS)
-	@$(ENV) python3 -m my_gurdy_description.tools.bench_walk_ros $(WALK_ROS_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.tools.bench_behaviours $(BEHAVIOUR_ARGS)
 
 clean:
 	rm -rf build

@@ -1,10 +1,7 @@
 # The course's joint mover (Unit 3, Exercise U3-1 solution) as data, for gurdy_joint_mover.
-# Targets are written per role (a role = the joints whose names match its regular expression);
-# a key that is a joint name sets that joint alone and wins over its role.
-roles:
-  upper: '^head_upperlegM\d+_joint$'             # the hips (URDF limits -1.55 .. 0.0)
-  lower: '^upperlegM\d+_lowerlegM\d+_joint$'     # the knees (-2.9 .. 1.5708)
-  # (exact names: a variant's extra joints, e.g. head_upperlegM1_yaw_joint, are not hips)
+# Targets are written per role, the robot's leg joints as its leg map (gait/legs.py) reads them
+# from the URDF: upper = the hips (head_upperlegM{n}_joint), lower = the knees, yaw, foot; a key
+# that is a joint name sets that joint alone and wins over its role.
 
 init:                         # gurdy_init_pos_sequence: two moves
   - name: init_upper          # upper legs to -1.55 with the lower legs at 0

@@ -13,22 +13,32 @@ HIP = (-1.55, 0.0)
 KNEE = (-2.9, 1.5708)
 
 
-def joint_xml(name, parent, child, jtype='revolute', limits=HIP):
+HIPS = {1: ('-0.02165 -0.0125 -0.008', '3.14159265 0 0.52359878'),
+        2: ('0.02165 -0.0125 -0.008', '3.14159265 0 2.61799388'),
+        3: ('0 0.025 -0.008', '3.14159265 0 -1.57079633')}
+
+
+def joint_xml(name, parent, child, jtype='revolute', limits=HIP, xyz='0 0 0', rpy='0 0 0',
+              axis='0 1 0'):
     limit = '' if limits is None else '<limit lower="%s" upper="%s" effort="1" velocity="0.005"/>' % limits
-    return ('<joint name="%s" type="%s"><parent link="%s"/><child link="%s"/>%s</joint>'
-            % (name, jtype, parent, child, limit))
+    return ('<joint name="%s" type="%s"><parent link="%s"/><child link="%s"/>'
+            '<origin xyz="%s" rpy="%s"/><axis xyz="%s"/>%s</joint>'
+            % (name, jtype, parent, child, xyz, rpy, axis, limit))
 
 
 def gurdy_urdf(legs=(1, 2, 3), extra=''):
-    """URDF text with Gurdy's tree and the course's limits (no geometry needed here)."""
+    """URDF text with Gurdy's tree, joint placements and the course's limits (no geometry)."""
     links = ['base_link', 'head_link']
     joints = [joint_xml('base_head_joint', 'base_link', 'head_link', 'fixed', None)]
     for n in legs:
         up, low, foot = 'upperlegM%d_link' % n, 'lowerlegM%d_link' % n, 'footM%d_link' % n
         links += [up, low, foot]
-        joints += [joint_xml('head_upperlegM%d_joint' % n, 'head_link', up, limits=HIP),
-                   joint_xml('upperlegM%d_lowerlegM%d_joint' % (n, n), up, low, limits=KNEE),
-                   joint_xml('lowerlegM%d_footM%d_joint' % (n, n), low, foot, 'fixed', None)]
+        joints += [joint_xml('head_upperlegM%d_joint' % n, 'head_link', up, limits=HIP,
+                             xyz=HIPS[n][0], rpy=HIPS[n][1]),
+                   joint_xml('upperlegM%d_lowerlegM%d_joint' % (n, n), up, low, limits=KNEE,
+                             xyz='0 0.0095 0.06', rpy='0 0 3.14159265'),
+                   joint_xml('lowerlegM%d_footM%d_joint' % (n, n), low, foot, 'fixed', None,
+                             xyz='0 0 0.06')]
     body = ''.join('<link name="%s"/>' % l for l in links) + ''.join(joints) + extra
     return '<robot name="gurdy">%s</robot>' % body
 

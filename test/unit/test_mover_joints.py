@@ -83,13 +83,15 @@ def test_validate_and_clamp():
     assert changed == ('head_upperlegM1_joint', 'upperlegM1_lowerlegM1_joint')
 
 
-def test_roles():
+def test_roles_come_from_the_leg_map():
     table = gurdy_table()
-    roles = table.roles({'upper': '^head_upperleg', 'lower': '_lowerleg'})
-    assert roles == {'upper': tuple(SIX[:3]), 'lower': tuple(SIX[3:])}
-    with pytest.raises(GurdyError, match='role tail: pattern .* matches none'):
-        table.roles({'tail': 'tail'})
-    with pytest.raises(GurdyError, match='matches two roles: a and b'):
-        table.roles({'a': 'M1', 'b': 'lowerlegM1'})
-    with pytest.raises(GurdyError, match='role a: bad pattern'):
-        table.roles({'a': '('})
+    assert table.roles() == {'upper': tuple(SIX[:3]), 'lower': tuple(SIX[3:])}
+    assert table.legs.names == ('M1', 'M2', 'M3')
+
+
+def test_a_robot_without_legs_has_no_roles():
+    urdf = ('<robot name="arm"><link name="a"/><link name="b"/>'
+            '<joint name="spin_joint" type="continuous"><parent link="a"/><child link="b"/>'
+            '</joint></robot>')
+    table = JointTable.from_description(urdf, {'spin': {'joint': 'spin_joint'}})
+    assert table.roles() == {}

@@ -137,7 +137,6 @@ def test_missing_file():
 
 
 @pytest.mark.parametrize('edit, message', [
-    (lambda d: d.pop('roles'), 'missing key roles'),
     (lambda d: d['hop'].pop('phases'), r'hop: missing key phases'),
     (lambda d: d['hop'].update(angle_change_range=[0.7, 0.2]), 'expected \\[low, high\\]'),
     (lambda d: d['hop'].update(hops=-2), 'hop.hops: expected a whole number >= 0'),

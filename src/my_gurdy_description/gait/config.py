@@ -1,4 +1,4 @@
-"""Gait parameters as data: config/gait/hop.yaml (roles, init, hop, random, run) and poses.yaml.
+"""Gait parameters as data: config/gait/hop.yaml (init, hop, random, run) and poses.yaml.
 
 Loading checks shapes and types (GurdyError with the file and key); limits are checked later,
 against the robot's joint table (mover.MovePlanner).
@@ -43,7 +43,6 @@ class RunConfig:
 
 @dataclass(frozen=True)
 class GaitConfig:
-    roles: Dict[str, str]
     init: Tuple[Step, ...]
     hop: HopConfig
     random_moves: int
@@ -119,9 +118,6 @@ def targets_spec(value, where):
 
 def parse_gait_config(data, source='<dict>'):
     top = _Reader(data, source)
-    roles = top.get('roles', None)
-    if not isinstance(roles, dict) or not roles or not all(isinstance(v, str) for v in roles.values()):
-        raise GurdyError('%s.roles: expected a mapping of role to regular expression' % source)
     init = []
     for i, entry in enumerate(top.list('init')):
         step = _Reader(entry, '%s.init[%d]' % (source, i))
@@ -136,7 +132,6 @@ def parse_gait_config(data, source='<dict>'):
                    for i, p in enumerate(hop.list('phases')))
     run = top.sub('run')
     return GaitConfig(
-        roles={str(k): v for k, v in roles.items()},
         init=tuple(init),
         hop=HopConfig(hop.number('basic_angle'), c_range, hop.count('hops'), phases),
         random_moves=top.sub('random').count('moves'),

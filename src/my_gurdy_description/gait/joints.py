@@ -3,15 +3,16 @@
 `JointTable.from_description(urdf_xml, controller_params)` joins the two: controller_params is the
 dict under the robot namespace (as `rospy.get_param('/gurdy')` or the `gurdy:` block of
 config/gurdy_control.yaml gives it); every entry whose `joint` parameter is set is a position
-controller of that joint. Nothing here knows how many legs Gurdy has.
+controller of that joint. The joints' roles (upper = the hips, lower = the knees, yaw, foot) come
+from the robot's leg map (gait/legs.py). Nothing here knows how many legs Gurdy has.
 """
 import math
-import re
 from dataclasses import dataclass
 from typing import Dict, Tuple
 
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.gait.legs import ROLES, LegMap
 
 
 @dataclass(frozen=True)
@@ -55,8 +56,9 @@ def discover_controllers(controller_params, namespace='the robot namespace'):
 class JointTable:
     """The commanded joints, by name (sorted), with limits; targets are validated or clamped here."""
 
-    def __init__(self, joints):
+    def __init__(self, joints, legs=None):
         self._joints = {j.name: j for j in sorted(joints, key=lambda j: j.name)}
+        self.legs = legs
         if not self._joints:
             raise GurdyError('no joints to command')
 
@@ -74,7 +76,11 @@ class JointTable:
             else:
                 lower, upper = urdf_joint.limit.lower, urdf_joint.limit.upper
             joints.append(Joint(joint_name, controller, lower, upper))
-        return cls(joints)
+        try:
+            legs = LegMap.from_model(model)
+        except GurdyError:
+            legs = None                 # a robot without legs: no roles, joint names only
+        return cls(joints, legs)
 
     @property
     def names(self) -> Tuple[str, ...]:
@@ -112,23 +118,14 @@ class JointTable:
         changed = tuple(n for n in clamped if clamped[n] != float(targets[n]))
         return clamped, changed
 
-    def roles(self, patterns) -> Dict[str, Tuple[str, ...]]:
-        """{role: joint names} from {role: regular expression searched in the joint name}.
-
-        Every role must match at least one joint and no joint may match two roles."""
-        out, owner = {}, {}
-        for role, pattern in patterns.items():
-            try:
-                regex = re.compile(pattern)
-            except (re.error, TypeError) as exc:
-                raise GurdyError('role %s: bad pattern %r: %s' % (role, pattern, exc)) from None
-            names = tuple(n for n in self._joints if regex.search(n))
-            if not names:
-                raise GurdyError('role %s: pattern %r matches none of %s'
-                                 % (role, pattern, ', '.join(self._joints)))
-            for n in names:
-                if n in owner:
-                    raise GurdyError('joint %s matches two roles: %s and %s' % (n, owner[n], role))
-                owner[n] = role
-            out[role] = names
+    def roles(self) -> Dict[str, Tuple[str, ...]]:
+        """{role: commanded joint names} of the leg map's roles (yaw, upper, lower, foot) that
+        have commanded joints; {} for a robot without legs."""
+        if self.legs is None:
+            return {}
+        out = {}
+        for role in ROLES:
+            names = tuple(sorted(j for j in self.legs.joints(role) if j in self._joints))
+            if names:
+                out[role] = names
         return out

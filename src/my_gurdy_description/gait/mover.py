@@ -1,7 +1,7 @@
 """Moves as data: the course's init and hop sequences, random targets and named poses.
 
-A Move is a name and {joint: target rad}. `MovePlanner` turns the gait config (roles, init steps,
-hop phases) and poses into Moves for a JointTable: generated targets (hop, random) are clamped to
+A Move is a name and {joint: target rad}. `MovePlanner` turns the gait config (init steps, hop
+phases, written per leg-map role or joint) and poses into Moves for a JointTable: generated targets (hop, random) are clamped to
 the joint limits and the clamped joints recorded; written targets (init steps, poses) must lie
 within the limits (GurdyError otherwise). Randomness comes from an injected random.Random.
 """
@@ -28,7 +28,7 @@ class MovePlanner:
     def __init__(self, table, gait, poses=None):
         self.table = table
         self.gait = gait
-        self.roles = table.roles(gait.roles)
+        self.roles = table.roles()
         self.poses = dict(poses or {})
         for step in gait.init:
             self.expand(step.targets, '%s init step %s' % (gait.source, step.name))
@@ -45,7 +45,7 @@ class MovePlanner:
                 targets[key] = spec[key]
             else:
                 raise GurdyError('%s: %s is neither a role (%s) nor a commanded joint'
-                                 % (what, key, ', '.join(self.roles)))
+                                 % (what, key, ', '.join(self.roles) or 'none: no legs'))
         if clamp:
             return self.table.clamp(targets)
         self.table.validate(targets, what)

@@ -36,7 +36,7 @@ class FallResult(NamedTuple):
     detect_time: float       # s from the pose being set (nan if never fallen)
     recovered: bool
     time: float              # s until back on its feet (nan if not within the limit)
-    attempts: int
+    attempts: object          # recovery attempts (None: not known, through ROS)
     final_tilt: float        # deg
 
 
@@ -70,7 +70,7 @@ class Watch:
         self.detected, self.detect_time, self.done_at = None, math.nan, math.nan
         self.seen_recovering = False
 
-    def update(self, t, state, recovering, attempts=0):
+    def update(self, t, state, recovering):
         if self.detected is None and state in self.fallen_states:
             self.detected, self.detect_time = state, t - self.t0
         self.seen_recovering |= recovering
@@ -114,10 +114,10 @@ def run_bench(count=20, limit=10.0, seed=0):
 def report(results, limit):
     lines = []
     for r in results:
-        lines.append('fall %-28s detected %-11s at %4.1f s  %s  attempts %d  final tilt %5.1f deg'
+        lines.append('fall %-28s detected %-11s at %4.1f s  %s  attempts %s  final tilt %5.1f deg'
                      % (r.case.name, r.detected, r.detect_time,
                         ('upright at %4.1f s' % r.time) if r.recovered else 'NOT RECOVERED     ',
-                        r.attempts, r.final_tilt))
+                        '-' if r.attempts is None else r.attempts, r.final_tilt))
     ok = sum(r.recovered for r in results)
     times = [r.time for r in results if r.recovered]
     lines.append('fall recovery: %d/%d upright within %.0f s sim (%.0f %%, goal >= 90 %%), '
@@ -127,8 +127,16 @@ def report(results, limit):
     return lines
 
 
-def parse_args(argv, description):
-    parser = argparse.ArgumentParser(description=description)
+def rows(results, limit):
+    """[(figure, value)] of a run, for the side-by-side table of tools/bench_behaviours.py."""
+    times = [r.time for r in results if r.recovered]
+    return [('fall recovery', '%d/%d within %.0f s, mean %.1f s, max %.1f s' % (
+        len(times), len(results), limit, sum(times) / len(times) if times else math.nan,
+        max(times) if times else math.nan))]
+
+
+def parse_args(argv, description=None, parser=None):
+    parser = parser or argparse.ArgumentParser(description=description)
     parser.add_argument('--quick', action='store_true', help='8 cases instead of 20')
     parser.add_argument('--count', type=int, default=20, help='fall poses')
     parser.add_argument('--limit', type=float, default=10.0, help='s sim per case')

@@ -111,10 +111,12 @@ def run_jumps(jumps=10, limits='jump') -> List[JumpResult]:
 
 
 def report(results, gain_goal=0.10, upright_goal=0.9):
-    lines = ['jump %2d: apex gain %.3f m, foot clearance %+.3f m, tilt in air %5.1f deg, after '
+    def clearance(r):
+        return 'n/a' if math.isnan(r.clearance) else '%+.3f m' % r.clearance
+    lines = ['jump %2d: apex gain %.3f m, foot clearance %s, tilt in air %5.1f deg, after '
              'landing %5.1f deg, upright %s, fastest joint at touchdown %5.1f rad/s / in the rest '
              '%.3f rad/s, tracking error %.3f rad, finite %s' % (
-                 k + 1, r.gain, r.clearance, r.air_tilt, r.end_tilt, r.upright,
+                 k + 1, r.gain, clearance(r), r.air_tilt, r.end_tilt, r.upright,
                  r.touchdown_speed, r.rest_speed, r.tracking_error, r.finite)
              for k, r in enumerate(results)]
     n = len(results)
@@ -124,15 +126,23 @@ def report(results, gain_goal=0.10, upright_goal=0.9):
     tracking = max(r.tracking_error for r in results)
     lines.append('jump: %d jumps, apex gain min %.3f mean %.3f max %.3f m (goal >= %.2f: %s), '
                  'landed upright %d/%d = %.0f %% (goal >= %.0f %%: %s), airborne (feet > 5 mm '
-                 'up) %d/%d, no NaN / no runaway (rest < 1 rad/s): %s, tracking after landing '
+                 'up) %s, no NaN / no runaway (rest < 1 rad/s): %s, tracking after landing '
                  'max %.3f rad (<= %.1f: %s)' % (
                      n, min(gains), sum(gains) / n, max(gains), gain_goal,
                      'met' if min(gains) >= gain_goal else 'NOT met',
                      sum(r.upright for r in results), n, 100 * upright, 100 * upright_goal,
                      'met' if upright >= upright_goal else 'NOT met',
-                     sum(r.clearance > AIRBORNE_M for r in results), n, ok, tracking,
-                     TRACKING_RAD, tracking <= TRACKING_RAD))
+                     'n/a' if any(math.isnan(r.clearance) for r in results) else '%d/%d' % (
+                         sum(r.clearance > AIRBORNE_M for r in results), n),
+                     ok, tracking, TRACKING_RAD, tracking <= TRACKING_RAD))
     return lines
+
+
+def rows(results):
+    """[(figure, value)] of a run, for the side-by-side table of tools/bench_behaviours.py."""
+    gains = [r.gain for r in results]
+    return [('jump', 'gain %.3f-%.3f m, %d/%d upright' % (
+        min(gains), max(gains), sum(r.upright for r in results), len(results)))]
 
 
 def main(argv=None):

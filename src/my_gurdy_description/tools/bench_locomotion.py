@@ -1,7 +1,8 @@
-"""Issue 6's benchmarks in one run (ROS-free, the real simulation): fall recovery over 20 poses
-(tools/bench_fall.py), walking in 8 directions and turning with yaw joints (the model
-gurdy_walk.launch starts), then the base model's walking for comparison (tools/bench_walk.py), and
-10 jumps on the jump model (tools/bench_jump.py).
+"""The behaviour benchmarks without ROS, in one run: the controllers users run, in the ROS-free
+harness (sim/harness.py): fall recovery over 20 poses (tools/bench_fall.py), walking with yaw
+joints at 0.01, 0.02, 0.03 m/s and max speed in 8 directions and turning both ways, the base
+model's turn on the spot (tools/bench_walk.py), and 10 jumps on the jump model
+(tools/bench_jump.py). tools/bench_behaviours.py measures the same through ROS.
 
     python3 -m my_gurdy_description.tools.bench_locomotion [--quick]
 """
@@ -14,20 +15,23 @@ from . import bench_fall, bench_jump, bench_walk
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description='The behaviour benchmarks without ROS: fall '
+                                     'recovery, walking and turning, jumping.')
     parser.add_argument('--quick', action='store_true',
-                        help='8 fall poses, 10 s per walking direction, 10 jumps')
+                        help='8 fall poses, 10 s per walking case in 4 directions, 4 jumps')
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
     falls = bench_fall.run_bench(8 if args.quick else 20)
     print('\n'.join(bench_fall.report(falls, 10.0)))
-    seconds = 10.0 if args.quick else 30.0
-    for yaw_joints, name in ((True, 'walk_paths_yaw.png'), (False, 'walk_paths.png')):
-        print('walking, %s:' % ('yaw_joints:=true' if yaw_joints else 'base model'))
-        walks, turns = bench_walk.run_bench(seconds, yaw_joints=yaw_joints)
-        print('\n'.join(bench_walk.summary(walks, turns)))
-        print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS, name)))
-    print('\n'.join(bench_jump.report(bench_jump.run_jumps(10))))
+    seconds, directions = (10.0, 4) if args.quick else (30.0, 8)
+    print('walking, yaw_joints:=true (gurdy_walk.launch\'s model):')
+    walks, turns, top = bench_walk.run_bench(seconds, directions=directions)
+    print('\n'.join(bench_walk.summary(walks, turns, top)))
+    print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS,
+                                                                  'walk_paths.png')))
+    print('turning on the spot, the base model:')
+    print('\n'.join(bench_walk.report_turns(bench_walk.run_bench(seconds, yaw_joints=False)[1])))
+    print('\n'.join(bench_jump.report(bench_jump.run_jumps(4 if args.quick else 10))))
     return 0
 
 

@@ -201,6 +201,22 @@ def summary(walks, turns, max_velocity=None):
     return lines + report_turns(turns)
 
 
+def rows(walks, turns, top):
+    """[(figure, value)] of a run, for the side-by-side table of tools/bench_behaviours.py."""
+    out = []
+    for speed in sorted({r.commanded for r in walks}):
+        rs = [r for r in walks if r.commanded == speed]
+        ok = sum((r.speed >= MAX_SPEED_GOAL and abs(r.heading_error) <= HEADING_GOAL)
+                 if speed == top else meets(r) for r in rs)
+        out.append(('walk %.3f m/s%s' % (speed, ' (max)' if speed == top else ''),
+                    '%d/%d ok, %.4f-%.4f m/s, |err| <= %.1f deg' % (
+                        ok, len(rs), min(r.speed for r in rs), max(r.speed for r in rs),
+                        max(abs(r.heading_error) for r in rs))))
+    out.append(('turn', ' / '.join('%+.2f -> %+.3f rad/s' % (r.commanded, r.achieved)
+                                   for r in turns)))
+    return out
+
+
 def plot_paths(results, path, title='2-D wave gait (yaw joints)'):
     plt = figures.pyplot()
     fig, ax = plt.subplots(figsize=(5, 5))

@@ -16,7 +16,8 @@ import sys
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.tools import bench_walk
-from my_gurdy_description.tools.ros_bench import RosBench, mode_args, mode_name, say
+from my_gurdy_description.tools.ros_bench import (RosBench, add_rows_arg, mode_args, mode_name,
+                                                  say, write_rows)
 
 
 class RosWalker:
@@ -80,6 +81,7 @@ def main(argv=None):
                                      'heading and turning rate.')
     parser.add_argument('--mode', choices=('fast', 'real'), default='fast',
                         help='fast: stepped at real_time_factor 0; real: real time')
+    add_rows_arg(parser)
     args = bench_walk.parse_args(argv, parser=parser)
     stepped = args.mode == 'fast'
     try:
@@ -91,6 +93,7 @@ def main(argv=None):
     print('walking through ROS, %s:' % mode_name(stepped))
     print('\n'.join(bench_walk.summary(walks, turns, top)))
     print('bench: %.0f s sim in %.0f s wall: %.1fx real time' % speed)
+    write_rows(args.rows, bench_walk.rows(walks, turns, top), speed)
     if walks:
         print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(
             bench_walk.ARTIFACTS, 'walk_paths_ros_%s.png' % args.mode),

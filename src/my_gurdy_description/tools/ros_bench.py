@@ -10,6 +10,8 @@ Before each chunk a callback may publish; a changed message is given DELIVERY s 
 arrive while the world is paused. After each chunk the bench waits for the /gurdy/odom message
 of the chunk's end (stepped) so what it reads belongs to that sim time.
 """
+import argparse
+import json
 import math
 import os
 import time
@@ -193,3 +195,14 @@ def mode_args(stepped):
 
 def mode_name(stepped):
     return 'fast mode (stepped)' if stepped else 'real time'
+
+
+def add_rows_arg(parser):
+    parser.add_argument('--rows', metavar='JSON', help=argparse.SUPPRESS)
+
+
+def write_rows(path, rows, speed):
+    """The figures of a run and its (sim s, wall s) for tools/bench_behaviours.py."""
+    if path:
+        with open(path, 'w') as f:
+            json.dump({'rows': rows, 'sim': speed[0], 'wall': speed[1]}, f)
