@@ -15,7 +15,7 @@ Interfaces (as ros_control's hardware_interface names them):
   'position' -> command is a joint position target
   'velocity' -> command is a joint velocity target
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
 Vec3 = Tuple[float, float, float]

@@ -199,8 +199,7 @@ class Spawner:
         try:
             unload = rospy.ServiceProxy(self.service('unload_controller'), UnloadController)
             switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
-            rospy.loginfo('Stopping all controllers...')
-            switch([], self.loaded, SwitchControllerRequest.STRICT, False, 0.0)
+            self.stop_controllers(switch)
             rospy.loginfo('Unloading all loaded controllers...')
             for name in reversed(self.loaded):
                 rospy.loginfo('Trying to unload %s' % name)
@@ -210,8 +209,13 @@ class Spawner:
             rospy.logwarn('Controller Spawner error while taking down controllers: %s' % exc)
 
 
-def main(argv=None):
+    def stop_controllers(self, switch):
+        rospy.loginfo('Stopping all controllers...')
+        switch([], self.loaded, SwitchControllerRequest.STRICT, False, 0.0)
+
+
+def main(argv=None, node='spawner', spawner=Spawner):
     argv = rospy.myargv()[1:] if argv is None else argv
     args = parse_args(argv)
-    rospy.init_node('spawner', anonymous=True)
-    return Spawner(args).run()
+    rospy.init_node(node, anonymous=True)
+    return spawner(args).run()

@@ -13,9 +13,9 @@ import time
 
 import rospy
 from controller_manager_msgs.srv import (ListControllers, LoadController, SwitchController,
-                                         SwitchControllerRequest, UnloadController)
+                                         SwitchControllerRequest)
 
-from .spawner import Spawner, parse_args
+from .spawner import Spawner, main as spawner_main
 
 POLL = 0.05      # s wall between two looks at the running controllers
 
@@ -79,22 +79,12 @@ class TakeOver(Spawner):
         else:
             rospy.logerr('Failed to start controllers: %s' % ', '.join(self.loaded))
 
-    def shutdown(self):
-        rospy.loginfo('Shutting down behaviour spawner: handing the joints back...')
-        try:
-            switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
-            unload = rospy.ServiceProxy(self.service('unload_controller'), UnloadController)
-            if self.started:
-                switch(self.stopped_others, self.started, SwitchControllerRequest.STRICT, False,
-                       0.0)
-            for name in reversed(self.loaded):
-                unload(name)
-        except (rospy.ServiceException, rospy.ROSException) as exc:
-            rospy.logwarn('Controller Spawner error while taking down controllers: %s' % exc)
+    def stop_controllers(self, switch):
+        """Hand the joints back: start the controllers it stopped as it stops its own."""
+        rospy.loginfo('Handing the joints back: starting %s' % ', '.join(self.stopped_others))
+        if self.started:
+            switch(self.stopped_others, self.started, SwitchControllerRequest.STRICT, False, 0.0)
 
 
 def main(argv=None):
-    argv = rospy.myargv()[1:] if argv is None else argv
-    args = parse_args(argv)
-    rospy.init_node('behaviour_spawner', anonymous=True)
-    return TakeOver(args).run()
+    return spawner_main(argv, 'behaviour_spawner', TakeOver)

@@ -13,7 +13,6 @@ Numbers: config/gait/walk.yaml (gait/walk_config.py); the legs: the robot's URDF
 import math
 from typing import Dict
 
-from my_gurdy_description.control.angles import normalize_angle
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.ik import leg_angles, leg_ik
 from my_gurdy_description.gait.walk_config import Stepping, WalkConfig

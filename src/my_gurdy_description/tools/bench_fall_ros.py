@@ -6,14 +6,13 @@
     python3 -m my_gurdy_description.tools.bench_fall_ros [--mode fast|real] [--count 20]
         [--limit 10] [--quick]
 """
-import argparse
 import os
 import sys
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.tools import bench_fall, bench_walk
 from my_gurdy_description.tools.bench_walk_ros import RosWalker
-from my_gurdy_description.tools.ros_bench import (RosBench, add_rows_arg, mode_args, mode_name,
+from my_gurdy_description.tools.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   write_rows)
 
 
@@ -49,12 +48,9 @@ def run(stepped, count=20, limit=10.0, seed=0, log_path=None):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description='Fall recovery through ROS (gurdy_walk.launch, '
+    parser = mode_parser('Fall recovery through ROS (gurdy_walk.launch, '
                                      '/gazebo/set_model_state, /gurdy/fall_state): back on its '
                                      'feet within the limit, per fall pose.')
-    parser.add_argument('--mode', choices=('fast', 'real'), default='fast',
-                        help='fast: stepped at real_time_factor 0; real: real time')
-    add_rows_arg(parser)
     args = bench_fall.parse_args(argv, parser=parser)
     try:
         results, speed = run(args.mode == 'fast', args.count, args.limit, args.seed)

@@ -8,7 +8,6 @@ the feet's positions, which ROS does not publish: n/a here).
 
     python3 -m my_gurdy_description.tools.bench_jump_ros [--mode fast|real] [--jumps 10]
 """
-import argparse
 import math
 import os
 import sys
@@ -19,7 +18,7 @@ from my_gurdy_description.gait.config import read_yaml
 from my_gurdy_description.gait.jump import JUMP_YAML, JumpSequence, parse_jump_config
 from my_gurdy_description.gait.legs import LegMap
 from my_gurdy_description.tools import bench_jump, bench_walk
-from my_gurdy_description.tools.ros_bench import (RosBench, add_rows_arg, mode_args, mode_name,
+from my_gurdy_description.tools.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   write_rows)
 
 
@@ -87,12 +86,9 @@ def run(stepped, jumps=10, log_path=None):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description='Jumping through ROS (gurdy_jump.launch, '
+    parser = mode_parser('Jumping through ROS (gurdy_jump.launch, '
                                      '/gurdy/odom, /gurdy/joint_states): apex gain, landing and '
                                      'tracking, jump after jump.')
-    parser.add_argument('--mode', choices=('fast', 'real'), default='fast',
-                        help='fast: stepped at real_time_factor 0; real: real time')
-    add_rows_arg(parser)
     parser.add_argument('--jumps', type=int, default=10, help='jumps in a row')
     args = parser.parse_args(argv)
     try:

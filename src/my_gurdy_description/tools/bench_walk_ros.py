@@ -16,7 +16,7 @@ import sys
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.tools import bench_walk
-from my_gurdy_description.tools.ros_bench import (RosBench, add_rows_arg, mode_args, mode_name,
+from my_gurdy_description.tools.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   say, write_rows)
 
 
@@ -75,13 +75,9 @@ def run(stepped, seconds=30.0, speeds=('0.01', '0.02', '0.03', 'max'), direction
 
 
 def main(argv=None):
-    import argparse
-    parser = argparse.ArgumentParser(description='Walking through ROS (gurdy_walk.launch, '
+    parser = mode_parser('Walking through ROS (gurdy_walk.launch, '
                                      'cmd_vel in, /gurdy/odom out): commanded vs achieved speed, '
                                      'heading and turning rate.')
-    parser.add_argument('--mode', choices=('fast', 'real'), default='fast',
-                        help='fast: stepped at real_time_factor 0; real: real time')
-    add_rows_arg(parser)
     args = bench_walk.parse_args(argv, parser=parser)
     stepped = args.mode == 'fast'
     try:

@@ -197,8 +197,13 @@ def mode_name(stepped):
     return 'fast mode (stepped)' if stepped else 'real time'
 
 
-def add_rows_arg(parser):
+def mode_parser(description):
+    """The command line every ROS benchmark shares: --mode, and --rows for bench_behaviours."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument('--mode', choices=('fast', 'real'), default='fast',
+                        help='fast: stepped at real_time_factor 0; real: real time')
     parser.add_argument('--rows', metavar='JSON', help=argparse.SUPPRESS)
+    return parser
 
 
 def write_rows(path, rows, speed):
