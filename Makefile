@@ -32,18 +32,20 @@ check-urdf: setup
 
 ## graph: the link/joint tree as build/graph/gurdy.pdf
 graph: setup
-	@$(ENV) python3 -m my_gurdy_description.description.graph urdf/gurdy.urdf build/graph
+	@$(ENV) python3 -m my_gurdy_description.tools.graph urdf/gurdy.urdf build/graph
 
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
 ## bench: the simulator's speed goals, then the behaviour benchmarks without ROS
 ## (LOCOMOTION_ARGS, e.g. --quick), then through ROS in fast mode and at real time, side by side
-## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min)
+## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min), then the
+## browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
 bench: setup
-	@$(ENV) python3 -m my_gurdy_description.tools.bench $(ARGS)
-	@$(ENV) python3 -m my_gurdy_description.tools.bench_locomotion $(LOCOMOTION_ARGS)
-	@$(ENV) python3 -m my_gurdy_description.tools.bench_behaviours $(BEHAVIOUR_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.behaviours $(BEHAVIOUR_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
 
 clean:
 	rm -rf build

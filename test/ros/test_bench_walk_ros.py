@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""tools/bench_walk_ros.py end to end (its own private master, gurdy_walk.launch in fast mode,
+"""bench/walk_ros.py end to end (its own private master, gurdy_walk.launch in fast mode,
 stepped; cmd_vel in, /gurdy/odom out): 0.03 m/s in 2 directions and the two turns, 5 s sim each,
 exit 0, one report line per direction and turn with the figures a walking robot gives (>= 0.02
 m/s, turns in the commanded sense), the summary lines, the speed line and the paths plot."""
@@ -17,7 +17,7 @@ class BenchWalkRos(unittest.TestCase):
     def test_reports_walking_measured_on_odom(self):
         env = dict(os.environ)
         env.pop('ROS_MASTER_URI', None)
-        run = subprocess.run([sys.executable, '-m', 'my_gurdy_description.tools.bench_walk_ros',
+        run = subprocess.run([sys.executable, '-m', 'my_gurdy_description.bench.walk_ros',
                               '--seconds', '5', '--directions', '2', '--speeds', '0.03'],
                              env=env, timeout=240, stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True)

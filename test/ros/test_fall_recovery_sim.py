@@ -12,8 +12,8 @@ import rostest
 from std_msgs.msg import Bool, String
 
 import sim_testing as st
-from my_gurdy_description.tools.bench_walk_ros import RosWalker
-from my_gurdy_description.tools.ros_bench import SimDriver
+from my_gurdy_description.bench.walk_ros import RosWalker
+from my_gurdy_description.bench.ros_bench import SimDriver
 
 LIMIT = 10.0        # s sim
 

@@ -16,7 +16,7 @@ from std_msgs.msg import String
 
 import sim_testing as st
 from my_gurdy_description.gait.jump import load_jump_config
-from my_gurdy_description.tools.ros_bench import SimDriver
+from my_gurdy_description.bench.ros_bench import SimDriver
 
 STRAIGHT_LEGS_Z = 0.137     # m: base height with the legs straight down, feet on the ground
 GAIN_GOAL = 0.10            # m

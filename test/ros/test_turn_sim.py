@@ -10,8 +10,8 @@ import rospy
 import rostest
 
 from my_gurdy_description.tools import bench_walk
-from my_gurdy_description.tools.bench_walk_ros import RosWalker
-from my_gurdy_description.tools.ros_bench import SimDriver
+from my_gurdy_description.bench.walk_ros import RosWalker
+from my_gurdy_description.bench.ros_bench import SimDriver
 
 RATE, SECONDS = 0.3, 6.0
 

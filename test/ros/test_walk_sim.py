@@ -16,8 +16,8 @@ from rosgraph_msgs.msg import Log
 
 import sim_testing as st
 from my_gurdy_description.tools import bench_walk
-from my_gurdy_description.tools.bench_walk_ros import RosWalker
-from my_gurdy_description.tools.ros_bench import SimDriver
+from my_gurdy_description.bench.walk_ros import RosWalker
+from my_gurdy_description.bench.ros_bench import SimDriver
 
 LEGS = [j for n in (1, 2, 3) for j in ('head_upperlegM%d_yaw_joint' % n, 'head_upperlegM%d_joint' % n,
                                        'upperlegM%d_lowerlegM%d_joint' % (n, n))]

@@ -8,7 +8,8 @@ simulator's control loop every control period:
   - every `rate` Hz (0 = every period) a tick: fall detection (when `fall_recovery`), then the
     recovery routine's targets while it recovers (pre-empting the behaviour, which starts
     afresh when the robot is back on its feet), else the behaviour's own targets;
-  - every period the group's PIDs (effort_controllers' JointPositionController, control/pid.py).
+  - every period the group's PIDs (effort_controllers' JointPositionController: control/pid.py,
+    or, on a simulated robot, the world's ControlBank with every other position controller).
 Params (besides each subclass's): pid {p, i, d, ...} for every leg joint (or <joint>/pid),
 rate (Hz), fall_recovery (bool, default true), fall (config/gait/fall.yaml's contents; default
 that file), imu (the IMU handle's name; default the robot's only one).
@@ -126,7 +127,14 @@ class LeggedController(Controller):
         if self._count % self._every == 0:
             self._tick(time, self._every * period)
         self._count += 1
-        self.group.update(time, period)
+        if not self.group.vectorised:      # else the world's ControlBank runs the PIDs
+            self.group.update(time, period)
+
+    def stopping(self, time):
+        self.group.stopping(time)
+
+    def release(self):
+        self.group.release()
 
     def _tick(self, time, dt):
         if self.fall is not None:

@@ -7,7 +7,7 @@ TurnHold      the base model's on/off turn on the spot (its rate cannot be comma
 """
 import math
 
-from my_gurdy_description.control.angles import normalize_angle
+from my_gurdy_description.angles import normalize_angle
 
 
 class HeadingHold:

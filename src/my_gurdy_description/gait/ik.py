@@ -7,7 +7,7 @@ Angles come out as joint positions (the leg map's signs applied).
 """
 import math
 
-from my_gurdy_description.control.angles import normalize_angle
+from my_gurdy_description.angles import normalize_angle
 from my_gurdy_description.errors import GurdyError
 
 REACH_SHARE = 0.98           # yaw gait: feet no further from the hip than this share of the leg

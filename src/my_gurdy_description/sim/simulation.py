@@ -1,43 +1,21 @@
 """The lockstep loop: World + robots + their control and sensor hooks (no ROS, no wall clock).
 
-One `step()` is, for every registered robot (as gazebo_ros_control's Update + the physics):
-    if a control hook is due:  hw.read(); fn(time, period) for each due hook
-    hw.write()                 (every step: efforts apply for one physics step, as ODE forces)
+One `step()` is (as gazebo_ros_control's Update for every robot, then the physics):
+    for every robot with a due control hook:  hw.read(); fn(time, period) for each due hook
+    world.bank.compute(): the position controllers of every robot whose controller manager
+                          ran, in one vectorised update (control/bank.py)
+    for every robot: hw.write()  (every step: efforts apply for one physics step, as ODE forces)
 then one physics step, then every due sensor hook: fn(time, reading) with the state after the
 step, stamped with the new time.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
 (GurdyError otherwise); a control hook with period None uses the robot's gazebo_ros_control
-<controlPeriod>, else the physics step. Hooks run in the order they were added. The lead's ROS
+<controlPeriod>, else the physics step. Hooks run in the order they were added. The server's ROS
 node paces this loop against the wall clock; here it runs as fast as it can.
 """
-import math
-
 from ..errors import GurdyError
-
-
-def steps_per_period(period, time_step, what):
-    """Whole number of physics steps in `period` (s); GurdyError unless it divides exactly."""
-    if period is None or period == 0:
-        return 1
-    if not (period > 0 and math.isfinite(period)):
-        raise GurdyError('%s period must be > 0, got %r' % (what, period))
-    n = round(period / time_step)
-    if n < 1 or abs(n * time_step - period) > 1e-9 * max(1.0, period):
-        raise GurdyError('%s period %g s is not a multiple of the physics step %g s'
-                         % (what, period, time_step))
-    return int(n)
-
-
-def steps_per_rate(rate, time_step, what):
-    """Physics steps per update at `rate` Hz (0 = every step); GurdyError unless the physics
-    rate is divisible by it."""
-    if rate == 0:
-        return 1
-    if not (rate > 0 and math.isfinite(rate)):
-        raise GurdyError('%s rate must be >= 0, got %r' % (what, rate))
-    return steps_per_period(1.0 / rate, time_step, '%s (%g Hz)' % (what, rate))
+from ..timing import steps_in, steps_per_period
 
 
 class Hook:
@@ -136,10 +114,12 @@ class Simulation:
         """Run n lockstep iterations (read -> control -> write -> physics -> sensors)."""
         world = self.world
         dt = world.time_step
+        bank = world.bank
         for _ in range(n):
             k = world.steps
             t = k * dt
-            for entry in self._entry_list:
+            entries = self._entry_list
+            for entry in entries:
                 controls = entry.controls
                 if controls:
                     read = False
@@ -150,6 +130,8 @@ class Simulation:
                                 read = True
                             hook.fn(t, hook.period)
                             hook.next_step += hook.every
+            bank.compute()          # every due position controller of every robot at once
+            for entry in entries:
                 entry.hw.write()
             world.step()
             if self._sensors:
@@ -164,4 +146,4 @@ class Simulation:
 
     def run(self, seconds):
         """Step for `seconds` of sim time (rounded to whole steps)."""
-        self.step(int(round(seconds / self.world.time_step)))
+        self.step(steps_in(seconds, self.world.time_step))

@@ -15,6 +15,7 @@ from collections import OrderedDict
 
 import pybullet as p
 
+from ..control.bank import ControlBank
 from ..errors import GurdyError
 from .params import sim_params
 from .robot import Robot
@@ -59,6 +60,7 @@ class World:
         if self.client < 0:
             raise GurdyError('cannot connect to pybullet')
         self.models = OrderedDict()
+        self.bank = ControlBank()      # every robot's effort joints and position-controller PIDs
         self.steps = 0
         self._listeners = []
         self._setup()
@@ -98,10 +100,6 @@ class World:
         """Call fn(event, robot) on 'spawn', 'delete', 'reset_simulation', 'reset_world'."""
         self._listeners.append(fn)
 
-    def unsubscribe(self, fn):
-        if fn in self._listeners:
-            self._listeners.remove(fn)
-
     def _emit(self, event, robot=None):
         for fn in list(self._listeners):
             fn(event, robot)
@@ -139,6 +137,7 @@ class World:
         """Remove model `name` (GurdyError when there is none)."""
         robot = self.model(name)
         robot.remove()
+        self.bank.remove_robot(robot.hw.bank_columns)
         del self.models[name]
         self._emit('delete', robot)
 

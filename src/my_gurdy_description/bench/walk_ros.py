@@ -1,10 +1,10 @@
 """Walking benchmark through ROS: gurdy_walk.launch on a private master, commands on
 /gurdy/cmd_vel, everything measured on /gurdy/odom (the p3d ground truth), as a user would. The
-cases, goals and report lines are tools/bench_walk.py's (its ROS-free twin drives the same
+cases, goals and report lines are bench/walk.py's (its ROS-free twin drives the same
 controller in the harness): for each commanded speed 8 directions, `seconds` s sim each, from
 /gazebo/reset_simulation and 1.5 s standing; then turning at +-angular/z/max_velocity.
 
-    python3 -m my_gurdy_description.tools.bench_walk_ros [--mode fast|real] [--seconds 30]
+    python3 -m my_gurdy_description.bench.walk_ros [--mode fast|real] [--seconds 30]
         [--speeds 0.01 0.02 0.03 max] [--directions 8] [--quick] [--base-model]
 
 --mode fast (the default): real_time_factor 0 and the world stepped with /gazebo/step_physics,
@@ -15,8 +15,9 @@ import os
 import sys
 
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.tools import bench_walk
-from my_gurdy_description.tools.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
+from my_gurdy_description.bench import walk as bench_walk
+from my_gurdy_description.resources import artifacts_dir
+from my_gurdy_description.bench.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   say, write_rows)
 
 
@@ -60,7 +61,7 @@ class RosWalker:
 def run(stepped, seconds=30.0, speeds=('0.01', '0.02', '0.03', 'max'), directions=8,
         yaw_joints=True, log_path=None):
     """(walks, turns, (sim s, wall s, ratio), max velocity) of one run through gurdy_walk.launch."""
-    log_path = log_path or os.path.join(bench_walk.ARTIFACTS, 'bench_walk_ros.log')
+    log_path = log_path or artifacts_dir('bench_walk_ros.log')
     args = mode_args(stepped) + ['yaw_joints:=%s' % ('true' if yaw_joints else 'false')]
     with RosBench('gurdy_walk.launch', args, log_path, stepped, 'walk_controller') as driver:
         walker = RosWalker(driver)
@@ -91,8 +92,7 @@ def main(argv=None):
     print('bench: %.0f s sim in %.0f s wall: %.1fx real time' % speed)
     write_rows(args.rows, bench_walk.rows(walks, turns, top), speed)
     if walks:
-        print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(
-            bench_walk.ARTIFACTS, 'walk_paths_ros_%s.png' % args.mode),
+        print('paths: %s' % bench_walk.plot_paths(walks, artifacts_dir('walk_paths_ros_%s.png' % args.mode),
             'walking through ROS (/gurdy/odom)'))
     return 0
 

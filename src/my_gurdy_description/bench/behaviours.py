@@ -1,12 +1,12 @@
 """The behaviour benchmarks through ROS, in fast mode and at real time, figures side by side:
-walking (tools/bench_walk_ros.py: 8 directions x 30 s at 0.01, 0.02, 0.03 m/s and max speed,
-turning both ways), fall recovery (tools/bench_fall_ros.py: 20 poses) and jumping
-(tools/bench_jump_ros.py: 10 jumps), each in its own process with its own master. The
+walking (bench/walk_ros.py: 8 directions x 30 s at 0.01, 0.02, 0.03 m/s and max speed,
+turning both ways), fall recovery (bench/fall_ros.py: 20 poses) and jumping
+(bench/jump_ros.py: 10 jumps), each in its own process with its own master. The
 controllers run in the simulator's control loop, so the two modes should give the same figures
 within noise; fast mode is stepped with /gazebo/step_physics at real_time_factor 0, and the
 speed is printed against raw pybullet stepping of Gurdy measured in the same run.
 
-    python3 -m my_gurdy_description.tools.bench_behaviours [--modes fast real] [--quick]
+    python3 -m my_gurdy_description.bench.behaviours [--modes fast real] [--quick]
 """
 import argparse
 import json
@@ -15,15 +15,15 @@ import subprocess
 import sys
 import tempfile
 
-from my_gurdy_description.tools import bench_sim
-from my_gurdy_description.tools.ros_bench import mode_name
+from my_gurdy_description.bench import stepping
+from my_gurdy_description.bench.ros_bench import mode_name
 
 
 def run_child(module, args, mode):
     """Run tools/<module>.py in its own process (its output passed through); its figures."""
     with tempfile.TemporaryDirectory() as tmp:
         rows = os.path.join(tmp, 'rows.json')
-        command = [sys.executable, '-m', 'my_gurdy_description.tools.' + module, '--mode', mode,
+        command = [sys.executable, '-m', 'my_gurdy_description.bench.' + module, '--mode', mode,
                    '--rows', rows] + args
         code = subprocess.call(command)
         if code != 0 or not os.path.exists(rows):
@@ -34,12 +34,12 @@ def run_child(module, args, mode):
 
 def run_mode(mode, args):
     """[(figure, value)] of one mode: walking, fall recovery, jumping, speed."""
-    raw = bench_sim.measure(steps=5000, repeat=1)
+    raw = stepping.measure(steps=5000, repeat=1)
     walk = ['--seconds', str(args.seconds), '--directions', str(args.directions),
             '--speeds'] + args.speeds
-    results = [run_child('bench_walk_ros', walk, mode),
-               run_child('bench_fall_ros', ['--count', str(args.count)], mode),
-               run_child('bench_jump_ros', ['--jumps', str(args.jumps)], mode)]
+    results = [run_child('walk_ros', walk, mode),
+               run_child('fall_ros', ['--count', str(args.count)], mode),
+               run_child('jump_ros', ['--jumps', str(args.jumps)], mode)]
     rows = [tuple(r) for result in results for r in result['rows']]
     sim, wall = sum(r['sim'] for r in results), sum(r['wall'] for r in results)
     rows.append(('speed', '%.0f s sim in %.0f s wall: %.1fx real time (raw pybullet stepping of '

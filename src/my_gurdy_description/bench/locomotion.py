@@ -1,17 +1,18 @@
 """The behaviour benchmarks without ROS, in one run: the controllers users run, in the ROS-free
-harness (sim/harness.py): fall recovery over 20 poses (tools/bench_fall.py), walking with yaw
+harness (sim/harness.py): fall recovery over 20 poses (bench/fall.py), walking with yaw
 joints at 0.01, 0.02, 0.03 m/s and max speed in 8 directions and turning both ways, the base
-model's turn on the spot (tools/bench_walk.py), and 10 jumps on the jump model
-(tools/bench_jump.py). tools/bench_behaviours.py measures the same through ROS.
+model's turn on the spot (bench/walk.py), and 10 jumps on the jump model
+(bench/jump.py). bench/behaviours.py measures the same through ROS.
 
-    python3 -m my_gurdy_description.tools.bench_locomotion [--quick]
+    python3 -m my_gurdy_description.bench.locomotion [--quick]
 """
 import argparse
 import logging
-import os
 import sys
 
-from . import bench_fall, bench_jump, bench_walk
+from ..resources import artifacts_dir
+
+from . import fall as bench_fall, jump as bench_jump, walk as bench_walk
 
 
 def main(argv=None):
@@ -27,8 +28,7 @@ def main(argv=None):
     print('walking, yaw_joints:=true (gurdy_walk.launch\'s model):')
     walks, turns, top = bench_walk.run_bench(seconds, directions=directions)
     print('\n'.join(bench_walk.summary(walks, turns, top)))
-    print('paths: %s' % bench_walk.plot_paths(walks, os.path.join(bench_walk.ARTIFACTS,
-                                                                  'walk_paths.png')))
+    print('paths: %s' % bench_walk.plot_paths(walks, artifacts_dir('walk_paths.png')))
     print('turning on the spot, the base model:')
     print('\n'.join(bench_walk.report_turns(bench_walk.run_bench(seconds, yaw_joints=False)[1])))
     print('\n'.join(bench_jump.report(bench_jump.run_jumps(4 if args.quick else 10))))

@@ -207,7 +207,7 @@ def mode_parser(description):
 
 
 def write_rows(path, rows, speed):
-    """The figures of a run and its (sim s, wall s) for tools/bench_behaviours.py."""
+    """The figures of a run and its (sim s, wall s) for bench/behaviours.py."""
     if path:
         with open(path, 'w') as f:
             json.dump({'rows': rows, 'sim': speed[0], 'wall': speed[1]}, f)

@@ -5,9 +5,9 @@ base put into a fall pose (as /gazebo/set_model_state does: teleport, zero twist
 when the controller has detected the fall and is back on its feet (recovery over, fall state
 upright, tilt < the 'tilted' bound) within `limit` s sim of the pose being set.
 
-    python3 -m my_gurdy_description.tools.bench_fall [--quick] [--count 20] [--limit 10]
+    python3 -m my_gurdy_description.bench.fall [--quick] [--count 20] [--limit 10]
 
-tools/bench_fall_ros.py measures the same through ROS (gurdy_walk.launch, /gazebo/set_model_state,
+bench/fall_ros.py measures the same through ROS (gurdy_walk.launch, /gazebo/set_model_state,
 /gurdy/fall_state).
 """
 import argparse
@@ -18,7 +18,7 @@ import sys
 from typing import List, NamedTuple
 
 from .. import sim_math
-from .bench_walk import HarnessWalker
+from .walk import HarnessWalker
 
 DROP_Z = 0.16             # m: high enough for every orientation from the stand
 CHECK_EVERY = 0.02        # s sim between two looks at the controller
@@ -128,7 +128,7 @@ def report(results, limit):
 
 
 def rows(results, limit):
-    """[(figure, value)] of a run, for the side-by-side table of tools/bench_behaviours.py."""
+    """[(figure, value)] of a run, for the side-by-side table of bench/behaviours.py."""
     times = [r.time for r in results if r.recovered]
     return [('fall recovery', '%d/%d within %.0f s, mean %.1f s, max %.1f s' % (
         len(times), len(results), limit, sum(times) / len(times) if times else math.nan,

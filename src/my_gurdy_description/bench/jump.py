@@ -6,9 +6,9 @@ after landing, whether it landed upright (tilt < 30 deg at the end of the landin
 fastest joint, the worst tracking error at the end of the rest (controllers tracking again), NaN
 anywhere.
 
-    python3 -m my_gurdy_description.tools.bench_jump [--jumps 10] [--limits jump|course]
+    python3 -m my_gurdy_description.bench.jump [--jumps 10] [--limits jump|course]
 
-tools/bench_jump_ros.py measures the same through ROS (gurdy_jump.launch, /gurdy/odom).
+bench/jump_ros.py measures the same through ROS (gurdy_jump.launch, /gurdy/odom).
 """
 import argparse
 import logging
@@ -21,10 +21,10 @@ from .. import sim_math
 from ..description.generate import run_xacro
 from ..gait.jump import REST
 from ..sim.harness import Harness
-from ..sim.rig import PACKAGE_ROOT
+from ..resources import resource
 
-XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
-CONTROL = os.path.join(PACKAGE_ROOT, 'config', 'control')
+XACRO = resource('urdf', 'gurdy.urdf.xacro')
+CONTROL = resource('config', 'control')
 COURSE_PID = {'p': 3.0, 'i': 1.0, 'd': 0.0}
 UPRIGHT_DEG = 30.0           # the fall classifier's `tilted` bound
 TRACKING_RAD = 0.1           # the course mover's arrival tolerance
@@ -139,7 +139,7 @@ def report(results, gain_goal=0.10, upright_goal=0.9):
 
 
 def rows(results):
-    """[(figure, value)] of a run, for the side-by-side table of tools/bench_behaviours.py."""
+    """[(figure, value)] of a run, for the side-by-side table of bench/behaviours.py."""
     gains = [r.gain for r in results]
     return [('jump', 'gain %.3f-%.3f m, %d/%d upright' % (
         min(gains), max(gains), sum(r.upright for r in results), len(results)))]

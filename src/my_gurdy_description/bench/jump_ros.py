@@ -3,10 +3,10 @@ on a private master, /gazebo/reset_simulation (the jump controller starts its ju
 time 0), then `jumps` jumps measured on /gurdy/odom and /gurdy/joint_states: the apex height gain
 over the crouched height at the push-off, tilt in the air and at the end of the landing phase,
 landed upright, the fastest joint from the landing on and in the rest, the tracking error at the
-end of the rest. The report is tools/bench_jump.py's (its ROS-free twin; the foot clearance needs
+end of the rest. The report is bench/jump.py's (its ROS-free twin; the foot clearance needs
 the feet's positions, which ROS does not publish: n/a here).
 
-    python3 -m my_gurdy_description.tools.bench_jump_ros [--mode fast|real] [--jumps 10]
+    python3 -m my_gurdy_description.bench.jump_ros [--mode fast|real] [--jumps 10]
 """
 import math
 import os
@@ -17,8 +17,9 @@ from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import read_yaml
 from my_gurdy_description.gait.jump import JUMP_YAML, JumpSequence, parse_jump_config
 from my_gurdy_description.gait.legs import LegMap
-from my_gurdy_description.tools import bench_jump, bench_walk
-from my_gurdy_description.tools.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
+from my_gurdy_description.bench import jump as bench_jump
+from my_gurdy_description.resources import artifacts_dir
+from my_gurdy_description.bench.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   write_rows)
 
 
@@ -74,7 +75,7 @@ def run(stepped, jumps=10, log_path=None):
     import rospy
     from nav_msgs.msg import Odometry
     from sensor_msgs.msg import JointState
-    log_path = log_path or os.path.join(bench_walk.ARTIFACTS, 'bench_jump_ros.log')
+    log_path = log_path or artifacts_dir('bench_jump_ros.log')
     args = mode_args(stepped) + ['jumps:=%d' % jumps, 'fall_recovery:=false']
     with RosBench('gurdy_jump.launch', args, log_path, stepped, 'jump_controller') as driver:
         seq = JumpSequence(parse_jump_config(read_yaml(JUMP_YAML), str(JUMP_YAML)),

@@ -1,18 +1,19 @@
 """Fall-recovery benchmark through ROS: gurdy_walk.launch on a private master; per case
 /gazebo/reset_simulation, 1.5 s standing, the fall pose set with /gazebo/set_model_state, then
 /gurdy/fall_state and /gurdy/recovering watched until Gurdy is back on its feet (tilt from
-/gurdy/odom). The cases, goals and report are tools/bench_fall.py's (its ROS-free twin).
+/gurdy/odom). The cases, goals and report are bench/fall.py's (its ROS-free twin).
 
-    python3 -m my_gurdy_description.tools.bench_fall_ros [--mode fast|real] [--count 20]
+    python3 -m my_gurdy_description.bench.fall_ros [--mode fast|real] [--count 20]
         [--limit 10] [--quick]
 """
 import os
 import sys
 
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.tools import bench_fall, bench_walk
-from my_gurdy_description.tools.bench_walk_ros import RosWalker
-from my_gurdy_description.tools.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
+from my_gurdy_description.bench import fall as bench_fall
+from my_gurdy_description.resources import artifacts_dir
+from my_gurdy_description.bench.walk_ros import RosWalker
+from my_gurdy_description.bench.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   write_rows)
 
 
@@ -35,7 +36,7 @@ def run(stepped, count=20, limit=10.0, seed=0, log_path=None):
     """([FallResult], (sim s, wall s, ratio)) of one run through gurdy_walk.launch."""
     import rospy
     from std_msgs.msg import Bool, String
-    log_path = log_path or os.path.join(bench_walk.ARTIFACTS, 'bench_fall_ros.log')
+    log_path = log_path or artifacts_dir('bench_fall_ros.log')
     with RosBench('gurdy_walk.launch', mode_args(stepped), log_path, stepped,
                   'walk_controller') as driver:
         walker = RosWalker(driver)

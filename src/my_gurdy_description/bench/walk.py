@@ -6,10 +6,10 @@ the spot at +-angular/z/max_velocity. Achieved: the base's net displacement over
 its direction against the commanded one (world, start heading); turning: the unwrapped yaw
 change / time.
 
-    python3 -m my_gurdy_description.tools.bench_walk [--quick] [--seconds 30] [--base-model]
+    python3 -m my_gurdy_description.bench.walk [--quick] [--seconds 30] [--base-model]
         [--speeds 0.01 0.02 0.03 max] [--directions 8]
 
-tools/bench_walk_ros.py measures the same through ROS (gurdy_walk.launch, cmd_vel, /gurdy/odom).
+bench/walk_ros.py measures the same through ROS (gurdy_walk.launch, cmd_vel, /gurdy/odom).
 """
 import argparse
 import logging
@@ -21,22 +21,19 @@ from typing import NamedTuple
 from .. import sim_math
 from ..description.generate import run_xacro
 from ..sim.harness import Harness
-from ..sim.rig import PACKAGE_ROOT
-from . import figures
+from ..resources import artifacts_dir, resource
+from ..tools import figures
 
 SEND_EVERY = 0.1          # s sim between two commands (a cmd_vel publisher at 10 Hz)
 SETTLE = 1.5              # s sim standing before each run
-XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
-CONFIGS = [os.path.join(PACKAGE_ROOT, 'config', 'gurdy_control.yaml'),
-           os.path.join(PACKAGE_ROOT, 'config', 'control', 'walk_controller.yaml')]
+XACRO = resource('urdf', 'gurdy.urdf.xacro')
+CONFIGS = [resource('config', 'gurdy_control.yaml'),
+           resource('config', 'control', 'walk_controller.yaml')]
 CONTROLLER = 'walk_controller'
 SPEED_TOLERANCE = 0.2     # achieved within 20 % of the commanded speed
 HEADING_GOAL = 15.0       # deg
 MAX_SPEED_GOAL = 0.03     # m/s at max speed
 TURN_GOAL = 0.2           # rad/s
-# the checkout's build/artifacts (realpath: the workspace's package folder is made of links)
-ARTIFACTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..', 'build',
-                         'artifacts')
 
 
 class WalkResult(NamedTuple):
@@ -202,7 +199,7 @@ def summary(walks, turns, max_velocity=None):
 
 
 def rows(walks, turns, top):
-    """[(figure, value)] of a run, for the side-by-side table of tools/bench_behaviours.py."""
+    """[(figure, value)] of a run, for the side-by-side table of bench/behaviours.py."""
     out = []
     for speed in sorted({r.commanded for r in walks}):
         rs = [r for r in walks if r.commanded == speed]
@@ -256,7 +253,7 @@ def main(argv=None):
     walks, turns, top = run_bench(args.seconds, args.speeds, args.directions, not args.base_model)
     print('\n'.join(summary(walks, turns, top)))
     if walks:
-        print('paths: %s' % plot_paths(walks, os.path.join(ARTIFACTS, 'walk_paths.png')))
+        print('paths: %s' % plot_paths(walks, artifacts_dir('walk_paths.png')))
     return 0
 
 
