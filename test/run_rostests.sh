@@ -33,7 +33,7 @@ for t in "${tests[@]}"; do
   else
     failed=$((failed+1)); failed_names+=("$name")
     echo "   FAILED (log: build/test_logs/$name.log); first failure:"
-    grep -m1 -A12 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.log" | sed 's/^/   | /'
+    grep -m1 -A12 -E '\[(FAILURE|ERROR)\]|FAILURE!|^Traceback' "$logs/$name.log" | sed 's/^/   | /'
     tail -20 "$logs/$name.log" | sed 's/^/   : /'
   fi
   echo "$((SECONDS-test_start)) $name" >>"$times"; echo "   ($((SECONDS-test_start)) s wall)"

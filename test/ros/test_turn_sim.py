@@ -9,7 +9,7 @@ import unittest
 import rospy
 import rostest
 
-from my_gurdy_description.tools import bench_walk
+from my_gurdy_description.bench import walk as bench_walk
 from my_gurdy_description.bench.walk_ros import RosWalker
 from my_gurdy_description.bench.ros_bench import SimDriver
 

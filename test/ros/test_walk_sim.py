@@ -15,7 +15,7 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 
 import sim_testing as st
-from my_gurdy_description.tools import bench_walk
+from my_gurdy_description.bench import walk as bench_walk
 from my_gurdy_description.bench.walk_ros import RosWalker
 from my_gurdy_description.bench.ros_bench import SimDriver
 

@@ -15,11 +15,11 @@ from my_gurdy_description.control.walk_controller import CLAMPED, IGNORED, OK
 from my_gurdy_description.description.generate import run_xacro
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.harness import Harness
-from my_gurdy_description.sim.rig import PACKAGE_ROOT
-from my_gurdy_description.tools import bench_jump, bench_walk
+from my_gurdy_description.bench import jump as bench_jump, walk as bench_walk
+from my_gurdy_description.resources import resource
 
-XACRO = os.path.join(PACKAGE_ROOT, 'urdf', 'gurdy.urdf.xacro')
-CONFIG = os.path.join(PACKAGE_ROOT, 'config')
+XACRO = resource('urdf', 'gurdy.urdf.xacro')
+CONFIG = resource('config')
 POSITION = ['head_upperlegM%d_joint_position_controller' % n for n in (1, 2, 3)] + \
     ['upperlegM%d_lowerlegM%d_joint_position_controller' % (n, n) for n in (1, 2, 3)]
 YAW_POSITION = ['head_upperlegM%d_yaw_joint_position_controller' % n for n in (1, 2, 3)]

@@ -10,7 +10,7 @@ import yaml
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait import ik
 from my_gurdy_description.gait.legs import LegMap, model_legs
-from my_gurdy_description.sim.rig import PACKAGE_ROOT
+from my_gurdy_description.resources import resource
 
 ARGS = ('yaw_joints', 'camera_arm', 'prismatic_feet', 'jump')
 
@@ -21,7 +21,7 @@ def geometry():
     class Loader(yaml.SafeLoader):
         pass
     Loader.add_constructor('!radians', lambda loader, node: 0.0)
-    with open(PACKAGE_ROOT + '/config/gurdy/joints.yaml') as f:
+    with open(resource('config', 'gurdy', 'joints.yaml')) as f:
         return yaml.load(f, Loader=Loader)
 
 

@@ -127,7 +127,7 @@ def test_a_turn_order_of_other_legs_is_refused():
 @pytest.mark.parametrize('rate', [0.2, -0.2])
 def test_the_base_model_turns_at_the_commanded_rate(rate):
     """The walking controller on the base model, in the ROS-free harness."""
-    from my_gurdy_description.tools import bench_walk
+    from my_gurdy_description.bench import walk as bench_walk
     walker = bench_walk.HarnessWalker(yaw_joints=False)
     try:
         result = bench_walk.turn(walker, rate, 15.0)

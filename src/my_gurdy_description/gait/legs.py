@@ -230,8 +230,7 @@ def model_legs(**xacro_args):
     """The leg map of this package's model (urdf/gurdy.urdf.xacro with these xacro args, e.g.
     yaw_joints='true')."""
     from ..description.generate import run_xacro
-    root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
-                                         '..'))
-    return LegMap.from_urdf(run_xacro(os.path.join(root, 'urdf', 'gurdy.urdf.xacro'),
+    from ..resources import resource
+    return LegMap.from_urdf(run_xacro(resource('urdf', 'gurdy.urdf.xacro'),
                                       {k: str(v).lower() for k, v in xacro_args.items()}),
                             'urdf/gurdy.urdf.xacro')
