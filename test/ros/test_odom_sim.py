@@ -65,8 +65,14 @@ class OdomSim(unittest.TestCase):
         self.assertAlmostEqual(2 * math.atan2(q.z, q.w), 1.0, delta=0.02)
 
     def test_twist_is_the_rate_of_the_pose(self):
-        set_pose(0.0, 0.0, 1.0, 0.0)       # dropped from 1 m: free fall for ~0.4 s
-        self.rec.clear()
+        pause, unpause = st.gazebo('pause_physics'), st.gazebo('unpause_physics')
+        pause()
+        try:
+            set_pose(0.0, 0.0, 1.0, 0.0)       # dropped from 1 m: free fall for ~0.4 s
+            time.sleep(0.3)     # wall (sim time stands still): messages from before it arrive
+            self.rec.clear()
+        finally:
+            unpause()
         msgs = self.rec.wait(12)[1:12]
         for a, b in zip(msgs, msgs[1:]):
             dt = b.header.stamp.to_sec() - a.header.stamp.to_sec()

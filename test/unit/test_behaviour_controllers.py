@@ -226,3 +226,25 @@ def test_stepped_runs_repeat_bit_for_bit(walker):
                 trace.append(h.robot.base_pose())
         return trace
     assert script() == script()
+
+
+def test_fall_recovery_alone_on_the_base_model():
+    """config/control/fall_controller.yaml: it holds the legs, and recovers from upside down."""
+    h = Harness(run_xacro(XACRO, {}))
+    try:
+        h.load_params(os.path.join(CONFIG, 'control', 'fall_controller.yaml'))
+        c, = h.start('fall_controller')
+        assert c.resources == ['head_upperlegM%d_joint' % n if k == 0 else
+                               'upperlegM%d_lowerlegM%d_joint' % (n, n)
+                               for n in (1, 2, 3) for k in (0, 1)]
+        h.run(0.5)
+        h.robot.set_base_pose((0.0, 0.0, 0.16), (math.pi, 0.0, 0.0))
+        h.robot.set_base_twist((0, 0, 0), (0, 0, 0))
+        h.run(1.0)
+        assert c.recovering
+        t0 = h.time
+        while (c.recovering or c.fall.state != 'upright') and h.time - t0 < 10.0:
+            h.run(0.1)
+        assert not c.recovering and c.fall.state == 'upright' and pose(h)[3] < 30.0
+    finally:
+        h.close()

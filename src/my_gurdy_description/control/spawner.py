@@ -188,7 +188,9 @@ class Spawner:
         rospy.loginfo('Controller Spawner: Loaded controllers: %s' % ', '.join(self.loaded))
         if rospy.is_shutdown() or self.args.stopped:
             return
-        switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
+        self.start_loaded(rospy.ServiceProxy(self.service('switch_controller'), SwitchController))
+
+    def start_loaded(self, switch):
         if switch(self.loaded, [], SwitchControllerRequest.STRICT, False, 0.0).ok:
             rospy.loginfo('Started controllers: %s' % ', '.join(self.loaded))
         else:

@@ -12,8 +12,7 @@ that would leave them to fail on the resource conflict), then switches (STRICT).
 import time
 
 import rospy
-from controller_manager_msgs.srv import (ListControllers, LoadController, SwitchController,
-                                         SwitchControllerRequest)
+from controller_manager_msgs.srv import ListControllers, SwitchControllerRequest
 
 from .spawner import Spawner, main as spawner_main
 
@@ -44,17 +43,10 @@ class TakeOver(Spawner):
         return {r for c in states if c.name in names
                 for res in c.claimed_resources for r in res.resources}
 
-    def load_and_start(self, names):
-        load = rospy.ServiceProxy(self.service('load_controller'), LoadController)
-        listing = rospy.ServiceProxy(self.service('list_controllers'), ListControllers)
-        for name in names:
-            rospy.loginfo('Loading controller: ' + name)
-            if load(name).ok:
-                self.loaded.append(name)
-            else:
-                rospy.logerr('Failed to load %s' % name)
-        if not self.loaded or rospy.is_shutdown() or self.args.stopped:
+    def start_loaded(self, switch):
+        if not self.loaded:
             return
+        listing = rospy.ServiceProxy(self.service('list_controllers'), ListControllers)
         joints = self.claimed(listing().controller, self.loaded)
         manager_ns = rospy.resolve_name(self.prefix).rstrip('/').rsplit('/', 1)[0]
         expected = configured_on(rospy.get_param(manager_ns or '/', {}), joints, self.loaded)
@@ -71,7 +63,6 @@ class TakeOver(Spawner):
                           % (', '.join(missing), self.timeout or 0))
         others = [c.name for c in states if c.state == 'running' and c.name not in self.loaded
                   and self.claimed([c], [c.name]) & joints]
-        switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
         if switch(self.loaded, others, SwitchControllerRequest.STRICT, False, 0.0).ok:
             self.started, self.stopped_others = list(self.loaded), others
             rospy.loginfo('Started controllers: %s%s' % (', '.join(self.loaded), (

@@ -127,7 +127,8 @@ class JointMoverNode:
 
     ROS API (NS = --namespace, /gurdy):
       Subscribes  NS/joint_states (sensor_msgs/JointState), NS/recovering (std_msgs/Bool, from
-                  gurdy_fall_monitor: while True nothing is sent and the move's timeout stands still)
+                  the behaviour controllers' fall recovery: while True nothing is sent and the
+                  move's timeout stands still)
       Publishes   NS/<controller>/command (std_msgs/Float64), one per controller found under NS
       Parameters  robot_description (searched upwards; joint limits), NS/<controller>/joint (every
                   controller with a joint parameter is commanded), /use_sim_time (times in sim s)
