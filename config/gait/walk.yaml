@@ -1,7 +1,9 @@
 # The walking gaits' numbers (gait/walk_config.py), read by the walking controller
-# (config/control/walk_controller.yaml). Lengths in m, angles in rad, times in s. The legs themselves (names,
-# directions, link lengths, joint limits) come from the robot's URDF (gait/legs.py).
-gait:
+# (config/control/walk_controller.yaml). Lengths in m, angles in rad, times in s. The legs
+# themselves (names, directions, link lengths, joint limits) come from the robot's URDF
+# (gait/legs.py). Measurements behind these values: docs/tuning.md
+# (python3 -m my_gurdy_description.bench.tuning).
+gait:                         # the base model's wave gait
   period: 0.45                # s per cycle: every leg swings once (wave gait)
   swing_share: 0.3            # share of a leg's cycle spent in the air
   order: [M1, M3, M2]         # swing order; leg k starts its swing at k / 3 of the cycle
@@ -10,72 +12,35 @@ gait:
   lift: 0.03                  # foot lift in swing
   stride: 0.08                # radial stride of a leg pointing along the commanded direction
   max_speed: 0.05             # m/s: the stride is stride x speed / max_speed (faster commands are cut)
-# The base model turning on the spot (gait/spin.py): the wave gait above with the same radial
-# stride for every leg; the swing wave running clockwise round the body (M1 at -150 deg, then M3
-# at +90, then M2 at -30) turns it counter-clockwise, the reverse order clockwise (foot slip; the
-# rate depends on stride and period, not monotonically: tools/bench_walk.py). The rate is
-# closed-loop on the odom yaw: turn while the body lags the commanded heading by > band, stand
-# while it is ahead; the commanded heading leads by at most max_lead.
+# The base model turning on the spot (gait/spin.py): the wave gait above with one radial stride
+# for every leg, the swing wave running against the turn (foot slip), closed-loop on the yaw.
 base_turn:
-  stride: 0.04                # m; open loop at period 0.45, 0.038..0.045 turn +0.67..+1.04 and
-                              # -0.49..-0.73 rad/s; 0.03, or period 0.5, does not turn clockwise
-  period: 0.42                # s; closed loop at +-0.3 rad/s for 6 s from 4 start phases, the
-                              # slowest turn clockwise: 1.57 rad (0.45: 1.16), counter-clockwise 1.73
-  ccw_order: [M1, M3, M2]
-  band: 0.05                  # rad
-  max_lead: 0.3               # rad
-# The yaw_joints variant (xacro yaw_joints:=true): head_upperlegM{n}_yaw_joint turns each leg's plane
-# about the head's Z at the hip, so every foot is placed in 2-D (gait/walk.py YawWalkGait: yaw + hip +
-# knee IK). Wave gait: one foot at a time lifts and swings forward along the commanded motion, the
+  stride: 0.04                # m: turns both ways (0.03 does not turn clockwise)
+  period: 0.42                # s: the fastest clockwise turn closed-loop (0.45 is slower)
+  ccw_order: [M1, M3, M2]     # the swing order that turns counter-clockwise
+  band: 0.05                  # rad: turn while the body lags the commanded heading by more
+  max_lead: 0.3               # rad: the commanded heading leads the body by at most this
+# The yaw_joints variant (xacro yaw_joints:=true): each leg's yaw joint turns its plane about the
+# head's Z at the hip, so every foot is placed in 2-D (gait/walk.py YawWalkGait: yaw + hip + knee
+# IK). Wave gait: one foot at a time lifts and swings forward along the commanded motion, the
 # stance feet move back together (and rotate about the body centre for angular.z): no foot slip.
 yaw_gait:
-  # Walking. All feet are down for (1/3 - swing_share) of the period between two swings, while
-  # the body shifts from one lifted leg to the next (`shift` below): at 1.0 / 0.3 that is 0.033 s,
-  # the body is still moving towards the two stance feet at ~0.4 m/s when the next foot lifts and
-  # now and then tips over them (2 of 48 30-s walks: 16 directions x 3 gait phases); 0.9 / 0.27
-  # (0.057 s) tipped none. Slower stepping walks slower (1.0 / 0.25: 0.028 m/s at worst), a
-  # shorter swing with faster stepping (0.85 / 0.25) walked +x 15-20 deg to the left in its first
-  # 6 s (rostest walk_sim)
-  period: 0.9                 # s per cycle: every leg swings once
-  swing_share: 0.27           # share of a leg's cycle in the air
-  # the swing wave runs clockwise round the body. It yaws the body clockwise a little (the
-  # heading loop's integral takes that out); the reverse order walks no better in any of the 8
-  # directions (tools/bench_walk.py, within the spread over gait phases)
-  order: [M1, M3, M2]
-  lift: 0.02                  # foot lift in swing
-  # taller than the base stand: the hips stop at the horizontal (-1.55), so with the course's
-  # stand (0.085, 0.069) a foot cannot reach further out; at 0.09 below base_link a foot reaches
-  # 0.02..0.11 m from the head's axis, 0.07 below (lifted) up to 0.125 m
-  stand_radius: 0.085
-  stand_height: 0.09
-  # m: every foot moved towards the leg in the air (the body away from it, over the other two
-  # feet) so the lifted foot carries less and drags less. Less walks slower, more tips over
-  # (0.0225: 1 of 48 walks)
-  shift: 0.02
-  # walking slowly the stance feet stay near their neutral spots and the full shift tipped Gurdy
-  # over them (0.01 and 0.02 m/s: 2 of 16 30-s walks fell, tilts up to 42 deg; 0.015: none, 14
-  # deg at most), but the smaller shift walks slower (0.04 m/s commanded: 0.027 m/s reached):
-  # the shift grows with the speed sent to the gait from slow_shift to shift at shift_speed
-  slow_shift: 0.015
-  shift_speed: 0.05           # m/s
-  # Turning on the spot (no linear velocity): the swing wave runs round the body in the turn's
-  # sense (clockwise: ccw_order reversed after its first leg, M1, M3, M2); against it the turn
-  # is slow (+0.2 rad/s at +0.5 commanded). The walking period / swing share turn clockwise at
-  # only 0.14..0.22 rad/s. With the wave in the turn's sense the two stance feet are 0.0035 m
-  # nearer the body centre than walking on average, so the walking shift tips Gurdy over them
-  # (0.02: 7 of 24 turns from different gait phases fell, 0.0185: 4, 0.0175: none)
-  turn:
-    period: 1.0
+  period: 0.9                 # s per cycle: long enough all-feet-down time not to tip over
+  swing_share: 0.27           # share of a leg's cycle in the air: with the period, no tip-over
+  order: [M1, M3, M2]         # swing wave clockwise (the reverse walks no better)
+  lift: 0.02                  # m: foot lift in swing
+  stand_radius: 0.085         # m: the course's stand radius
+  stand_height: 0.09          # m: taller than the base stand, so the feet reach out in 2-D
+  shift: 0.02                 # m: body away from the lifted foot (less drags, more tips over)
+  slow_shift: 0.015           # m: the shift standing still: the full one tips a slow walk over
+  shift_speed: 0.05           # m/s: the shift grows from slow_shift to shift up to this speed
+  turn:                       # turning on the spot: the swing wave runs in the turn's sense
+    period: 1.0               # s: turns clockwise as fast as counter-clockwise
     swing_share: 0.3
     ccw_order: [M1, M2, M3]
-    shift: 0.0175
-  # 1/s: closed-loop heading (odom/IMU yaw) -> extra yaw rate command, PI: the integral gain is
-  # heading_gain^2 / 4 (critically damped; gait/holds.py HeadingHold)
-  heading_gain: 1.0
+    shift: 0.0175             # m: the largest shift that never tipped over while turning
+  heading_gain: 1.0           # 1/s: PI heading hold, integral gain heading_gain^2 / 4 (critically damped)
   max_heading_rate: 0.5       # rad/s: at most this much yaw rate from the heading loop
-  max_speed: 0.065            # m/s commanded at most (stride = speed x stance time)
-  # closed-loop velocity on the base state (gait/holds.py VelocityHold): the command sent to the
-  # gait is the commanded velocity times a factor (speed scale and course rotation) that
-  # integrates velocity_gain x the relative error of the velocity achieved over velocity_window s
-  velocity_gain: 0.5          # 1/s
-  velocity_window: 1.8        # s: two walking periods (the body's speed pulses with the steps)
+  max_speed: 0.065            # m/s sent to the gait at most (stride = speed x stance time)
+  velocity_gain: 0.5          # 1/s: the command sent is scaled and turned by the integral of the velocity error
+  velocity_window: 1.8        # s of base positions for the velocity achieved (two walking periods)

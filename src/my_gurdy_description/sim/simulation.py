@@ -5,17 +5,19 @@ One `step()` is (as gazebo_ros_control's Update for every robot, then the physic
     world.bank.compute(): the position controllers of every robot whose controller manager
                           ran, in one vectorised update (control/bank.py)
     for every robot: hw.write()  (every step: efforts apply for one physics step, as ODE forces)
-then one physics step, then every due sensor hook: fn(time, reading) with the state after the
-step, stamped with the new time.
+then one physics step, the non-finite state guard (sim/guard.py: a model whose state turned
+NaN/inf is put back to its last finite state), then every due sensor hook: fn(time, reading)
+with the state after the step, stamped with the new time.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
 (GurdyError otherwise); a control hook with period None uses the robot's gazebo_ros_control
-<controlPeriod>, else the physics step. Hooks run in the order they were added. The server's ROS
-node paces this loop against the wall clock; here it runs as fast as it can.
+<controlPeriod>, else the physics step. Hooks run in the order they were added. The simulation
+server (gazebo/server.py) paces this loop against the wall clock; here it runs as fast as it can.
 """
 from ..errors import GurdyError
 from ..timing import steps_in, steps_per_period
+from .guard import FiniteGuard
 
 
 class Hook:
@@ -50,6 +52,7 @@ class Simulation:
         self._entry_list = []
         self._sensors = []
         world.subscribe(self._on_world_event)
+        self.guard = FiniteGuard(world)
 
     # ------------------------------------------------------------------------ registration
     def add_robot(self, robot):
@@ -115,6 +118,7 @@ class Simulation:
         world = self.world
         dt = world.time_step
         bank = world.bank
+        guard_check = self.guard.check
         for _ in range(n):
             k = world.steps
             t = k * dt
@@ -134,6 +138,7 @@ class Simulation:
             for entry in entries:
                 entry.hw.write()
             world.step()
+            guard_check()
             if self._sensors:
                 k += 1
                 for hook in self._sensors:

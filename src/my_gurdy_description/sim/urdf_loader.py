@@ -17,10 +17,12 @@
 `written(parsed)` is a context manager yielding the temporary file pybullet loads (removed after).
 """
 import contextlib
+import hashlib
 import logging
 import math
 import os
 import tempfile
+import threading
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
@@ -180,12 +182,16 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             warnings.append("link '%s' has no mass and a moving joint: Gazebo drops such a "
                             "link, here it gets %g kg" % (link.name, params['mass']))
 
+    owners = {mesh: "link '%s' <%s>" % (link.get('name'), part.tag)
+              for link in robot.findall('link') for part in link
+              if part.tag in ('visual', 'collision') for mesh in part.iter('mesh')}
     for mesh in robot.iter('mesh'):
         uri = mesh.get('filename')
         if uri:
             path = resolver.resolve(uri)
-            if not os.path.exists(path):
-                warnings.append('mesh file not found: %s' % uri)
+            if not os.path.isfile(path):    # pybullet would only say "Cannot load URDF file."
+                raise GurdyError('%s: mesh file not found: %s%s' % (
+                    owners.get(mesh, 'a <mesh>'), uri, '' if path == uri else ' (%s)' % path))
             mesh.set('filename', path)
     for tag in ('gazebo', 'transmission'):
         for element in robot.findall(tag):
@@ -200,17 +206,27 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
         warnings=warnings + gazebo.warnings)
 
 
+_WRITTEN_LOCK = threading.RLock()
+
+
 @contextlib.contextmanager
 def written(parsed: ParsedUrdf):
-    """The prepared URDF as a temporary file (for pybullet.loadURDF), removed afterwards."""
-    fd, path = tempfile.mkstemp(prefix='gurdy_%s_' % parsed.name, suffix='.urdf')
-    try:
-        with os.fdopen(fd, 'w') as f:
-            f.write(parsed.xml)
-        yield path
-    finally:
-        with contextlib.suppress(OSError):
-            os.remove(path)
+    """The prepared URDF as a temporary file (for pybullet.loadURDF), removed afterwards.
+
+    Its name comes from its contents (one per process and text): pybullet keeps ~10 KiB per
+    file name it has loaded, for good, so a fresh name per spawn grew the server by that much
+    per spawn/delete cycle (bench/soak.py measures it). One load at a time holds the name."""
+    digest = hashlib.sha1(parsed.xml.encode('utf-8')).hexdigest()[:16]
+    path = os.path.join(tempfile.gettempdir(), 'gurdy_%d_%s_%s.urdf'
+                        % (os.getpid(), parsed.name, digest))
+    with _WRITTEN_LOCK:
+        try:
+            with open(path, 'w') as f:
+                f.write(parsed.xml)
+            yield path
+        finally:
+            with contextlib.suppress(OSError):
+                os.remove(path)
 
 
 def check_total_mass(parsed: ParsedUrdf, loaded_mass: float):
