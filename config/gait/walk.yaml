@@ -1,8 +1,8 @@
 # The walking gaits' numbers (gait/walk_config.py), read by the walking controller
 # (config/control/walk_controller.yaml). Lengths in m, angles in rad, times in s. The legs
 # themselves (names, directions, link lengths, joint limits) come from the robot's URDF
-# (gait/legs.py). Measurements behind these values: docs/tuning.md
-# (python3 -m my_gurdy_description.bench.tuning).
+# (gait/legs.py). Measurements behind these values:
+# docs/tuning.md (python3 -m my_gurdy_description.bench.tuning).
 gait:                         # the base model's wave gait
   period: 0.45                # s per cycle: every leg swings once (wave gait)
   swing_share: 0.3            # share of a leg's cycle spent in the air
