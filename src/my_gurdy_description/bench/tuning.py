@@ -80,17 +80,17 @@ standing Gurdy turns by degrees per 10 min.
 WALK_TEXT = '''
 ## Walking (config/gait/walk.yaml)
 
-The yaw_joints model (what gurdy_walk.launch starts) walking at its max speed in 8 directions for
-{seconds:.0f} s sim each from a settled stand, and turning on the spot at +-max_yaw_rate
-(`python3 -m my_gurdy_description.bench.walk --yaw-joints`):
+The walking controller on the yaw_joints model (what gurdy_walk.launch starts) at 0.01, 0.02,
+0.03 m/s and its max speed in 8 directions for {seconds:.0f} s sim each from a settled stand, and
+turning on the spot at +-angular/z/max_velocity (`python3 -m my_gurdy_description.bench.walk`):
 
 ```
 {yaw}
 ```
 
 The base model (hip pitch and knee only) turning on the spot with base_turn
-(`python3 -m my_gurdy_description.bench.walk`): its wave gait slips and yaws when asked to walk
-(directions below); it turns both ways closed-loop.
+(`python3 -m my_gurdy_description.bench.walk --base-model`): its wave gait slips and yaws when
+asked to walk; it turns both ways closed-loop.
 
 ```
 {base}
@@ -102,7 +102,14 @@ Values tried before these (each with bench/walk.py on the changed walk.yaml):
   the body then sometimes tips over the two stance feet (2 of 48 30-s walks: 16 directions x 3
   gait phases); 0.9 / 0.27 (0.057 s) tipped none. 1.0 / 0.25 walks slower (0.028 m/s at worst);
   0.85 / 0.25 walked +x 15-20 deg to the left in its first 6 s.
-- yaw_gait shift: less walks slower, more tips over (0.0225: 1 of 48 walks).
+- yaw_gait shift: less walks slower, more tips over (0.0225: 1 of 48 walks at max speed). Walking
+  slowly the stance feet stay near their neutral spots and 0.02 tipped Gurdy over them (0.01 and
+  0.02 m/s, 8 directions each: 2 of 16 30-s walks fell, tilts up to 42 deg); 0.015 tipped none
+  (14 deg at most) but reached only 0.027-0.031 m/s at 0.04 commanded, hence slow_shift 0.015
+  growing to shift 0.02 at shift_speed 0.05 m/s (32 of 32 walks at 0.01-0.04 m/s within 20 %).
+- yaw_gait velocity loop: the open-loop gait reached 27-70 % of a commanded 0.03 m/s through ROS
+  with the course off by up to 55 deg; the integral (velocity_gain 0.5 / s over velocity_window
+  1.8 s, two periods: the body's speed pulses with the steps) brings the 30-s mean within 15 %.
 - yaw_gait turn shift: with the wave in the turn's sense the two stance feet are 0.0035 m nearer
   the body centre than walking, so the walking shift tips Gurdy over (0.02: 7 of 24 turns from
   different gait phases fell, 0.0185: 4, 0.0175: none). The walking period and swing share turn
@@ -185,11 +192,11 @@ def main(argv=None):
         row = hop_row(label, changes, cs, hops)
         print(row, flush=True)
         parts.append(row + '\n')
-    yaw_walks, yaw_turns = bench_walk.run_bench(seconds, yaw_joints=True)
-    base_walks, base_turns = bench_walk.run_bench(seconds, yaw_joints=False)
+    yaw_walks, yaw_turns, top = bench_walk.run_bench(seconds)
+    _, base_turns, _ = bench_walk.run_bench(seconds, yaw_joints=False)
     parts.append(WALK_TEXT.format(
-        seconds=seconds, yaw='\n'.join(bench_walk.summary(yaw_walks, yaw_turns)),
-        base='\n'.join(bench_walk.summary(base_walks, base_turns))))
+        seconds=seconds, yaw='\n'.join(bench_walk.summary(yaw_walks, yaw_turns, top)),
+        base='\n'.join(bench_walk.report_turns(base_turns))))
     text = ''.join(parts)
     with open(args.out, 'w', encoding='utf-8') as f:
         f.write(text)
