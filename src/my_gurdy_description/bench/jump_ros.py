@@ -82,7 +82,7 @@ def run(stepped, jumps=10, log_path=None):
                            LegMap.from_urdf(rospy.get_param('/robot_description')))
         odom, joints = Log('/gurdy/odom', Odometry), Log('/gurdy/joint_states', JointState)
         driver.restart()
-        driver.advance(jumps * seq.config.cycle() + 0.2, chunk=0.1)
+        driver.advance(jumps * seq.config.cycle() + 0.25, chunk=0.25)
         return measure(odom, joints, seq, jumps), driver.speed()
 
 

@@ -83,7 +83,9 @@ class SimDriver:
         self.rospy, self.stepped, self._check = rospy, stepped, check
         self.sim_elapsed = 0.0          # s sim the benchmark let pass (advance)
         self.odom = None
-        rospy.Subscriber('/gurdy/odom', Odometry, self._on_odom, queue_size=10)
+        # no queue limit: rospy keeps a connection's first queue_size for every subscriber of the
+        # topic in this process, and a stepped chunk delivers its messages in one burst
+        rospy.Subscriber('/gurdy/odom', Odometry, self._on_odom, queue_size=None)
         names = ('reset_simulation', 'pause_physics', 'unpause_physics', 'set_model_state',
                  'step_physics')
         for name in names:

@@ -8,7 +8,7 @@ controller in the harness): for each commanded speed 8 directions, `seconds` s s
         [--speeds 0.01 0.02 0.03 max] [--directions 8] [--quick] [--base-model]
 
 --mode fast (the default): real_time_factor 0 and the world stepped with /gazebo/step_physics,
-cmd_vel sent every 0.1 s sim between steps; --mode real: real time, cmd_vel every 0.1 s sim on
+cmd_vel sent every 0.25 s sim between steps; --mode real: real time, cmd_vel every 0.1 s sim on
 the running world. Paths plot: build/artifacts/walk_paths_ros_<mode>.png.
 """
 import os
@@ -19,6 +19,11 @@ from my_gurdy_description.bench import walk as bench_walk
 from my_gurdy_description.resources import artifacts_dir
 from my_gurdy_description.bench.ros_bench import (RosBench, mode_args, mode_parser, mode_name,
                                                   say, write_rows)
+
+
+# s sim between two cmd_vel messages when stepped (the world waits for them, and each
+# /gazebo/step_physics call costs a round trip; the controller's timeout is 0.5 s)
+STEPPED_SEND = 0.25
 
 
 class RosWalker:
@@ -52,7 +57,8 @@ class RosWalker:
             changed, self.sent = self.sent != (vx, vy, wz), (vx, vy, wz)
             self.pub.publish(msg)
             return changed
-        self.bench.advance(seconds, publish, each, bench_walk.SEND_EVERY)
+        self.bench.advance(seconds, publish, each,
+                           STEPPED_SEND if self.bench.stepped else bench_walk.SEND_EVERY)
 
     walk = bench_walk.walk
     turn = bench_walk.turn
