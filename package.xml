@@ -28,6 +28,8 @@
   <exec_depend>gazebo_msgs</exec_depend>
   <exec_depend>controller_manager_msgs</exec_depend>
   <exec_depend>control_msgs</exec_depend>
+  <exec_depend>gazebo_ros</exec_depend>
+  <exec_depend>controller_manager</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_ros</test_depend>
 </package>

@@ -1,30 +1,34 @@
 <?xml version="1.0"?>
-<!-- The simulation server (pybullet stand-in for gazebo_ros's empty_world.launch): /gazebo services,
-     /clock, lockstep physics. Headless by default. -->
+<!-- The simulation server, headless by default: gazebo_ros's empty_world.launch (this workspace's
+     stand-in, pybullet) with this package's defaults. Same as
+     roslaunch gazebo_ros empty_world.launch gui:=false -->
 <launch>
   <arg name="paused" default="false" doc="start with physics paused (unpause with /gazebo/unpause_physics)"/>
   <arg name="use_sim_time" default="true" doc="set /use_sim_time so nodes follow /clock"/>
   <arg name="gui" default="false" doc="open pybullet's GUI window (needs a display); headless when false"/>
   <arg name="headless" default="true" doc="accepted for gazebo_ros compatibility (does nothing, as upstream)"/>
-  <arg name="debug" default="false" doc="accepted for gazebo_ros compatibility (does nothing here)"/>
-  <arg name="world_name" default="empty" doc="only the empty world (ground plane) is available"/>
-  <arg name="time_step" default="0.001" doc="physics step in seconds (Gazebo's default 1 ms)"/>
-  <arg name="real_time_factor" default="1.0" doc="sim seconds per wall second; 0 runs as fast as possible"/>
+  <arg name="debug" default="false" doc="the server with debug-level logging and tracebacks on crashes"/>
+  <arg name="world_name" default="worlds/empty.world" doc="world file (SDF): ground plane, models, physics (see the README)"/>
+  <arg name="time_step" default="" doc="physics step in seconds; empty = the world file's (Gazebo's 0.001)"/>
+  <arg name="real_time_factor" default="" doc="sim seconds per wall second, 0 = as fast as possible; empty = the world file's (1.0)"/>
   <arg name="pub_clock_frequency" default="0" doc="/clock rate in sim Hz; 0 publishes every step, as Gazebo"/>
   <arg name="verbose" default="false" doc="log every service call"/>
   <arg name="output" default="screen" doc="where the server's output goes (screen or log)"/>
   <arg name="server_required" default="false" doc="end the launch when the server dies"/>
 
-  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-
-  <node name="gazebo" pkg="my_gurdy_description" type="gazebo_server" output="$(arg output)"
-        required="$(arg server_required)">
-    <param name="paused" value="$(arg paused)"/>
-    <param name="gui" value="$(arg gui)"/>
-    <param name="time_step" value="$(arg time_step)"/>
-    <param name="real_time_factor" value="$(arg real_time_factor)"/>
-    <param name="pub_clock_frequency" value="$(arg pub_clock_frequency)"/>
-    <param name="world_name" value="$(arg world_name)"/>
-    <param name="verbose" value="$(arg verbose)"/>
-  </node>
+  <include file="$(find gazebo_ros)/launch/empty_world.launch">
+    <arg name="paused" value="$(arg paused)"/>
+    <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="headless" value="$(arg headless)"/>
+    <arg name="debug" value="$(arg debug)"/>
+    <arg name="world_name" value="$(arg world_name)"/>
+    <arg name="time_step" value="$(arg time_step)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="use_clock_frequency" value="$(eval float(pub_clock_frequency) > 0)"/>
+    <arg name="pub_clock_frequency" value="$(arg pub_clock_frequency)"/>
+    <arg name="verbose" value="$(arg verbose)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="server_required" value="$(arg server_required)"/>
+  </include>
 </launch>

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- Load Gurdy's controllers into a running simulation, as the course's gurdy_control.launch:
-     parameters from config/gurdy_control.yaml (+ one file per variant), a spawner that starts
-     every controller those files define, robot_state_publisher on /gurdy/joint_states. -->
+     parameters from config/gurdy_control.yaml (+ one file per variant), controller_manager's
+     spawner starting every controller those files define (its config option, this workspace's
+     addition), robot_state_publisher on /gurdy/joint_states. -->
 <launch>
   <arg name="namespace" default="gurdy" doc="robot namespace (the gazebo_ros_control robotNamespace)"/>
   <arg name="control_config" default="$(find my_gurdy_description)/config/gurdy_control.yaml"
@@ -19,17 +20,17 @@
   <rosparam file="$(arg _cfg)/camera_arm.yaml" command="load" if="$(arg camera_arm)"/>
   <rosparam file="$(arg _cfg)/prismatic_feet.yaml" command="load" if="$(arg prismatic_feet)"/>
 
-  <node name="controller_spawner" pkg="my_gurdy_description" type="spawner" respawn="false"
+  <node name="controller_spawner" pkg="controller_manager" type="spawner" respawn="false"
         output="screen" ns="/$(arg namespace)"
         args="--timeout $(arg spawner_timeout) --config $(arg control_config) $(arg controllers)"/>
   <!-- one more spawner per variant: every controller its file defines -->
-  <node if="$(arg yaw_joints)" name="yaw_joints_spawner" pkg="my_gurdy_description" type="spawner"
+  <node if="$(arg yaw_joints)" name="yaw_joints_spawner" pkg="controller_manager" type="spawner"
         output="screen" ns="/$(arg namespace)"
         args="--timeout $(arg spawner_timeout) --config $(arg _cfg)/yaw_joints.yaml"/>
-  <node if="$(arg camera_arm)" name="camera_arm_spawner" pkg="my_gurdy_description" type="spawner"
+  <node if="$(arg camera_arm)" name="camera_arm_spawner" pkg="controller_manager" type="spawner"
         output="screen" ns="/$(arg namespace)"
         args="--timeout $(arg spawner_timeout) --config $(arg _cfg)/camera_arm.yaml"/>
-  <node if="$(arg prismatic_feet)" name="prismatic_feet_spawner" pkg="my_gurdy_description" type="spawner"
+  <node if="$(arg prismatic_feet)" name="prismatic_feet_spawner" pkg="controller_manager" type="spawner"
         output="screen" ns="/$(arg namespace)"
         args="--timeout $(arg spawner_timeout) --config $(arg _cfg)/prismatic_feet.yaml"/>
 

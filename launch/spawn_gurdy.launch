@@ -1,12 +1,14 @@
 <?xml version="1.0"?>
-<!-- Spawn Gurdy with its controllers: (world unless told not to), robot_description from the xacro,
-     FIRST spawn the robot, THEN load the controllers (gurdy_control.launch). -->
+<!-- Spawn Gurdy with its controllers: (world unless told not to: gazebo_ros's empty_world.launch),
+     robot_description from the xacro, FIRST spawn the robot (gazebo_ros spawn_model), THEN load
+     the controllers (gurdy_control.launch: controller_manager's spawner). -->
 <launch>
   <arg name="start_world" default="true" doc="start the simulation server; false when one already runs (course flow)"/>
   <arg name="paused" default="false" doc="start the world paused (passed to empty_world.launch)"/>
   <arg name="gui" default="false" doc="pybullet GUI window (passed to empty_world.launch)"/>
   <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible (passed to empty_world.launch)"/>
   <arg name="time_step" default="0.001" doc="physics step in s (passed to empty_world.launch)"/>
+  <arg name="world_name" default="worlds/empty.world" doc="world file (passed to empty_world.launch)"/>
   <arg name="model" default="$(find my_gurdy_description)/urdf/gurdy.urdf.xacro" doc="robot description (.xacro or .urdf)"/>
   <arg name="robot_name" default="gurdy" doc="model name in the simulation"/>
   <arg name="namespace" default="gurdy" doc="robot namespace for controllers and sensors"/>
@@ -21,9 +23,10 @@
   <arg name="prismatic_feet" default="false" doc="variant: prismatic feet (xacro arg and its controllers)"/>
   <arg name="xacro_args" default="" doc="xacro model: further xacro arguments (name:=value ...), e.g. jump:=true (gurdy_jump.launch)"/>
 
-  <include file="$(find my_gurdy_description)/launch/empty_world.launch" if="$(arg start_world)">
+  <include file="$(find gazebo_ros)/launch/empty_world.launch" if="$(arg start_world)">
     <arg name="paused" value="$(arg paused)"/>
     <arg name="gui" value="$(arg gui)"/>
+    <arg name="world_name" value="$(arg world_name)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="time_step" value="$(arg time_step)"/>
   </include>
@@ -38,7 +41,7 @@
   </include>
 
   <!-- first: spawn the robot -->
-  <node name="spawn_$(arg robot_name)" pkg="my_gurdy_description" type="spawn_model" output="screen"
+  <node name="spawn_$(arg robot_name)" pkg="gazebo_ros" type="spawn_model" output="screen"
         args="-urdf -param robot_description -model $(arg robot_name) -robot_namespace /$(arg namespace)
               -x $(arg x) -y $(arg y) -z $(arg z) -Y $(arg yaw)"/>
 

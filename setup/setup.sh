@@ -39,24 +39,28 @@ if [[ "$(cat "$STAMPS/requirements" 2>/dev/null)" != "$req_sum" ]]; then
   echo "$req_sum" >"$STAMPS/requirements"
 fi
 
-# 3. The catkin workspace: this package and our message packages linked into src/.
+# 3. The catkin workspace: this package, our message packages (msgs/) and the Gazebo / ros_control
+#    command-line packages (compat/: gazebo_ros, controller_manager) linked into src/.
 WS="$BUILD/.ws"
 mkdir -p "$WS/src"
 # The package folder in src/ is a real folder of links to the repository's entries, all but
-# build/ and .git: no link leads back into build/, so rosrun's and roslaunch's searches never loop.
+# build/ and .git (no link leads back into build/, so rosrun's and roslaunch's searches never loop)
+# and compat/ (its packages are linked beside it: rosrun and roslaunch would otherwise find their
+# spawn_model and empty_world.launch inside my_gurdy_description too).
 PKG="$WS/src/my_gurdy_description"
 [[ -L "$PKG" ]] && rm -f "$PKG"
 mkdir -p "$PKG"
 for entry in "$ROOT"/* "$ROOT"/.[!.]*; do
   name=$(basename "$entry")
-  [[ -e "$entry" && "$name" != build && "$name" != .git ]] && ln -sfn "$entry" "$PKG/$name"
+  [[ -e "$entry" && "$name" != build && "$name" != .git && "$name" != compat ]] && ln -sfn "$entry" "$PKG/$name"
 done
 find "$PKG" -maxdepth 1 -xtype l -delete  # entries removed from the repository
-for pkg in "$ROOT"/msgs/*/; do
+rm -f "$PKG/compat"
+for pkg in "$ROOT"/msgs/*/ "$ROOT"/compat/*/; do
   [[ -f "$pkg/package.xml" ]] && ln -sfn "${pkg%/}" "$WS/src/$(basename "$pkg")"
 done
 export PATH="$VENV/bin:$PATH"
-src_sum=$( (cd "$ROOT" && cat package.xml CMakeLists.txt setup.py msgs/*/package.xml msgs/*/CMakeLists.txt msgs/*/*/*.msg msgs/*/*/*.srv msgs/*/*/*.cfg msgs/*/*/*.action cfg/*.cfg 2>/dev/null; ls scripts msgs) | sha256sum | cut -d' ' -f1)
+src_sum=$( (cd "$ROOT" && cat package.xml CMakeLists.txt setup.py msgs/*/package.xml msgs/*/CMakeLists.txt msgs/*/*/*.msg msgs/*/*/*.srv msgs/*/*/*.cfg msgs/*/*/*.action cfg/*.cfg compat/*/package.xml compat/*/CMakeLists.txt 2>/dev/null; ls scripts msgs compat compat/*/scripts) | sha256sum | cut -d' ' -f1)
 if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/setup.bash" ]]; then
   say "catkin_make in build/.ws"
   (cd "$WS" && catkin_make -DPYTHON_EXECUTABLE="$VENV/bin/python3" -DCATKIN_ENABLE_TESTING=ON >"$BUILD/.catkin_make.log" 2>&1) \

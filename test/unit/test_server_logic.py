@@ -6,7 +6,7 @@ import pytest
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gazebo.pacing import Pacer, Throttle
-from my_gurdy_description.gazebo.spawn_model import parse_args
+from my_gurdy_description.gazebo.spawn_model import parse_args, read_model_xml
 
 
 class FakeClock:
@@ -90,13 +90,16 @@ def test_spawn_model_command_line():
     assert (a.urdf, a.param, a.model, a.z, a.Y, a.unpause, a.b) == (True, 'robot_description', 'gurdy', 0.2, 1.5, True, True)
     assert a.joints == [('head_upperlegM1_joint', -0.5), ('upperlegM1_lowerlegM1_joint', 0.3)]
     assert a.gazebo_namespace == '/gazebo'
+    a = parse_args('-sdf -database table -model t'.split())
+    assert (a.sdf, a.database) == (True, 'table')
+    assert '<uri>model://table</uri>' in read_model_xml(a)
 
 
 @pytest.mark.parametrize('argv, message', [
     ('-param robot_description -model g', 'one of the arguments -urdf -sdf is required'),
     ('-urdf -param p', 'the following arguments are required: -model'),
     ('-urdf -file a -param b -model g', 'not allowed with argument'),
-    ('-sdf -file a -model g', '-sdf is not supported'),
+    ('-urdf -database box -model g', '-database needs -sdf'),
     ('-urdf -file a -model g -J j nope', 'position is not a number'),
 ])
 def test_spawn_model_bad_command_lines(argv, message):

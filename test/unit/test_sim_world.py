@@ -43,13 +43,13 @@ def test_bad_time_step():
 
 def test_spawn_delete_and_errors(world):
     robot = world.spawn('gurdy', GURDY, pose=SPAWN)
-    assert list(world.models) == ['gurdy'] and world.model('gurdy') is robot
+    assert list(world.models) == ['ground_plane', 'gurdy'] and world.model('gurdy') is robot
     with pytest.raises(GurdyError, match="^model name 'gurdy' already exists$"):
         world.spawn('gurdy', GURDY)
     with pytest.raises(GurdyError, match="^model 'nope' does not exist$"):
         world.delete('nope')
     world.delete('gurdy')
-    assert list(world.models) == []
+    assert list(world.models) == ['ground_plane']
     with pytest.raises(GurdyError, match="^model 'gurdy' does not exist$"):
         world.delete('gurdy')
     world.spawn('gurdy', GURDY, pose=SPAWN)        # the name is free again
@@ -60,7 +60,7 @@ def test_bad_urdf_leaves_the_world_unchanged(world):
         world.spawn('x', '<robot')
     with pytest.raises(GurdyError, match="has no joint 'nojoint'"):
         world.spawn('y', GURDY, joint_positions={'nojoint': 1.0})
-    assert list(world.models) == []
+    assert list(world.models) == ['ground_plane']
     assert p.getNumBodies(physicsClientId=world.client) == 1        # the ground only
 
 
@@ -131,7 +131,7 @@ def test_reset_world_keeps_time(world):
 def test_several_robots_with_their_namespaces(world):
     a = world.spawn('a', GURDY, pose=((0, 0, 0.2), (0, 0, 0)))
     b = world.spawn('b', GURDY, namespace='/second', pose=((1, 0, 0.2), (0, 0, 0)))
-    assert list(world.models) == ['a', 'b']
+    assert list(world.models) == ['ground_plane', 'a', 'b']
     assert a.namespace == '/gurdy' and b.namespace == '/second'
     assert b.gazebo.imus[0].robot_namespace == '/second'
     for _ in range(100):

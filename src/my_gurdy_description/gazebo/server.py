@@ -6,10 +6,12 @@ ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
             ~set_model_configuration (SetModelConfiguration)   ~get_world_properties
             ~reset_simulation ~reset_world ~pause_physics ~unpause_physics (std_srvs/Empty)
   Topics    /clock (rosgraph_msgs/Clock)   ~model_states (gazebo_msgs/ModelStates)
-  Params    ~time_step (0.001)  ~real_time_factor (1.0; 0 = as fast as possible)  ~paused (false)
-            ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
+  Params    ~world_name (worlds/empty.world: its physics and models, see gazebo/worlds.py)
+            ~time_step, ~real_time_factor (0 = as fast as possible): override the world's
+            ~paused (false)  ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
   Sets      /use_sim_time true (unless already set false).
-Per spawned model, its <gazebo> plugins get their own ROS interfaces (see gazebo/plugins.py).
+The rest of gazebo_ros' API is gazebo/api.py's. Per spawned model, its <gazebo> plugins get
+their own ROS interfaces (see gazebo/plugins.py).
 
 Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
 the services answer. Services and the stepping loop share one lock, so a service sees a whole step.
@@ -31,6 +33,8 @@ from ..ros_util import sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from .pacing import Pacer, Throttle
+from . import worlds
+from .api import GazeboApi
 
 
 # /clock is due every step (or at pub_clock_frequency), but is sent at most once per this much
@@ -45,30 +49,38 @@ class GazeboServer:
     """The /gazebo services and topics; see the module docstring for the ROS API."""
 
     def __init__(self):
-        self.time_step = float(rospy.get_param('~time_step', 0.001))
-        self.real_time_factor = float(rospy.get_param('~real_time_factor', 1.0))
+        spec = worlds.load_spec(rospy.get_param('~world_name', 'worlds/empty.world'))
+        self.time_step = float(rospy.get_param('~time_step', spec.time_step))
+        self.real_time_factor = float(rospy.get_param('~real_time_factor', spec.real_time_factor))
         self.paused = bool(rospy.get_param('~paused', False))
         self.verbose = bool(rospy.get_param('~verbose', False))
         if self.time_step <= 0 or self.real_time_factor < 0:
             raise GurdyError('time_step must be > 0 and real_time_factor >= 0')
         if rospy.get_param('/use_sim_time', None) is None:
             rospy.set_param('/use_sim_time', True)
-        self.world = World(time_step=self.time_step, gui=bool(rospy.get_param('~gui', False)))
+        self.world = World(time_step=self.time_step, gravity=spec.gravity, ground=False,
+                           solver_iterations=spec.ode['sor_pgs_iters'],
+                           gui=bool(rospy.get_param('~gui', False)))
         self.sim = Simulation(self.world)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
         self.closed = False
         self.clock_pub = sim_publisher('/clock', Clock)
         self.states_pub = sim_publisher('~model_states', gmsg.ModelStates)
-        clock_hz = float(rospy.get_param('~pub_clock_frequency', 0))
-        self.clock_throttle = Throttle(clock_hz, self.time_step)
+        self.clock_throttle_hz = float(rospy.get_param('~pub_clock_frequency', 0))
+        self.clock_throttle = Throttle(self.clock_throttle_hz, self.time_step)
         self.states_throttle = Throttle(0, self.time_step)
         self._clock_msg = Clock()
         self._clock_wall = 0.0
+        self.refresh_pacing()
+        self._advertise()
+        self.api = GazeboApi(self, spec)
+        self._publish_clock(force=True)
+
+    def refresh_pacing(self):
+        """After a change of time_step or real_time_factor (the loop picks them up)."""
         self._clock_wall_period = CLOCK_WALL_PERIOD['fast' if self.real_time_factor == 0
                                                     else 'real_time']
-        self._advertise()
-        self._publish_clock(force=True)
 
     # ---- services ---------------------------------------------------------------------------
     def _advertise(self):
@@ -261,7 +273,7 @@ class GazeboServer:
         if force or (self.clock_throttle.due(self.world.steps)
                      and time.perf_counter() - self._clock_wall >= self._clock_wall_period):
             self._clock_wall = time.perf_counter()
-            self._clock_msg.clock = rospy.Time(*divmod_ns(self.world.steps, self.time_step))
+            self._clock_msg.clock = rospy.Time(*divmod(self.world.time_ns, 1000000000))
             self.clock_pub.publish(self._clock_msg)
 
     def _publish_model_states(self):
@@ -279,13 +291,17 @@ class GazeboServer:
         self.sim.step(n)
         self._publish_clock()
         self._publish_model_states()
+        self.api.after_step()
 
     def spin(self):
         """Step until shutdown: paced to real_time_factor, or (0) as fast as possible in
         batches of FAST_BATCH steps per lock hold (services wait at most one batch)."""
-        pacer = Pacer(self.time_step, self.real_time_factor)
-        batch = FAST_BATCH if self.real_time_factor == 0 else 1
+        pacing = None
         while not rospy.is_shutdown():
+            if pacing != (self.time_step, self.real_time_factor):   # set_physics_properties
+                pacing = (self.time_step, self.real_time_factor)
+                pacer = Pacer(*pacing)
+                batch = FAST_BATCH if self.real_time_factor == 0 else 1
             with self.lock:
                 if self.closed:
                     break
@@ -313,15 +329,10 @@ class GazeboServer:
     def close(self):
         with self.lock:
             self.closed = True
+            self.api.shutdown()
             for name in list(self.world.models):
                 self._remove(name)
             self.world.close()
-
-
-def divmod_ns(steps, time_step):
-    """(secs, nsecs) of steps * time_step, exact for step sizes that are whole nanoseconds."""
-    ns = steps * int(round(time_step * 1e9))
-    return divmod(ns, 1000000000)
 
 
 class RosLogHandler(logging.Handler):
@@ -339,6 +350,11 @@ class RosLogHandler(logging.Handler):
 
 def main():
     rospy.init_node('gazebo')
+    return serve()
+
+
+def serve():
+    """The server in this (initialised) node until shutdown; exit code."""
     package_log = logging.getLogger('my_gurdy_description')
     package_log.addHandler(RosLogHandler())
     package_log.setLevel(logging.INFO)

@@ -1,8 +1,11 @@
 """gazebo_ros's spawn_model, command line for command line, against our /gazebo services.
 
-    spawn_model -urdf (-file F | -param P | -stdin) -model NAME [-x X -y Y -z Z -R R -P P -Y Y]
-                [-J JOINT POS ...] [-unpause] [-wait MODEL] [-robot_namespace NS]
-                [-reference_frame FRAME] [-gazebo_namespace /gazebo] [-b]
+    spawn_model (-urdf | -sdf) (-file F | -param P | -stdin | -database NAME) -model NAME
+                [-x X -y Y -z Z -R R -P P -Y Y] [-J JOINT POS ...] [-unpause] [-wait MODEL]
+                [-robot_namespace NS] [-reference_frame FRAME] [-gazebo_namespace /gazebo] [-b]
+
+-urdf calls spawn_urdf_model, -sdf spawn_sdf_model (-database NAME sends an <include> of
+model://NAME, found in GAZEBO_MODEL_PATH, as upstream).
 
 Exit code 0 on success, 1 on failure (one clear line on stderr).
 """
@@ -24,12 +27,12 @@ def build_parser():
                 description='Spawn a model into the simulation (gazebo_ros spawn_model command line).')
     fmt = p.add_mutually_exclusive_group(required=True)
     fmt.add_argument('-urdf', action='store_true', help='the model is URDF')
-    fmt.add_argument('-sdf', action='store_true', help='the model is SDF (not supported here)')
+    fmt.add_argument('-sdf', action='store_true', help='the model is SDF')
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument('-file', metavar='FILE', help='read the model from a file')
     src.add_argument('-param', metavar='PARAM', help='read the model from a ROS parameter')
     src.add_argument('-stdin', action='store_true', help='read the model from standard input')
-    src.add_argument('-database', metavar='NAME', help='Gazebo model database (not supported here)')
+    src.add_argument('-database', metavar='NAME', help='a model of GAZEBO_MODEL_PATH (with -sdf)')
     p.add_argument('-model', required=True, metavar='NAME', help='name of the model to spawn')
     for axis in ('x', 'y', 'z', 'R', 'P', 'Y'):
         p.add_argument('-' + axis, type=float, default=0.0, metavar='V', help='initial %s' % axis)
@@ -46,10 +49,8 @@ def build_parser():
 
 def parse_args(argv):
     args = build_parser().parse_args(argv)
-    if args.sdf:
-        raise GurdyError('-sdf is not supported by this simulator (use -urdf)')
-    if args.database:
-        raise GurdyError('-database is not supported by this simulator (use -file or -param)')
+    if args.database and not args.sdf:
+        raise GurdyError('-database needs -sdf')
     joints = []
     for name, value in args.J:
         try:
@@ -71,11 +72,15 @@ def read_model_xml(args):
         if not rospy.has_param(args.param):
             raise GurdyError("parameter '%s' does not exist" % args.param)
         return rospy.get_param(args.param)
+    if args.database:
+        return ('<?xml version="1.0" ?><sdf version="1.6"><world name="default"><include>'
+                '<uri>model://%s</uri></include></world></sdf>' % args.database)
     return sys.stdin.read()
 
 
 class ModelSpawner:
-    """Calls <gazebo_namespace>/{spawn_urdf_model, set_model_configuration, unpause_physics, delete_model}."""
+    """Calls <gazebo_namespace>/{spawn_urdf_model or spawn_sdf_model, set_model_configuration,
+    unpause_physics, delete_model}."""
 
     def __init__(self, args):
         self.args = args
@@ -104,8 +109,10 @@ class ModelSpawner:
         pose.position.x, pose.position.y, pose.position.z = a.x, a.y, a.z
         q = quaternion_from_rpy(a.R, a.P, a.Y)
         pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
-        rospy.loginfo('Loading model XML from %s', a.file or a.param or 'stdin')
-        resp = self._proxy('spawn_urdf_model', SpawnModel)(
+        rospy.loginfo('Loading model XML from %s', a.file or a.param or
+                      ('ros database' if a.database else 'stdin'))
+        service = 'spawn_sdf_model' if a.sdf else 'spawn_urdf_model'
+        resp = self._proxy(service, SpawnModel)(
             a.model, xml, a.robot_namespace, pose, a.reference_frame)
         if not resp.success:
             raise GurdyError(resp.status_message)

@@ -189,11 +189,13 @@ class Robot:
     Attributes: name, namespace (gazebo_ros_control robotNamespace), parsed (ParsedUrdf),
     gazebo (GazeboTags), joints (name -> JointData, URDF order), hw (PybulletHW), body_id,
     client, link_index (link name -> pybullet index, -1 = root), spawn_pose, spawn_joints,
-    warnings.
+    warnings, static (the root link fixed in the world, as an SDF <static> model).
     """
 
-    def __init__(self, world, name, parsed, spawn_pose, spawn_joints, namespace=None):
+    def __init__(self, world, name, parsed, spawn_pose, spawn_joints, namespace=None,
+                 static=False):
         self.world = world
+        self.static = bool(static)
         self.client = world.client
         self.name = name
         self.parsed = parsed
@@ -229,7 +231,7 @@ class Robot:
         with written(self.parsed) as path:
             try:
                 body = p.loadURDF(path, self.spawn_pose[0], self.spawn_pose[1], flags=flags,
-                                  physicsClientId=self.client)
+                                  useFixedBase=self.static, physicsClientId=self.client)
             except p.error as e:
                 raise GurdyError("model '%s': pybullet cannot load the URDF: %s"
                                  % (self.name, e)) from None

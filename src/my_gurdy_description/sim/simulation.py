@@ -136,9 +136,10 @@ class Simulation:
         """Run n lockstep iterations (read -> control -> write -> physics -> sensors)."""
         world = self.world
         dt = world.time_step
+        t0, k0 = world.time_base
         for _ in range(n):
             k = world.steps
-            t = k * dt
+            t = t0 + (k - k0) * dt
             for entry in self._entry_list:
                 controls = entry.controls
                 if controls:
@@ -157,10 +158,23 @@ class Simulation:
                 for hook in self._sensors:
                     if k >= hook.next_step:
                         hook.next_step += hook.every
+                        ts = t0 + (k - k0) * dt
                         reading = hook.sensor.update(
-                            k * dt, hook.robot.imu_body_state(hook.sensor.body_name))
+                            ts, hook.robot.imu_body_state(hook.sensor.body_name))
                         if hook.fn is not None:
-                            hook.fn(k * dt, reading)
+                            hook.fn(ts, reading)
+
+    def set_time_step(self, time_step):
+        """A new physics step (World.set_time_step): a hook that ran every step still does (as
+        gazebo_ros_control with the default control period), the others keep their period in
+        sim time (rounded to whole new steps, at least one); each hook is due at once."""
+        self.world.set_time_step(time_step)
+        hooks = [h for e in self._entry_list for h in e.controls] + self._sensors
+        for hook in hooks:
+            if hook.every > 1:
+                hook.every = max(1, int(round(hook.period / time_step)))
+            hook.period = hook.every * time_step
+            hook.next_step = self.world.steps + (1 if hook.sensor is not None else 0)
 
     def run(self, seconds):
         """Step for `seconds` of sim time (rounded to whole steps)."""

@@ -16,6 +16,7 @@ from collections import OrderedDict
 import pybullet as p
 
 from ..errors import GurdyError
+from .ground import GROUND_NAME, GroundPlane
 from .params import sim_params
 from .robot import Robot
 from .urdf_loader import parse_urdf
@@ -23,25 +24,17 @@ from .urdf_loader import parse_urdf
 LOG = logging.getLogger(__name__)
 
 
-def _ground_visual():
-    try:
-        import pybullet_data
-    except ImportError:
-        return None
-    path = os.path.join(pybullet_data.getDataPath(), 'plane100.obj')
-    return path if os.path.exists(path) else None
-
-
 class World:
     """A Gazebo-like world over one pybullet client (DIRECT unless gui=True and a display exists).
 
     time_step (s), gravity (m/s^2) and solver_iterations default to config/sim.yaml's physics
-    section. `models` is an ordered dict name -> Robot; `steps` counts physics steps and
-    `time` = steps * time_step.
+    section. `models` is an ordered dict name -> Robot (the ground plane `ground_plane` first,
+    unless ground=False); `steps` counts physics steps and `time` = steps * time_step (from the
+    last time-step change on: see set_time_step).
     """
 
     def __init__(self, time_step=None, gravity=None, gui=False, solver_iterations=None,
-                 params=None):
+                 params=None, ground=True):
         self.params = params or sim_params()
         phys = self.params['physics']
         self.time_step = float(phys['time_step'] if time_step is None else time_step)
@@ -60,8 +53,11 @@ class World:
             raise GurdyError('cannot connect to pybullet')
         self.models = OrderedDict()
         self.steps = 0
+        self.time_base = (0.0, 0)        # (time, steps) at the last time-step change
         self._listeners = []
         self._setup()
+        if ground:
+            self.add_ground()
 
     # ------------------------------------------------------------------------------- setup
     def _setup(self):
@@ -76,22 +72,27 @@ class World:
             physicsClientId=cid)
         if self.gui:
             p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=cid)
-        self.ground_id = self._make_ground()
 
-    def _make_ground(self):
-        """Gazebo's ground_plane: an infinite plane at z = 0 with friction 1 (so pybullet's
-        product of frictions equals each link's min(link mu, ground mu), see config/sim.yaml)
-        and the ground's kp/kd."""
-        cid, g = self.client, self.params['ground']
-        shape = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
-        visual, mesh = -1, _ground_visual()
-        if mesh:
-            visual = p.createVisualShape(p.GEOM_MESH, fileName=mesh, physicsClientId=cid)
-        body = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=shape,
-                                 baseVisualShapeIndex=visual, physicsClientId=cid)
-        p.changeDynamics(body, -1, lateralFriction=1.0, restitution=g['restitution'],
-                         contactStiffness=g['kp'], contactDamping=g['kd'], physicsClientId=cid)
-        return body
+    def add_ground(self, name=GROUND_NAME, pose=None, normal=(0.0, 0.0, 1.0), mu=None, mu2=None):
+        """Add Gazebo's ground plane as model `name` (see sim/ground.py); mu / mu2 (default
+        config/sim.yaml's) become the ground friction every robot link spawned later meets."""
+        if name in self.models:
+            raise GurdyError("model name '%s' already exists" % name)
+        g = self.params['ground']
+        if mu is not None:
+            g['mu'] = float(mu)
+        if mu2 is not None:
+            g['mu2'] = float(mu2)
+        ground = GroundPlane(self, name, pose, normal)
+        self.models[name] = ground
+        self._emit('spawn', ground)
+        return ground
+
+    @property
+    def ground_id(self):
+        """pybullet body of the first ground plane (None without one)."""
+        ground = next((m for m in self.models.values() if isinstance(m, GroundPlane)), None)
+        return None if ground is None else ground.body_id
 
     # ------------------------------------------------------------------------------ events
     def subscribe(self, fn):
@@ -109,19 +110,53 @@ class World:
     # ------------------------------------------------------------------------------ models
     @property
     def time(self):
-        """Simulation time (s) = steps * time_step."""
-        return self.steps * self.time_step
+        """Simulation time (s) = steps * time_step (counted from the last time-step change)."""
+        t0, k0 = self.time_base
+        return t0 + (self.steps - k0) * self.time_step
 
-    def spawn(self, name, urdf_xml, namespace=None, pose=None, joint_positions=None) -> Robot:
+    @property
+    def time_ns(self):
+        """Simulation time in integer nanoseconds (exact for steps of whole nanoseconds)."""
+        t0, k0 = self.time_base
+        return int(round(t0 * 1e9)) + (self.steps - k0) * int(round(self.time_step * 1e9))
+
+    def set_time_step(self, time_step):
+        """A new physics step from now on (time stays continuous). Callers rescale their
+        schedules (Simulation.set_time_step)."""
+        time_step = float(time_step)
+        if not (time_step > 0 and math.isfinite(time_step)):
+            raise GurdyError('time_step must be > 0, got %r' % (time_step,))
+        self.time_base = (self.time, self.steps)
+        self.time_step = time_step
+        p.setPhysicsEngineParameter(fixedTimeStep=time_step, physicsClientId=self.client)
+
+    def set_gravity(self, gravity):
+        gravity = tuple(float(g) for g in gravity)
+        if len(gravity) != 3 or not all(math.isfinite(g) for g in gravity):
+            raise GurdyError('gravity must be 3 finite numbers, got %r' % (gravity,))
+        self.gravity = gravity
+        p.setGravity(*gravity, physicsClientId=self.client)
+
+    def set_solver_iterations(self, iterations):
+        iterations = int(iterations)
+        if iterations < 1:
+            raise GurdyError('solver iterations must be >= 1, got %d' % iterations)
+        self.solver_iterations = iterations
+        p.setPhysicsEngineParameter(numSolverIterations=iterations, physicsClientId=self.client)
+
+    def spawn(self, name, urdf_xml, namespace=None, pose=None, joint_positions=None,
+              static=False) -> Robot:
         """Load a URDF as model `name` at pose (xyz, rpy or quaternion xyzw) with initial joint
         positions; `namespace` overrides every plugin's robotNamespace (spawn_model
-        -robot_namespace). GurdyError on a duplicate name or a bad URDF."""
+        -robot_namespace); static: the root link is fixed in the world (SDF <static>).
+        GurdyError on a duplicate name or a bad URDF."""
         if not name:
             raise GurdyError('model name is empty')
         if name in self.models:
             raise GurdyError("model name '%s' already exists" % name)
         parsed = parse_urdf(urdf_xml, model_name=name, robot_namespace=namespace)
-        robot = Robot(self, name, parsed, pose, dict(joint_positions or {}), namespace)
+        robot = Robot(self, name, parsed, pose, dict(joint_positions or {}), namespace,
+                      static=static)
         for message in robot.warnings:
             LOG.warning("model '%s': %s", name, message)
         self.models[name] = robot
@@ -157,6 +192,7 @@ class World:
             robot.load()
             robot.reset_to_spawn()
         self.steps = 0
+        self.time_base = (0.0, 0)
         self._emit('reset_simulation')
 
     def reset_world(self):

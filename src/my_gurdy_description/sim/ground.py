@@ -1,0 +1,63 @@
+"""Gazebo's ground_plane model: a static infinite plane, one link `link` with a collision
+`collision`, as model://ground_plane (or a world's inline plane model) gives it.
+
+It is a model of the World like any robot (listed, posed, deletable, rebuilt on
+reset_simulation), with the contact values of config/sim.yaml's `ground` section: friction 1 in
+pybullet (each robot link takes min(link mu, ground mu), ODE's rule; see config/sim.yaml), the
+plane's kp / kd and restitution.
+"""
+import os
+
+import pybullet as p
+
+from .robot import IDENTITY_Q, ZERO3, Robot
+from .urdf_loader import parse_urdf
+
+GROUND_NAME = 'ground_plane'
+LINK, COLLISION = 'link', 'collision'
+
+
+def _ground_visual():
+    try:
+        import pybullet_data
+    except ImportError:
+        return None
+    path = os.path.join(pybullet_data.getDataPath(), 'plane100.obj')
+    return path if os.path.exists(path) else None
+
+
+class GroundPlane(Robot):
+    """A static plane through the pose's origin, normal `normal` in the model frame."""
+
+    def __init__(self, world, name=GROUND_NAME, pose=None, normal=(0.0, 0.0, 1.0)):
+        self.normal = tuple(float(v) for v in normal)
+        parsed = parse_urdf('<robot name="%s"><link name="%s"/></robot>' % (name, LINK))
+        super().__init__(world, name, parsed, pose, {}, static=True)
+
+    def load(self):
+        cid, g = self.client, self.world.params['ground']
+        shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=self.normal, physicsClientId=cid)
+        visual, mesh = -1, _ground_visual()
+        if mesh and self.normal == (0.0, 0.0, 1.0):
+            visual = p.createVisualShape(p.GEOM_MESH, fileName=mesh, physicsClientId=cid)
+        pos, q = self.spawn_pose
+        body = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=shape,
+                                 baseVisualShapeIndex=visual, basePosition=pos,
+                                 baseOrientation=q, physicsClientId=cid)
+        p.changeDynamics(body, -1, lateralFriction=1.0, restitution=g['restitution'],
+                         contactStiffness=g['kp'], contactDamping=g['kd'], physicsClientId=cid)
+        self.body_id = body
+        self.link_index = {LINK: -1}
+        self.joint_index = {}
+        self.moving_joints = []
+        self._inertial_pos, self._inertial_q = ZERO3, IDENTITY_Q
+        self._inertial_identity = True
+        if hasattr(self, 'hw'):
+            self.hw.bind()
+
+    @property
+    def total_mass(self):
+        return 0.0
+
+    def collision_names(self, link):
+        return [COLLISION]
