@@ -6,7 +6,10 @@ whose time t (the time the step reaches, as Gazebo's update sees it) satisfies t
 (t <= start + duration or duration < 0) it applies; once t > start + duration (duration >= 0)
 it is dropped. Negative durations run until cleared, as the srv files say.
   wrench: a world-frame force at the link's centre of mass and a world-frame torque, SET for that
-          step (Link::SetForce): with several jobs on one link the last queued one wins;
+          step (Link::SetForce): with several jobs on one link the last queued one wins. The
+          centre of mass is that of the link with every link joined to it by fixed joints:
+          Gazebo merges those into one body (Gurdy's base_link and head_link), pybullet keeps
+          them apart;
   effort: Joint::SetForce on axis 0, ADDED to what the joint gets that step (the controllers'
           effort too), each job's value truncated to the joint's effort limit.
 """
@@ -25,6 +28,7 @@ class WrenchJob(NamedTuple):
     torque: tuple
     start_ns: int
     duration_ns: int
+    cluster: tuple = ()          # pybullet indices of the rigid body the link belongs to
 
     @property
     def scoped(self):
@@ -117,13 +121,42 @@ class ForceJobs:
         self.efforts = [j for j in self.efforts if not (j.model is model and expired(j, t_ns))]
 
 
+def rigid_cluster(model, link):
+    """pybullet indices of `link` and every link joined to it through fixed joints (Gazebo's
+    merged body)."""
+    parsed = model.parsed
+    moving = {parsed.joint_children[j] for j in model.joint_index if j in parsed.joint_children}
+    root = link
+    while root in parsed.parents and root not in moving:
+        root = parsed.parents[root]
+    members, todo = [], [root]
+    while todo:
+        current = todo.pop()
+        members.append(current)
+        todo += [c for c, parent in parsed.parents.items() if parent == current
+                 and c not in moving]
+    return tuple(model.link_index[m] for m in members if m in model.link_index)
+
+
+def _centre_of_mass(model, indices):
+    cid, body = model.client, model.body_id
+    total, weighted = 0.0, [0.0, 0.0, 0.0]
+    for index in indices:
+        mass = p.getDynamicsInfo(body, index, physicsClientId=cid)[0]
+        if index == -1:
+            com = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0]
+        else:
+            com = p.getLinkState(body, index, computeForwardKinematics=1,
+                                 physicsClientId=cid)[0]
+        total += mass
+        weighted = [w + mass * c for w, c in zip(weighted, com)]
+    return tuple(w / total for w in weighted) if total > 0 else com
+
+
 def _apply_wrench(model, job):
     index = model.link_index[job.link]
     cid, body = model.client, model.body_id
-    if index == -1:
-        com = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0]
-    else:
-        com = p.getLinkState(body, index, computeForwardKinematics=1, physicsClientId=cid)[0]
+    com = _centre_of_mass(model, job.cluster or (index,))
     if any(job.force):
         p.applyExternalForce(body, index, job.force, com, p.WORLD_FRAME, physicsClientId=cid)
     if any(job.torque):

@@ -13,7 +13,7 @@ from gazebo_msgs import msg as gmsg, srv as gsrv
 from .. import sim_math
 from . import conversions as conv
 from . import entities
-from .forces import EffortJob, ForceJobs, WrenchJob, cross, wrench_in_frame
+from .forces import EffortJob, ForceJobs, WrenchJob, cross, rigid_cluster, wrench_in_frame
 
 NOT_SCOPED = ', did you forget to scope the link by model name?'
 
@@ -86,7 +86,8 @@ class LinkServices:
                          '[%s]:[%f %f %f, %f %f %f]', req.reference_frame, *force, *torque,
                          link.name, *f, *t)
         start = max(req.start_time.to_nsec(), self._now_ns())
-        self.jobs.add(WrenchJob(link.model, link.name, f, t, start, _duration_ns(req.duration)))
+        self.jobs.add(WrenchJob(link.model, link.name, f, t, start, _duration_ns(req.duration),
+                                rigid_cluster(link.model, link.name)))
         self._ensure_hook(link.model)
         return fail(True, '')
 

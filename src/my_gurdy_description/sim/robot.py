@@ -254,7 +254,8 @@ class Robot:
         self._configure_joints()
         self._configure_surfaces(params)
         self._configure_self_collision(self_collide)
-        check_total_mass(self.parsed, self.total_mass)     # tiny masses included: < 0.1 %
+        if not self.static:          # pybullet reports a fixed base as massless
+            check_total_mass(self.parsed, self.total_mass)     # tiny masses included: < 0.1 %
         if hasattr(self, 'hw'):
             self.hw.bind()
 

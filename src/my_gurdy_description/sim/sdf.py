@@ -21,6 +21,7 @@ from lxml import etree
 
 from ..errors import GurdyError
 from ..sim_math import compose_pose, quaternion_from_rpy, rpy_from_quaternion
+from .params import sim_params
 
 IDENTITY = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
 # Gazebo's material scripts users put in SDF most (Gazebo/<Name>), as RGBA.
@@ -97,8 +98,9 @@ class SdfModel:
         planes = [c for c in self.collisions if c.geometry.kind == 'plane']
         return planes[0] if planes else None
 
-    def to_urdf(self):
-        """The URDF text of this model (root link = the model frame)."""
+    def to_urdf(self, contact=None):
+        """The URDF text of this model (root link = the model frame). A dynamic model whose
+        collisions give no kp / kd gets config/sim.yaml's sdf_contact values (see there)."""
         out = ['<robot name=%s>' % quoteattr(self.name), '  <link name=%s>' % quoteattr(self.link)]
         i = self.inertial
         out.append('    <inertial>%s<mass value="%r"/><inertia ixx="%r" ixy="%r" ixz="%r" '
@@ -117,8 +119,13 @@ class SdfModel:
         surface = self.collisions[0] if self.collisions else None
         tags = []
         if surface is not None:
+            values = dict((t, getattr(surface, t)) for t in ('mu', 'mu2', 'kp', 'kd'))
+            if not self.static and values['kp'] is None and values['kd'] is None:
+                contact = contact or sim_params()['sdf_contact']
+                values['kp'] = contact['kp_per_kg'] * self.inertial.mass
+                values['kd'] = contact['kd_per_kg'] * self.inertial.mass
             for tag in ('mu', 'mu2', 'kp', 'kd'):
-                value = getattr(surface, tag)
+                value = values[tag]
                 if value is not None:
                     name = 'mu1' if tag == 'mu' else tag
                     tags.append('<%s>%r</%s>' % (name, value, name))
@@ -357,3 +364,34 @@ def model_from_text(text, name=None, outer=None) -> SdfModel:
     if len(models) != 1:
         raise SdfError('expected one <model> in <sdf>, found %d' % len(models))
     return parse_model(models[0], name=name, outer=outer)
+
+
+def drop_rebounds(heights=(0.5, 1.0), masses=(0.1, 1.0, 10.0), steps=(0.001, 0.002)):
+    """[(time step, mass, height, rebound mm, sink at rest mm)] of a 10 cm box dropped on the
+    ground plane (the figures of config/sim.yaml's sdf_contact)."""
+    from .simulation import Simulation
+    from .world import World
+    rows = []
+    for dt in steps:
+        for mass in masses:
+            for height in heights:
+                model = SdfModel('box', pose=((0.0, 0.0, height), IDENTITY[1]),
+                                 inertial=Inertial(mass, IDENTITY, (mass / 600.0, 0.0, 0.0,
+                                                                    mass / 600.0, 0.0,
+                                                                    mass / 600.0)),
+                                 collisions=[Shape('c', IDENTITY, Geometry('box', (0.1,) * 3))])
+                with World(time_step=dt) as world:
+                    robot = world.spawn('box', model.to_urdf(), pose=model.pose)
+                    sim, zs = Simulation(world), []
+                    for _ in range(int(round(1.5 / dt))):
+                        sim.step()
+                        zs.append(robot.base_pose()[0][2])
+                landed = next(i for i, z in enumerate(zs) if z < 0.05)
+                rows.append((dt, mass, height, 1000 * max(0.0, max(zs[landed:]) - 0.05),
+                             1000 * (0.05 - zs[-1])))
+    return rows
+
+
+if __name__ == '__main__':
+    for row in drop_rebounds():
+        print('step %.3f s, %5.1f kg box from %.1f m: rebound %.2f mm, sink at rest %.3f mm' % row)
