@@ -101,22 +101,26 @@ def reload_libraries(restore):
     return ok
 
 
+EACH = {'load': [load], 'unload': [unload], 'start': [lambda n: switch([n], [])],
+        'stop': [lambda n: switch([], [n])], 'spawn': [load, lambda n: switch([n], [])],
+        'kill': [lambda n: switch([], [n]), unload]}
+ALIASES = {'sp': 'spawn', 'kl': 'kill', 'lc': 'list', 'lt': 'list-types'}
+WHOLE = {'list': lambda names: list_controllers(), 'list-types': lambda names: list_types(),
+         'reload-libraries': lambda names: reload_libraries('--restore' in names)}
+
+
+def verb_of(word):
+    """The verb a command word names (aliases resolved), or None."""
+    verb = ALIASES.get(word, word)
+    return verb if verb in EACH or verb in WHOLE else None
+
+
 def run(verb, names):
-    """True when every operation succeeded; None for an unknown verb."""
-    each = {'load': [load], 'unload': [unload], 'start': [lambda n: switch([n], [])],
-            'stop': [lambda n: switch([], [n])], 'spawn': [load, lambda n: switch([n], [])],
-            'kill': [lambda n: switch([], [n]), unload]}
-    verb = {'sp': 'spawn', 'kl': 'kill', 'lc': 'list', 'lt': 'list-types'}.get(verb, verb)
-    if verb == 'list':
-        return list_controllers()
-    if verb == 'list-types':
-        return list_types()
-    if verb == 'reload-libraries':
-        return reload_libraries('--restore' in names)
-    if verb not in each:
-        return None
+    """True when every operation succeeded."""
+    if verb in WHOLE:
+        return WHOLE[verb](names)
     ok = True
-    for step in each[verb]:           # spawn: load them all, then start each (as upstream)
+    for step in EACH[verb]:           # spawn: load them all, then start each (as upstream)
         for name in names:
             ok = step(name) and ok
     return ok
@@ -124,19 +128,16 @@ def run(verb, names):
 
 def main(argv=None):
     args = rospy.myargv(sys.argv if argv is None else argv)[1:]
-    if not args:
+    verb = verb_of(args[0]) if args else None
+    if verb is None:
         print(USAGE)
-        return 0
+        return 0 if not args else 1
     rospy.init_node('controller_manager', anonymous=True, disable_signals=True)
     try:
-        ok = run(args[0], args[1:])
+        return 0 if run(verb, args[1:]) else 1
     except (rospy.ServiceException, rospy.ROSException) as exc:
         print('controller_manager: error: %s' % exc, file=sys.stderr)
         return 1
-    if ok is None:
-        print(USAGE)
-        return 1
-    return 0 if ok else 1
 
 
 class Unspawner:

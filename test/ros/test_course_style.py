@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""rostest: a launch file in the course's style (gazebo_ros, controller_manager) brings up the
+course's topics; the command lines of gazebo_ros and controller_manager work as upstream's."""
+import os
+import signal
+import subprocess
+import time
+import unittest
+
+import rosgraph
+import rospy
+import rostest
+import tf2_ros
+from controller_manager_msgs import srv as cm
+from gazebo_msgs import srv as gsrv
+from sensor_msgs.msg import JointState
+
+import sim_testing as st
+
+NS = '/gurdy'
+HIP1 = 'head_upperlegM1_joint_position_controller'
+HIP2 = 'head_upperlegM2_joint_position_controller'
+CONTROLLERS = ['joint_state_controller'] + ['%s_position_controller' % j for j in st.JOINTS]
+FIXTURES = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), 'fixtures')
+
+
+def cm_cli(*args):
+    """`rosrun controller_manager controller_manager ARGS` in Gurdy's namespace."""
+    env = dict(os.environ, ROS_NAMESPACE=NS)
+    return subprocess.run(['rosrun', 'controller_manager', 'controller_manager'] + list(args),
+                          capture_output=True, text=True, timeout=60, env=env)
+
+
+def states():
+    lst = st.service(NS + '/controller_manager/list_controllers', cm.ListControllers)
+    return {c.name: c.state for c in lst().controller}
+
+
+def wait_state(name, state):
+    deadline = time.time() + st.WALL_TIMEOUT
+    while states().get(name) != state:
+        if time.time() > deadline:
+            raise AssertionError('%s is %s, wanted %s' % (name, states().get(name), state))
+        time.sleep(0.1)
+
+
+class CourseStyle(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('test_course_style')
+        st.Recorder(NS + '/joint_states', JointState).wait(5)
+        for name in CONTROLLERS:
+            wait_state(name, 'running')
+
+    def test_1_the_course_topics_with_their_types(self):
+        types = dict(rosgraph.Master('/test').getTopicTypes())
+        self.assertEqual(types[NS + '/joint_states'], 'sensor_msgs/JointState')
+        for joint in st.JOINTS:
+            self.assertEqual(types['%s/%s_position_controller/command' % (NS, joint)],
+                             'std_msgs/Float64')
+        self.assertEqual(types['/clock'], 'rosgraph_msgs/Clock')
+        self.assertEqual(types['/tf'], 'tf2_msgs/TFMessage')
+        _, msg = st.joint_positions()
+        self.assertEqual(sorted(msg.name), sorted(st.JOINTS))
+
+    def test_2_a_command_moves_its_joint_and_tf_follows(self):
+        pubs = st.command_publishers(['head_upperlegM1_joint'])
+        start = st.send_paused(pubs, {'head_upperlegM1_joint': -1.0})
+        st.wait_joints_at({'head_upperlegM1_joint': -1.0}, sim_timeout=0.5, start=start)
+        buffer = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buffer)
+        t = buffer.lookup_transform('head_link', 'footM1_link', rospy.Time(0), rospy.Duration(30))
+        self.assertGreater(abs(t.transform.translation.z), 0.02)     # the leg hangs off the head
+        pubs['head_upperlegM1_joint'].publish(0.0)
+
+    def test_3_the_world_is_the_world_file(self):
+        world = st.gazebo('get_world_properties', gsrv.GetWorldProperties)()
+        self.assertEqual(world.model_names, ['ground_plane', 'gurdy'])
+        physics = st.gazebo('get_physics_properties', gsrv.GetPhysicsProperties)()
+        self.assertEqual((physics.time_step, physics.max_update_rate), (0.001, 0.0))
+        light = st.gazebo('get_light_properties', gsrv.GetLightProperties)('sun')
+        self.assertTrue(light.success)
+
+    def test_4_controller_manager_command_line(self):
+        out = cm_cli('list')
+        self.assertEqual(out.returncode, 0, out.stderr)
+        lines = sorted(out.stdout.splitlines())
+        self.assertEqual(len(lines), 7, out.stdout)
+        self.assertIn('%s - hardware_interface::EffortJointInterface ( running )' % HIP1, lines)
+        self.assertIn('joint_state_controller - hardware_interface::JointStateInterface '
+                      '( running )', lines)
+        out = cm_cli('stop', HIP1)
+        self.assertEqual((out.returncode, out.stdout.strip()),
+                         (0, "Stopped ['%s'] successfully" % HIP1))
+        self.assertEqual(states()[HIP1], 'stopped')
+        out = cm_cli('kill', HIP1)            # stopping a stopped one fails (STRICT), then unload
+        self.assertEqual((out.returncode, out.stdout.splitlines()),
+                         (1, ["Error when starting [] and stopping ['%s']" % HIP1,
+                              'Unloaded %s successfully' % HIP1]))
+        self.assertNotIn(HIP1, states())
+        out = cm_cli('spawn', HIP1)
+        self.assertEqual((out.returncode, out.stdout.splitlines()),
+                         (0, ['Loaded %s' % HIP1, "Started ['%s'] successfully" % HIP1]))
+        self.assertEqual(states()[HIP1], 'running')
+
+    def test_5_unspawner_stops_until_killed(self):
+        proc = subprocess.Popen(['rosrun', 'controller_manager', 'unspawner', HIP2,
+                                 '__ns:=' + NS], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True)
+        try:
+            wait_state(HIP2, 'stopped')
+        finally:
+            proc.send_signal(signal.SIGINT)
+            proc.wait(30)
+        wait_state(HIP2, 'running')
+        out = subprocess.run(['rosrun', 'controller_manager', 'unspawner'], capture_output=True,
+                             text=True, timeout=30)
+        self.assertEqual(out.returncode, 1)
+        self.assertIn('Stops a set of controllers until killed.', out.stdout)
+
+    def test_6_spawn_model_sdf(self):
+        base = ['rosrun', 'gazebo_ros', 'spawn_model', '-sdf']
+        out = subprocess.run(base + ['-file', os.path.join(FIXTURES, 'worlds', 'box.sdf'),
+                                     '-model', 'box', '-x', '0.5'],
+                             capture_output=True, text=True, timeout=60)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        props = st.gazebo('get_model_properties', gsrv.GetModelProperties)('box')
+        self.assertEqual((props.body_names, props.geom_names, props.is_static),
+                         (['link'], ['collision'], False))
+        out = subprocess.run(base + ['-database', 'no_such_model', '-model', 'x'],
+                             capture_output=True, text=True, timeout=60)
+        self.assertEqual(out.returncode, 1)
+        self.assertIn("model 'model://no_such_model' not found", out.stderr)
+        self.assertEqual(len(out.stderr.strip().splitlines()), 1, out.stderr)
+        st.gazebo('delete_model', gsrv.DeleteModel)('box')
+
+
+if __name__ == '__main__':
+    rostest.rosrun('my_gurdy_description', 'course_style', CourseStyle)
