@@ -5,8 +5,6 @@ spawn_sdf_model takes `<sdf><model>` (sim/sdf.py's subset), `<sdf><world><includ
 model:// URI (what `spawn_model -database NAME` sends), `<sdf><light>` (a light named
 model_name), or a URDF `<robot>` (handed to spawn_urdf_model, as upstream accepts both).
 """
-import os
-
 import rospy
 from gazebo_msgs import srv as gsrv
 
@@ -23,20 +21,16 @@ EXISTS = 'SpawnModel: Failure - entity already exists.'
 NO_FRAME = ('SpawnModel: reference reference_frame not found, did you forget to scope the link '
             'by model name?')
 SPAWNED = 'SpawnModel: Successfully spawned entity'
-COMPAT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
-                                       '..', 'compat', 'gazebo_ros'))
 
 
 def world_search_paths():
     """Where relative world names are looked up after GAZEBO_RESOURCE_PATH: the gazebo_ros
-    package found by rospack (its worlds/), and this repository's stand-in."""
-    paths = []
+    package rospack finds (its worlds/: this workspace's stand-in, or a real gazebo_ros)."""
+    import rospkg
     try:
-        import rospkg
-        paths.append(rospkg.RosPack().get_path('gazebo_ros'))
-    except Exception:     # no ROS package path (ROS-free use): the repository's copy only
-        pass
-    return paths + [COMPAT]
+        return [rospkg.RosPack().get_path('gazebo_ros')]
+    except rospkg.ResourceNotFound:
+        return []
 
 
 def load_spec(world_name):
