@@ -6,10 +6,11 @@ import pytest
 from my_gurdy_description.gazebo.forces import (EffortJob, ForceJobs, WrenchJob,
                                                 rigid_cluster, wrench_in_frame)
 from my_gurdy_description.sim import sdf
-from my_gurdy_description.sim.rig import COURSE_FIXTURE
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.world import World
 from my_gurdy_description import sim_math
+
+from repo_paths import COURSE_FIXTURE
 
 MS = 1000000       # ns
 BOX = '''<sdf version="1.6"><model name="box"><link name="link">

@@ -9,9 +9,10 @@ from my_gurdy_description.sim.sdf import SdfError
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.world import World
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-WORLDS = os.path.join(HERE, '..', 'fixtures', 'worlds')
-COMPAT = os.path.join(HERE, '..', '..', 'compat', 'gazebo_ros')
+from repo_paths import FIXTURES, ROOT
+
+WORLDS = os.path.join(FIXTURES, 'worlds')
+COMPAT = os.path.join(ROOT, 'compat', 'gazebo_ros')
 
 
 def fixture(name):
