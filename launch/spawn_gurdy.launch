@@ -6,8 +6,8 @@
   <arg name="start_world" default="true" doc="start the simulation server; false when one already runs (course flow)"/>
   <arg name="paused" default="false" doc="start the world paused (passed to empty_world.launch)"/>
   <arg name="gui" default="false" doc="pybullet GUI window (passed to empty_world.launch)"/>
-  <arg name="real_time_factor" default="1.0" doc="0 = as fast as possible (passed to empty_world.launch)"/>
-  <arg name="time_step" default="0.001" doc="physics step in s (passed to empty_world.launch)"/>
+  <arg name="real_time_factor" default="" doc="0 = as fast as possible; empty = the world file's (1.0) (passed to empty_world.launch)"/>
+  <arg name="time_step" default="" doc="physics step in s; empty = the world file's (0.001) (passed to empty_world.launch)"/>
   <arg name="world_name" default="worlds/empty.world" doc="world file (passed to empty_world.launch)"/>
   <arg name="model" default="$(find my_gurdy_description)/urdf/gurdy.urdf.xacro" doc="robot description (.xacro or .urdf)"/>
   <arg name="robot_name" default="gurdy" doc="model name in the simulation"/>

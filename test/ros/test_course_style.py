@@ -2,8 +2,12 @@
 """rostest: a launch file in the course's style (gazebo_ros, controller_manager) brings up the
 course's topics; the command lines of gazebo_ros and controller_manager work as upstream's."""
 import os
+import re
+import shutil
 import signal
 import subprocess
+import sys
+import tempfile
 import time
 import unittest
 
@@ -134,6 +138,42 @@ class CourseStyle(unittest.TestCase):
         self.assertIn("model 'model://no_such_model' not found", out.stderr)
         self.assertEqual(len(out.stderr.strip().splitlines()), 1, out.stderr)
         st.gazebo('delete_model', gsrv.DeleteModel)('box')
+
+
+    def test_7_a_bag_recorded_with_rosbag_record_draws_the_demo_pictures(self):
+        out = tempfile.mkdtemp(prefix='gurdy_bag_')
+        try:
+            st.gazebo('reset_simulation')()      # on its feet, whatever the tests above did
+            pubs = st.command_publishers(st.JOINTS)
+            bag = os.path.join(out, 'user.bag')
+            record = subprocess.Popen(['rosbag', 'record', '-a', '-O', bag],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
+                                      start_new_session=True)
+            deadline = time.time() + st.WALL_TIMEOUT
+            while any(p.get_num_connections() < 2 for p in pubs.values()):   # + rosbag
+                self.assertLess(time.time(), deadline, 'rosbag record did not subscribe')
+                time.sleep(0.05)
+            st.wait_sim(0.3)
+            for hip, knee in ((-0.6, -0.8), (-0.2, -0.3)):
+                for joint in st.JOINTS:
+                    pubs[joint].publish(hip if joint.startswith('head') else knee)
+                st.wait_sim(1.0)
+            os.killpg(record.pid, signal.SIGINT)
+            record.wait(60)
+            demo = subprocess.run([sys.executable, '-m', 'my_gurdy_description.tools.demo',
+                                   '--from-bag', bag, '--out', out, '--fps', '5', '--size',
+                                   '160x120'], capture_output=True, text=True, timeout=240)
+            self.assertEqual(demo.returncode, 0, demo.stdout + demo.stderr)
+            moves = re.search(r'moves: (\d+) done, (\d+) arrived', demo.stdout)
+            self.assertTrue(moves and int(moves.group(1)) >= 2, demo.stdout)
+            self.assertEqual(moves.group(1), moves.group(2), demo.stdout)   # every move arrived
+            self.assertIn('upright (tilt < 30 deg): 100.0 %', demo.stdout)
+            for name in ('demo_hop.gif', 'demo_still.png', 'demo_joints.png'):
+                self.assertGreater(os.path.getsize(os.path.join(out, name)), 1000, name)
+            for joint in st.JOINTS:
+                pubs[joint].publish(0.0)
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
 
 
 if __name__ == '__main__':

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """`make demo` end to end, short (init + 2 hops, fast, into a temp dir): exit 0, the summary, and
 pictures that show something: a GIF with many distinct frames where Gurdy's orange head is seen
-and moves, a still with the robot in it, a plot with both curves. (The demo starts its own master.)"""
+and moves, a still with the robot in it, a plot with both curves; demo.bag holds the run, and
+--from-bag draws the same pictures from it. (The demo starts its own master.)"""
 import os
 import shutil
 import subprocess
@@ -82,6 +83,34 @@ class DemoPictures(unittest.TestCase):
         still = image_check.load_rgb(self.paths['still'])
         self.assertEqual(still.shape[:2], (480, 640))
         self.assertGreater(hue_mask(still, self.head).mean(), 4 * MIN_ROBOT_SHARE)
+
+    def test_the_bag_holds_the_run(self):
+        import rosbag
+        with rosbag.Bag(self.paths['bag']) as bag:
+            topics = bag.get_type_and_topic_info().topics
+        for topic, kind in (('/clock', 'rosgraph_msgs/Clock'),
+                            ('/gurdy/joint_states', 'sensor_msgs/JointState'),
+                            ('/gurdy/imu/data', 'sensor_msgs/Imu'),
+                            ('/gurdy/odom', 'nav_msgs/Odometry'), ('/tf', 'tf2_msgs/TFMessage'),
+                            ('/gurdy/head_upperlegM1_joint_position_controller/command',
+                             'std_msgs/Float64')):
+            self.assertEqual(topics[topic].msg_type, kind)
+            self.assertGreater(topics[topic].message_count, 0, topic)
+
+    def test_from_bag_draws_the_same_pictures(self):
+        again = tempfile.mkdtemp(prefix='gurdy_demo_again_')
+        try:
+            proc = subprocess.run([sys.executable, '-m', 'my_gurdy_description.tools.demo',
+                                   '--from-bag', self.paths['bag'], '--out', again],
+                                  capture_output=True, text=True, timeout=240)
+            self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+            self.assertIn('moves: 4 done, 4 arrived, 0 not arrived', proc.stdout)
+            for key in ('gif', 'still', 'plot'):
+                with open(self.paths[key], 'rb') as a, open(os.path.join(again, FILES[key]),
+                                                             'rb') as b:
+                    self.assertEqual(a.read(), b.read(), key)
+        finally:
+            shutil.rmtree(again, ignore_errors=True)
 
     def test_plot_has_both_curves(self):
         plot = image_check.load_rgb(self.paths['plot'])

@@ -1,11 +1,9 @@
-"""Recordings and their numbers (ROS-free): adding samples, commanded values, move boundaries, JSON
-files, upright share / upside down / distance / real-time factor, the summary lines and goals."""
-import json
+"""Recordings and their numbers (ROS-free): adding samples, commanded values, move boundaries,
+upright share / upside down / distance / real-time factor, the summary lines and goals."""
 import math
 
 import pytest
 
-from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.record.recording import MoveRecord, Recording
 from my_gurdy_description.record.stats import run_stats
 from my_gurdy_description.sim_math import quaternion_from_rpy
@@ -44,25 +42,6 @@ def test_commanded_is_clamped_to_the_limits_and_move_starts_are_target_changes()
     assert rec.move_starts() == [1.0, 1.5, 2.0]                 # resends are not new moves
     rec.moves = [MoveRecord('a', 1.0, 0.3, True), MoveRecord('b', 1.5, 0.2, True)]
     assert rec.move_at(0.5) is None and rec.move_at(1.6).name == 'b'
-
-
-def test_json_round_trip(tmp_path):
-    rec = recording([0, 5, 10])
-    rec.add_command(10.0, {'hip': -1.55})
-    rec.moves = [MoveRecord('init_upper', 10.0, 0.04, True)]
-    rec.info = {'seed': 3}
-    path = tmp_path / 'r.json'
-    rec.save(str(path))
-    back = Recording.load(str(path))
-    assert back == rec
-
-
-def test_load_refuses_other_files(tmp_path):
-    (tmp_path / 'x.json').write_text(json.dumps({'joint_names': []}))
-    with pytest.raises(GurdyError, match='is not a Gurdy recording'):
-        Recording.load(str(tmp_path / 'x.json'))
-    with pytest.raises(GurdyError, match='cannot read recording'):
-        Recording.load(str(tmp_path / 'missing.json'))
 
 
 def test_upright_share_end_tilt_distance_and_real_time_factor():
@@ -107,13 +86,3 @@ def test_an_empty_recording_says_n_a():
     s = run_stats(Recording(list(JOINTS)))
     assert s.samples == 0 and s.upright_share is None and not s.all_arrived
     assert 'n/a' in '\n'.join(s.lines())
-
-
-def test_sim_schedule_every_period_no_burst_after_a_stall_restarts_after_a_reset():
-    from my_gurdy_description.record.ros_recorder import SimSchedule
-    s = SimSchedule(0.02)
-    taken = [t for t in [i * 0.005 for i in range(17)] if s.due(round(t, 3))]
-    assert taken == pytest.approx([0.0, 0.02, 0.04, 0.06, 0.08])
-    assert s.due(1.0) and not s.due(1.01) and s.due(1.02)      # after a stall: from the new time on
-    assert s.due(0.5)                                           # time went back (a reset)
-    assert not s.due(0.51)

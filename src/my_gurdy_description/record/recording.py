@@ -1,17 +1,12 @@
 """What a run of Gurdy recorded, as plain data (ROS-free): joint readings, base poses, commands, moves.
 
-Every sample is stamped with sim time (s). A Recording is saved as JSON (`save` / `load`) so the
-pictures can be made again from a file without running the simulation.
+Every sample is stamped with sim time (s). Runs are kept as rosbags: record/bag.py reads one into
+a Recording, so the pictures can be made again from a bag without running the simulation.
 """
-import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
 import numpy as np
-
-from my_gurdy_description.errors import GurdyError
-
-FORMAT = 'gurdy-recording-1'
 
 
 @dataclass
@@ -86,34 +81,3 @@ class Recording:
             if move.start <= t:
                 current = move
         return current
-
-    # --- files -----------------------------------------------------------------------------------
-    def to_dict(self):
-        data = asdict(self)
-        data['format'] = FORMAT
-        return data
-
-    def save(self, path):
-        with open(path, 'w', encoding='utf-8') as f:
-            json.dump(self.to_dict(), f)
-
-    @classmethod
-    def load(cls, path):
-        try:
-            with open(path, encoding='utf-8') as f:
-                data = json.load(f)
-        except (OSError, ValueError) as exc:
-            raise GurdyError('cannot read recording %s: %s' % (path, exc)) from None
-        if not isinstance(data, dict) or data.pop('format', None) != FORMAT:
-            raise GurdyError('%s is not a Gurdy recording (%s)' % (path, FORMAT))
-        try:
-            data['moves'] = [MoveRecord(**m) for m in data.get('moves', [])]
-            data['commands'] = [(t, targets) for t, targets in data.get('commands', [])]
-            data['limits'] = {k: tuple(v) for k, v in data.get('limits', {}).items()}
-            for key in ('base_pos', 'base_quat'):
-                data[key] = [tuple(v) for v in data.get(key, [])]
-            for key in ('session', 'wall'):
-                data[key] = tuple(data[key]) if data.get(key) else None
-            return cls(**data)
-        except (TypeError, ValueError) as exc:
-            raise GurdyError('recording %s is malformed: %s' % (path, exc)) from None

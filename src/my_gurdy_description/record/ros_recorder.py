@@ -1,136 +1,68 @@
-"""Fill a Recording from a live simulation: joint_states, the base pose, what a mover sends.
+"""Recording a live run as a rosbag with `rosbag record` (the program a user runs), started and
+stopped from Python: `BagRecorder(path, topics).start()` returns once the recorder has
+subscribed to every topic; `stop()` ends it (SIGINT, as Ctrl-C) and waits for the bag to close.
 
-The base pose comes from one of three sources:
-* 'odom': NS/odom, the URDF's gazebo_ros_p3d ground truth of base_link (50 Hz sim, stamped);
-* 'topic': /gazebo/model_states (every 1 ms step while subscribed: about halves the fast mode's
-  speed), kept every `period` s of sim time at its arrival time (within a few ms);
-* 'service': /gazebo/get_model_state polled every `period` s of sim time (stamped); in fast mode
-  a call can wait up to ~60 ms wall for the server's stepping lock: gaps of tenths of a sim second.
-`auto_source(ns)` picks 'odom' when something publishes NS/odom, else 'topic'.
+`demo_topics(ns, joints)` are the topics `make demo` keeps: /clock, <ns>/joint_states,
+<ns>/imu/data, <ns>/odom, the commands of the joints' position controllers, /tf, /tf_static.
 """
-import threading
+import os
+import signal
+import subprocess
+import time
 
 import rosgraph
-import rospy
-from gazebo_msgs.msg import ModelStates
-from gazebo_msgs.srv import GetModelState
-from nav_msgs.msg import Odometry
-from sensor_msgs.msg import JointState
 
-from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.record.recording import Recording
+from ..errors import GurdyError
+
+NODE = 'demo_rosbag_record'
 
 
-def auto_source(namespace='/gurdy'):
-    """'odom' when NS/odom is published (a p3d plugin on the robot), else 'topic'."""
-    topic = namespace.rstrip('/') + '/odom'
-    published = dict(rosgraph.Master(rospy.get_name()).getPublishedTopics(''))
-    return 'odom' if published.get(topic) == 'nav_msgs/Odometry' else 'topic'
+def demo_topics(namespace, joints):
+    ns = '/' + namespace.strip('/')
+    return (['/clock', ns + '/joint_states', ns + '/imu/data', ns + '/odom', '/tf', '/tf_static']
+            + ['%s/%s_position_controller/command' % (ns, j) for j in joints])
 
 
-class SimSchedule:
-    """Samples every `period` s of sim time: due(t) says whether one is due at t (and books the next
-    one); after a stall it does not burst to catch up, after time went back it starts again."""
+class BagRecorder:
+    def __init__(self, path, topics, node=NODE, log=None):
+        self.path, self.topics, self.node = path, list(topics), '/' + node
+        self.log = log
+        self.proc = None
 
-    def __init__(self, period):
-        self.period, self.next = period, None
+    def start(self, timeout=30.0):
+        if os.path.exists(self.path):
+            os.remove(self.path)
+        self.proc = subprocess.Popen(
+            ['rosbag', 'record', '-O', self.path, '__name:=' + self.node.lstrip('/')]
+            + self.topics, stdout=self.log or subprocess.DEVNULL, stderr=subprocess.STDOUT,
+            start_new_session=True)
+        master = rosgraph.Master('/demo')
+        deadline = time.monotonic() + timeout
+        while True:
+            if self.proc.poll() is not None:
+                raise GurdyError('rosbag record exited (%d) before recording' % self.proc.returncode)
+            _, subscribers, _ = master.getSystemState()
+            subscribed = {topic for topic, nodes in subscribers if self.node in nodes}
+            if subscribed >= set(self.topics):
+                return self
+            if time.monotonic() > deadline:
+                self.stop()
+                raise GurdyError('rosbag record did not subscribe to %s within %.0f s'
+                                 % (', '.join(sorted(set(self.topics) - subscribed)), timeout))
+            time.sleep(0.05)
 
-    def due(self, t):
-        if self.next is not None and self.next - 2 * self.period < t < self.next:
-            return False
-        on_time = self.next is not None and self.next <= t < self.next + self.period
-        self.next = self.next + self.period if on_time else t + self.period
-        return True
-
-
-class RosRecorder:
-    """Records a robot's run into `self.recording` between start() and stop().
-
-    ROS API:
-      Subscribes  NS/joint_states (sensor_msgs/JointState)
-      Subscribes  NS/odom (nav_msgs/Odometry) (source 'odom'), or
-                  /gazebo/model_states (gazebo_msgs/ModelStates) (source 'topic'), or
-      Calls       /gazebo/get_model_state (gazebo_msgs/GetModelState) (source 'service')
-    Commands are added by the caller (`command(t, targets)`), e.g. from a mover's send().
-    """
-
-    SOURCES = ('odom', 'topic', 'service')
-
-    def __init__(self, joint_names, limits=None, namespace='/gurdy', model='gurdy', period=0.02,
-                 source='service'):
-        if not period > 0:
-            raise GurdyError('the base pose period must be > 0')
-        if source not in self.SOURCES:
-            raise GurdyError('base pose source must be one of %s, got %r' % (', '.join(self.SOURCES), source))
-        self.recording = Recording(list(joint_names), dict(limits or {}))
-        self.ns, self.model, self.source = namespace, model, source
-        self._schedule = SimSchedule(period)
-        self._lock = threading.Lock()
-        self._stop = threading.Event()
-        self._thread = self._sub = self._states_sub = self._state = None
-        self.error = None
-
-    def start(self, wait=30.0):
-        self._sub = rospy.Subscriber(self.ns + '/joint_states', JointState, self._on_joints,
-                                     queue_size=50)
-        if self.source == 'odom':
-            self._states_sub = rospy.Subscriber(self.ns + '/odom', Odometry, self._on_odom,
-                                                queue_size=50)
-            return
-        if self.source == 'topic':
-            self._states_sub = rospy.Subscriber('/gazebo/model_states', ModelStates,
-                                                self._on_model_states, queue_size=1)
-            return
-        rospy.wait_for_service('/gazebo/get_model_state', timeout=wait)
-        self._state = rospy.ServiceProxy('/gazebo/get_model_state', GetModelState, persistent=True)
-        self._thread = threading.Thread(target=self._poll, name='base_pose', daemon=True)
-        self._thread.start()
-
-    def _on_model_states(self, msg):
-        t = rospy.get_time()
-        if self.model not in msg.name or not self._schedule.due(t):
-            return
-        self._add_pose(t, msg.pose[msg.name.index(self.model)])
-
-    def _on_odom(self, msg):
-        self._add_pose(msg.header.stamp.to_sec(), msg.pose.pose)
-
-    def _add_pose(self, t, pose):
-        p, o = pose.position, pose.orientation
-        with self._lock:
-            self.recording.add_base(t, (p.x, p.y, p.z), (o.x, o.y, o.z, o.w))
-
-    def _on_joints(self, msg):
-        with self._lock:
-            self.recording.add_joints(msg.header.stamp.to_sec(), dict(zip(msg.name, msg.position)))
-
-    def command(self, t, targets):
-        with self._lock:
-            self.recording.add_command(t, targets)
-
-    def _poll(self):
-        cond = rospy.rostime.get_rostime_cond()
-        while not self._stop.is_set() and not rospy.is_shutdown():
-            if not self._schedule.due(rospy.get_time()):
-                with cond:
-                    cond.wait(0.05)
-                continue
+    def stop(self, timeout=30.0):
+        """End the recording; the path of the closed bag."""
+        if self.proc is None:
+            return self.path
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGINT)
             try:
-                resp = self._state(self.model, '')
-            except (rospy.ServiceException, OSError) as exc:
-                if not self._stop.is_set():
-                    self.error = 'get_model_state failed: %s' % exc
-                return
-            if resp.success:
-                self._add_pose(resp.header.stamp.to_sec(), resp.pose)
-
-    def stop(self):
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
-        for sub in (self._sub, self._states_sub):
-            if sub is not None:
-                sub.unregister()
-        if self._state is not None:
-            self._state.close()
-        return self.recording
+                self.proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait()
+        self.proc = None
+        if not os.path.exists(self.path):
+            raise GurdyError('rosbag record left no %s' % self.path)
+        return self.path

@@ -1,19 +1,22 @@
 """`make demo`: Gurdy hops in the simulation, headless; numbers and pictures at the end.
 
     python3 -m my_gurdy_description.tools.demo [--fast | --real-time] [--out DIR] [--fps F]
-        [--speed S] [--no-pictures] [--from-recording JSON] [gurdy_joint_mover options]
+        [--speed S] [--no-pictures] [--from-bag BAG] [gurdy_joint_mover options]
 
 A private ROS master, spawn_gurdy.launch (real_time_factor 1 with --real-time, the default, as
-Gazebo runs; 0 with --fast; its output in OUT/demo_sim.log), then the joint mover in this process (any
-gurdy_joint_mover option: --mode, --hops, --angle-change, --seed, ...; default init + 15 hops),
-recording joint_states, the base pose (/gurdy/odom, 50 Hz sim; see --poses) and every command.
-It prints a line per move (wall clock, sim time), then the summary (moves, time per move, upright
-share, end tilt, distance, real-time factor) and writes to OUT (build/artifacts): demo_hop.gif (the run
-replayed in pybullet from a camera following the robot), demo_still.png, demo_joints.png
-(commanded vs measured joint angles) and demo_recording.json (--from-recording redraws from it).
+Gazebo runs; 0 with --fast; its output in OUT/demo_sim.log), `rosbag record` into OUT/demo.bag
+(/clock, joint_states, the IMU, /gurdy/odom, the six command topics, /tf, /tf_static), then the
+joint mover in this process (any gurdy_joint_mover option: --mode, --hops, --angle-change,
+--seed, ...; default init + 15 hops). It prints a line per move (wall clock, sim time), then the
+summary (moves, time per move, upright share, end tilt, distance, real-time factor) and writes to
+OUT (build/artifacts) the pictures, drawn from the bag: demo_hop.gif (the run replayed in
+pybullet from a camera following the robot), demo_still.png, demo_joints.png (commanded vs
+measured joint angles). --from-bag draws them (and the summary) from any bag with those topics,
+e.g. one a user recorded with `rosbag record` (see record/bag.py).
 Exit 1 when a move did not arrive, Gurdy ended upside down, or anything failed.
 """
 import argparse
+import copy
 import os
 import sys
 import time
@@ -21,7 +24,7 @@ import time
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.resources import artifacts_dir, resource
 from my_gurdy_description.tools import launching
-from my_gurdy_description.record.recording import MoveRecord, Recording
+from my_gurdy_description.record.recording import MoveRecord
 from my_gurdy_description.record.stats import run_stats
 
 DEFAULT_OUT = artifacts_dir()
@@ -30,7 +33,8 @@ LOG_FORMAT = '[${severity}] [${walltime:%H:%M:%S}${time:}] ${message}'   # [INFO
 LEAD = 0.3                  # sim s recorded before the first move
 TAIL = 0.5                  # sim s recorded after the last move (the robot settles)
 FILES = {'gif': 'demo_hop.gif', 'still': 'demo_still.png', 'plot': 'demo_joints.png',
-         'recording': 'demo_recording.json', 'sim_log': 'demo_sim.log'}
+         'bag': 'demo.bag', 'sim_log': 'demo_sim.log'}
+RECORD_LOG = 'demo_record.log'     # rosbag record's output
 
 
 class _Parser(argparse.ArgumentParser):
@@ -55,13 +59,10 @@ def build_parser():
     p.add_argument('--speed', type=float, default=0.5,
                    help='GIF playback speed, sim s per GIF s (0.5: slow motion, the hops are quick)')
     p.add_argument('--size', default='320x240', metavar='WxH', help='GIF frame size (320x240)')
-    p.add_argument('--poses', choices=('auto', 'odom', 'topic', 'service'), default='auto',
-                   help='base pose source: odom (/gurdy/odom, the p3d ground truth, 50 Hz), topic '
-                        '(/gazebo/model_states every 20 ms sim; slows fast mode), service '
-                        '(get_model_state polled; gaps in fast mode); auto (default): odom if published')
     p.add_argument('--no-pictures', action='store_true', help='numbers only')
-    p.add_argument('--from-recording', metavar='JSON',
-                   help='no simulation: summary and pictures from a saved demo_recording.json')
+    p.add_argument('--from-bag', metavar='BAG',
+                   help='no simulation: summary and pictures from a bag (demo.bag, or one '
+                        'recorded with rosbag record: joint_states, odom, the command topics)')
     return p
 
 
@@ -92,65 +93,68 @@ def start_simulation(real_time, log_path):
 
 
 # ----------------------------------------------------------------------------------- session
-def recording_mover(mover_args, poses):
-    """A JointMoverNode whose every send is also recorded (with the sim time)."""
+def timed_mover(mover_args):
+    """A JointMoverNode that notes the (sim, wall) time of its first command."""
     import rospy
     from my_gurdy_description.gait.ros_mover import JointMoverNode
-    from my_gurdy_description.record.ros_recorder import RosRecorder, auto_source
 
-    class RecordingMover(JointMoverNode):
-        def __init__(self, args):
-            super().__init__(args)
-            source = auto_source(self.ns) if poses == 'auto' else poses
-            self.recorder = RosRecorder(self.table.names, {j.name: (j.lower, j.upper)
-                                                           for j in self.table.joints},
-                                        namespace=self.ns, source=source)
-            self.first_send = None           # (sim, wall) of the first command
+    class TimedMover(JointMoverNode):
+        first_send = None
 
         def send(self, targets):
-            now = rospy.get_time()
             if self.first_send is None:
-                self.first_send = (now, time.time())
-            self.recorder.command(now, targets)
+                self.first_send = (rospy.get_time(), time.time())
             super().send(targets)
 
-    return RecordingMover(mover_args)
+    return TimedMover(mover_args)
 
 
 def attach_moves(recording, results):
-    """MoveRecords from the mover's results, started where the sent targets changed."""
-    starts = recording.move_starts()
+    """The mover's results as the recording's moves, started where the bag's moves start."""
+    starts = [m.start for m in recording.moves]
     if len(starts) != len(results):          # two moves in a row with the same targets
         starts, t = [], recording.commands[0][0] if recording.commands else 0.0
         for r in results:
             starts.append(t)
             t += r.duration
-    recording.moves = [MoveRecord(r.name, s, r.duration, r.arrived) 
+    recording.moves = [MoveRecord(r.name, s, r.duration, r.arrived)
                        for r, s in zip(results, starts)]
 
 
-def run_session(mover_argv, real_time, log_path, poses):
-    """Simulation up, mover session recorded, simulation down; returns (Recording, error or None)."""
+class Session:
+    """What a live run gives besides the bag: the mover's results and its sim / wall span."""
+
+    def __init__(self, results, span, wall, error):
+        self.results, self.span, self.wall, self.error = results, span, wall, error
+
+
+def run_session(mover_argv, real_time, out):
+    """Simulation up, the mover's session recorded into OUT/demo.bag, simulation down."""
     import rospy
     from my_gurdy_description.gait import ros_mover
+    from my_gurdy_description.record.ros_recorder import BagRecorder, demo_topics
     from my_gurdy_description.tools import ros_master, screenshot
 
     mover_args = ros_mover.parse_args(mover_argv)
+    log_path = os.path.join(out, FILES['sim_log'])
     os.environ.pop('ROS_MASTER_URI', None)                 # always a private master
     os.environ.setdefault('ROSCONSOLE_FORMAT', LOG_FORMAT)
-    with ros_master.ensure() as uri:
+    with ros_master.ensure() as uri, open(os.path.join(out, RECORD_LOG), 'w') as record_log:
         say('private ROS master at %s' % uri)
         sim = start_simulation(real_time, log_path)
+        recorder = None
         try:
             launching.wait_sim_time_param(sim, log_path)
             rospy.init_node('gurdy_demo', disable_signals=True)     # now on sim time
             launching.wait_ready(sim, log_path, say=say)
-            mover = recording_mover(mover_args, poses)
-            mover.recorder.start()
+            mover = timed_mover(mover_args)
+            recorder = BagRecorder(os.path.join(out, FILES['bag']),
+                                   demo_topics(mover.ns, mover.table.names), log=record_log)
+            recorder.start()
+            _wait_connected(mover, 2)            # each command topic: its controller and rosbag
             _let_sim_run(LEAD)                   # the GIF starts a little before the first move
-            say('recording the base pose from %s; moving (log lines: [level] [wall clock, sim time s])'
-                % {'odom': '/gurdy/odom', 'topic': '/gazebo/model_states',
-                   'service': '/gazebo/get_model_state'}[mover.recorder.source])
+            say('recording %s with rosbag record; moving (log lines: [level] [wall clock, sim '
+                'time s])' % FILES['bag'])
             error = None
             try:
                 summary = mover.run_session()
@@ -158,17 +162,25 @@ def run_session(mover_argv, real_time, log_path, poses):
                 error, summary = str(exc), None
             end = (rospy.get_time(), time.time())
             _let_sim_run(TAIL)
-            recording = mover.recorder.stop()
-            if mover.first_send:
-                recording.session = (mover.first_send[0], end[0])
-                recording.wall = (mover.first_send[1], end[1])
-            attach_moves(recording, summary.results if summary else [])
-            recording.info = {'mover_args': mover_argv, 'real_time': real_time,
-                              'seed': mover.seed, 'error': error or mover.recorder.error}
-            return recording, error
+            first = mover.first_send or end
+            return Session(summary.results if summary else [], (first[0], end[0]),
+                           (first[1], end[1]), error)
         finally:
+            if recorder is not None:
+                recorder.stop()
             rospy.signal_shutdown('demo done')
             screenshot.stop_process_group(sim)
+
+
+def _wait_connected(mover, subscribers, timeout=30.0):
+    """Until every command publisher of the mover reaches `subscribers` subscribers (commands
+    sent before rosbag has connected are not in the bag)."""
+    deadline = time.monotonic() + timeout
+    while any(p.get_num_connections() < subscribers for p in mover._pubs.values()):
+        if time.monotonic() > deadline:
+            raise GurdyError('rosbag record did not connect to the command topics within %.0f s'
+                             % timeout)
+        time.sleep(0.02)
 
 
 def _let_sim_run(seconds, wall_cap=10.0):
@@ -194,16 +206,24 @@ def make_pictures(recording, args):
 
 
 def _main(argv):
+    from my_gurdy_description.record.bag import recording_from_bag
     args, mover_argv = parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     started = time.monotonic()
-    if args.from_recording:
-        recording, error = Recording.load(args.from_recording), None
+    error = None
+    if args.from_bag:
+        recording = recording_from_bag(args.from_bag, args.urdf)
+        measured = recording
     else:
-        recording, error = run_session(mover_argv, args.real_time,
-                                       os.path.join(args.out, FILES['sim_log']), args.poses)
-        recording.save(os.path.join(args.out, FILES['recording']))
-    stats = run_stats(recording)
+        session = run_session(mover_argv, args.real_time, args.out)
+        error = session.error
+        bag = os.path.join(args.out, FILES['bag'])
+        say('wrote %s (%.1f MB)' % (bag, os.path.getsize(bag) / 1e6))
+        recording = recording_from_bag(bag, args.urdf)       # the pictures come from the bag
+        measured = copy.copy(recording)                      # the summary: the mover's moves
+        measured.session, measured.wall = session.span, session.wall
+        attach_moves(measured, session.results)
+    stats = run_stats(measured)
     if not args.no_pictures and recording.session:
         make_pictures(recording, args)
     print('\n=== Gurdy demo summary ===')
