@@ -15,6 +15,10 @@
   <arg name="verbose" default="false" doc="log every service call"/>
   <arg name="output" default="screen" doc="where the server's output goes (screen or log)"/>
   <arg name="server_required" default="false" doc="end the launch when the server dies"/>
+  <arg name="web" default="false" doc="serve the live 3D view of the world in a browser (the page's address is logged and put in /gazebo/web_url)"/>
+  <arg name="web_host" default="127.0.0.1" doc="address the web view listens on (loopback only unless changed)"/>
+  <arg name="web_port" default="8080" doc="port of the web view (0 = any free port)"/>
+  <arg name="web_rate" default="60" doc="states per wall second sent to the page"/>
 
   <include file="$(find gazebo_ros)/launch/empty_world.launch">
     <arg name="paused" value="$(arg paused)"/>
@@ -30,5 +34,9 @@
     <arg name="verbose" value="$(arg verbose)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="server_required" value="$(arg server_required)"/>
+    <arg name="web" value="$(arg web)"/>
+    <arg name="web_host" value="$(arg web_host)"/>
+    <arg name="web_port" value="$(arg web_port)"/>
+    <arg name="web_rate" value="$(arg web_rate)"/>
   </include>
 </launch>

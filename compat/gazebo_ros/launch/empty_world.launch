@@ -2,7 +2,8 @@
 <!-- gazebo_ros's empty_world.launch, served by my_gurdy_description's pybullet simulator.
      Same arguments and defaults as upstream (noetic); what each does here is in its doc.
      The world file decides the physics (step, real-time factor, gravity) and the models, as in
-     Gazebo; time_step and real_time_factor (this simulator's additions) override it when set. -->
+     Gazebo; time_step and real_time_factor (this simulator's additions) override it when set; the
+     web args (also this simulator's) serve the browser view. -->
 <launch>
   <arg name="paused" default="false" doc="start with physics paused (gzserver -u)"/>
   <arg name="use_sim_time" default="true" doc="set /use_sim_time so nodes follow /clock"/>
@@ -23,6 +24,10 @@
   <arg name="gui_required" default="false" doc="accepted (there is no separate client node)"/>
   <arg name="time_step" default="" doc="physics step in s; empty = the world file's (Gazebo's 0.001)"/>
   <arg name="real_time_factor" default="" doc="sim s per wall s, 0 = as fast as possible; empty = the world file's"/>
+  <arg name="web" default="false" doc="serve the live 3D view of the world in a browser (this simulator's gzweb; the address is logged and put in /gazebo/web_url)"/>
+  <arg name="web_host" default="127.0.0.1" doc="address the web view listens on (loopback only unless changed)"/>
+  <arg name="web_port" default="8080" doc="port of the web view (0 = any free port)"/>
+  <arg name="web_rate" default="60" doc="states per wall second sent to the page"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <param if="$(arg use_clock_frequency)" name="gazebo/pub_clock_frequency" value="$(arg pub_clock_frequency)"/>
@@ -37,5 +42,9 @@
     <param name="gui" value="$(arg gui)"/>
     <param if="$(eval str(time_step) != '')" name="time_step" value="$(arg time_step)"/>
     <param if="$(eval str(real_time_factor) != '')" name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="web" value="$(arg web)"/>
+    <param name="web_host" value="$(arg web_host)"/>
+    <param name="web_port" value="$(arg web_port)"/>
+    <param name="web_rate" value="$(arg web_rate)"/>
   </node>
 </launch>

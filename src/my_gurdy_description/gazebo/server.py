@@ -10,6 +10,7 @@ ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
   Params    ~world_name (worlds/empty.world: its physics and models, see gazebo/worlds.py)
             ~time_step, ~real_time_factor (0 = as fast as possible): override the world's
             ~paused (false)  ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
+            ~web (false) ~web_host ~web_port ~web_rate: the browser view (web/view.py)
   Sets      /use_sim_time true (unless already set false).
 The rest of gazebo_ros' API is gazebo/api.py's. Per spawned model, its <gazebo> plugins get
 their own ROS interfaces (see gazebo/plugins.py).
@@ -38,6 +39,7 @@ from . import stepping
 from .pacing import Pacer, Throttle
 from . import worlds
 from .api import GazeboApi
+from ..web import view as web_view
 
 
 # /clock is due every step (or at pub_clock_frequency), but is sent at most once per this much
@@ -79,6 +81,7 @@ class GazeboServer:
         self._advertise()
         self.api = GazeboApi(self, spec)
         self._publish_clock(force=True)
+        self.web = web_view.start(self)
 
     def refresh_pacing(self):
         """After a change of time_step or real_time_factor (the loop picks them up)."""
@@ -342,6 +345,8 @@ class GazeboServer:
         self.closed = True
 
     def close(self):
+        if self.web is not None:
+            self.web.close()
         with self.lock:
             self.closed = True
             self.api.shutdown()

@@ -93,7 +93,7 @@ class Robot:
             self.remove()
             raise GurdyError("model '%s' has no joint %s" % (name, ', '.join(map(repr, unknown))))
         self.spawn_joints = {j: float(v) for j, v in spawn_joints.items()}
-        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step)
+        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step, world.bank)
         self.joints = self.hw.joints
         self.reset_to_spawn()
 

@@ -15,6 +15,7 @@ from collections import OrderedDict
 
 import pybullet as p
 
+from ..control.bank import ControlBank
 from ..errors import GurdyError
 from .ground import GROUND_NAME, GroundPlane
 from .params import sim_params
@@ -52,6 +53,7 @@ class World:
         if self.client < 0:
             raise GurdyError('cannot connect to pybullet')
         self.models = OrderedDict()
+        self.bank = ControlBank()      # every robot's effort joints and position-controller PIDs
         self.steps = 0
         self.time_base = (0.0, 0)        # (time, steps) at the last time-step change
         self._listeners = []
@@ -170,6 +172,7 @@ class World:
         """Remove model `name` (GurdyError when there is none)."""
         robot = self.model(name)
         robot.remove()
+        self.bank.remove_robot(robot.hw.bank_columns)
         del self.models[name]
         self._emit('delete', robot)
 
