@@ -98,15 +98,15 @@ def test_demo_arguments_go_to_the_mover_and_bad_input_is_refused():
                          (['--loop'], 'never ends'), (['--fast', '--real-time'], 'not allowed')):
         with pytest.raises(GurdyError, match=message):
             demo.parse_args(bad)
-    assert demo.main(['--from-recording', '/nonexistent.json']) == 1
+    assert demo.main(['--from-bag', '/nonexistent.bag']) == 1
 
 
-def test_moves_start_where_the_targets_changed():
+def test_the_movers_moves_start_where_the_bags_moves_start():
     rec = Recording(['a'])
-    for t, v in ((1.0, 0.0), (1.2, 0.0), (1.5, -1.0), (2.0, 0.0)):
-        rec.add_command(t, {'a': v})
+    rec.add_command(1.0, {'a': 0.0})
+    rec.moves = [MoveRecord('move %d' % k, t, 0.1, True) for k, t in enumerate((1.0, 1.5, 2.0), 1)]
     results = [SimpleNamespace(name=n, duration=d, arrived=True) for n, d in (('x', 0.4), ('y', 0.3), ('z', 0.1))]
     demo.attach_moves(rec, results)
     assert [(m.name, m.start) for m in rec.moves] == [('x', 1.0), ('y', 1.5), ('z', 2.0)]
-    demo.attach_moves(rec, results[:2] + results)         # more results than changes: by durations
+    demo.attach_moves(rec, results[:2] + results)         # more results than moves: by durations
     assert [m.start for m in rec.moves] == pytest.approx([1.0, 1.4, 1.7, 2.1, 2.4])
