@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """rostest: the gazebo_ros services and topics beyond the basic ones, as upstream answers them
 (semantics, status texts), bad input refused with the world unchanged and running."""
-import math
 import os
 import subprocess
 import time

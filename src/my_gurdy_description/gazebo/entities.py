@@ -13,6 +13,7 @@ from typing import NamedTuple, Optional
 from .. import sim_math
 
 WORLD_FRAMES = ('', 'world', 'map', '/map')
+NOT_SCOPED = ', did you forget to scope the link by model name?'     # upstream's hint
 ZERO3 = (0.0, 0.0, 0.0)
 IDENTITY = (ZERO3, (0.0, 0.0, 0.0, 1.0))
 

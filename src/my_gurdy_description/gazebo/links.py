@@ -15,8 +15,6 @@ from . import conversions as conv
 from . import entities
 from .forces import EffortJob, ForceJobs, WrenchJob, cross, rigid_cluster, wrench_in_frame
 
-NOT_SCOPED = ', did you forget to scope the link by model name?'
-
 
 def _vec(v):
     return (v.x, v.y, v.z)
@@ -116,7 +114,7 @@ class LinkServices:
         resp = gsrv.GetLinkStateResponse()
         link = entities.find_link(self.world, req.link_name)
         if link is None:
-            resp.status_message = 'GetLinkState: link not found' + NOT_SCOPED
+            resp.status_message = 'GetLinkState: link not found' + entities.NOT_SCOPED
             return resp
         state = link.state()
         pose, twist = state[:2], state[2:]
@@ -124,7 +122,7 @@ class LinkServices:
             frame = entities.find_frame(self.world, req.reference_frame)
             if frame is None:
                 resp.status_message = ('GetLinkState: reference reference_frame not found'
-                                       + NOT_SCOPED)
+                                       + entities.NOT_SCOPED)
                 return resp
             pose, twist = entities.relative_state(state, frame.state())
         ls = resp.link_state

@@ -19,7 +19,6 @@ from ..sim.ground import GroundPlane
 from . import conversions as conv
 from . import entities
 
-NOT_SCOPED = ', did you forget to scope the link by model name?'
 JOINT_TYPES = {'revolute': gsrv.GetJointPropertiesResponse.REVOLUTE,
                'continuous': gsrv.GetJointPropertiesResponse.CONTINUOUS,
                'prismatic': gsrv.GetJointPropertiesResponse.PRISMATIC}
@@ -159,7 +158,7 @@ class PropertyServices:
         resp = gsrv.GetLinkPropertiesResponse()
         link = entities.find_link(self.world, req.link_name)
         if link is None:
-            resp.status_message = 'GetLinkProperties: link not found' + NOT_SCOPED
+            resp.status_message = 'GetLinkProperties: link not found' + entities.NOT_SCOPED
             return resp
         inertial = self._links(link.model).get(link.name, ([], {}))[1]
         override = self.link_settings.get((link.model.name, link.name))
@@ -177,7 +176,7 @@ class PropertyServices:
         fail = gsrv.SetLinkPropertiesResponse
         link = entities.find_link(self.world, req.link_name)
         if link is None:
-            return fail(False, 'SetLinkProperties: link not found' + NOT_SCOPED)
+            return fail(False, 'SetLinkProperties: link not found' + entities.NOT_SCOPED)
         values = [req.mass] + [getattr(req, k) for k in INERTIA]
         com = req.com.position
         if not conv.is_finite(*values, com.x, com.y, com.z):

@@ -18,8 +18,7 @@ from . import entities
 NOT_SDF = ('GazeboRosApiPlugin SpawnModel Failure: input model_xml not SDF or URDF, or cannot '
            'be converted to Gazebo compatible format.')
 EXISTS = 'SpawnModel: Failure - entity already exists.'
-NO_FRAME = ('SpawnModel: reference reference_frame not found, did you forget to scope the link '
-            'by model name?')
+NO_FRAME = 'SpawnModel: reference reference_frame not found' + entities.NOT_SCOPED
 SPAWNED = 'SpawnModel: Successfully spawned entity'
 
 
