@@ -151,7 +151,7 @@ class WebView(unittest.TestCase):
 
     def test_2_shows_the_robot_and_that_it_moved_after_a_command(self):
         b = self.browser
-        self.assertEqual(b.eval('gurdyView.models'), ['gurdy'])
+        self.assertEqual(b.eval('gurdyView.models'), ['ground_plane', 'gurdy'])   # as Gazebo lists them
         self.assertEqual(b.eval('gurdyView.meshErrors()'), [])
         self.press('pause', 'gurdyView.paused === true')
         t0 = sim_time()
@@ -207,13 +207,13 @@ class WebView(unittest.TestCase):
         pose.orientation.w = 1.0
         spawn = st.gazebo('spawn_urdf_model', gsrv.SpawnModel)
         self.assertTrue(spawn('crate', BOX_URDF, '', pose, 'world').success)
-        b.wait('gurdyView.models.join() === "gurdy,crate" && gurdyView.ready')
+        b.wait('gurdyView.models.join() === "ground_plane,gurdy,crate" && gurdyView.ready')
         crate = b.eval('(() => { const m = gurdyView.view.models.get("crate").robot; '
                        'return [m.position.x, m.position.y]; })()')
         self.assertAlmostEqual(crate[0], 0.2, places=2)
         self.assertAlmostEqual(crate[1], 0.1, places=2)
         self.assertTrue(st.gazebo('delete_model', gsrv.DeleteModel)('crate').success)
-        b.wait('gurdyView.models.join() === "gurdy"')
+        b.wait('gurdyView.models.join() === "ground_plane,gurdy"')
 
     def test_5_joint_plot_is_live(self):
         b = self.browser

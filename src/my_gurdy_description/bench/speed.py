@@ -43,7 +43,7 @@ def _stop(proc):
 def _server_process(launch):
     import psutil
     for child in psutil.Process(launch.pid).children(recursive=True):
-        if any(part.endswith(('/gzserver', '/gazebo_server')) for part in child.cmdline()):
+        if any(part.endswith('/gzserver') for part in child.cmdline()):
             return child
     raise RuntimeError('no simulation server (gzserver) process under roslaunch')
 
