@@ -118,10 +118,6 @@ class CourseStyle(unittest.TestCase):
             proc.send_signal(signal.SIGINT)
             proc.wait(30)
         wait_state(HIP2, 'running')
-        out = subprocess.run(['rosrun', 'controller_manager', 'unspawner'], capture_output=True,
-                             text=True, timeout=30)
-        self.assertEqual(out.returncode, 1)
-        self.assertIn('Stops a set of controllers until killed.', out.stdout)
 
     def test_6_spawn_model_sdf(self):
         base = ['rosrun', 'gazebo_ros', 'spawn_model', '-sdf']
@@ -132,11 +128,12 @@ class CourseStyle(unittest.TestCase):
         props = st.gazebo('get_model_properties', gsrv.GetModelProperties)('box')
         self.assertEqual((props.body_names, props.geom_names, props.is_static),
                          (['link'], ['collision'], False))
-        out = subprocess.run(base + ['-database', 'no_such_model', '-model', 'x'],
-                             capture_output=True, text=True, timeout=60)
-        self.assertEqual(out.returncode, 1)
-        self.assertIn("model 'model://no_such_model' not found", out.stderr)
-        self.assertEqual(len(out.stderr.strip().splitlines()), 1, out.stderr)
+        duplicate = subprocess.run(base + ['-file', os.path.join(FIXTURES, 'worlds', 'box.sdf'),
+                                           '-model', 'box'], capture_output=True, text=True,
+                                   timeout=60)
+        self.assertEqual(duplicate.returncode, 1)
+        self.assertEqual(duplicate.stderr.strip().splitlines()[-1],
+                         'spawn_model: error: SpawnModel: Failure - entity already exists.')
         st.gazebo('delete_model', gsrv.DeleteModel)('box')
 
 

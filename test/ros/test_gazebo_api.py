@@ -340,15 +340,15 @@ class GazeboApi(unittest.TestCase):
         self.assertEqual(joint(req).status_message, 'SetJointProperties: joint not found')
 
     def test_14_world_files_that_cannot_load_are_refused_in_one_line(self):
-        for world, text in (('bad_actor.world', '<actor> is not supported'),
-                            ('no_such.world', "world file 'no_such.world' not found")):
-            path = os.path.join(WORLDS, world) if world != 'no_such.world' else world
-            out = subprocess.run(['rosrun', 'gazebo_ros', 'gzserver', path, '__name:=refused',
-                                  '__ns:=/refused'], capture_output=True, text=True, timeout=120)
-            self.assertEqual(out.returncode, 1, out.stdout + out.stderr)
-            fatal = [line for line in (out.stdout + out.stderr).splitlines() if 'FATAL' in line]
-            self.assertEqual(len(fatal), 1, out.stdout + out.stderr)
-            self.assertIn(text, fatal[0])
+        # (what each bad world file says is unit-tested: test_sim_sdf.py)
+        out = subprocess.run(['rosrun', 'gazebo_ros', 'gzserver',
+                              os.path.join(WORLDS, 'bad_actor.world'), '__name:=refused',
+                              '__ns:=/refused'], capture_output=True, text=True, timeout=120)
+        self.assertEqual(out.returncode, 1, out.stdout + out.stderr)
+        fatal = [line for line in (out.stdout + out.stderr).splitlines() if 'FATAL' in line]
+        self.assertEqual(len(fatal), 1, out.stdout + out.stderr)
+        self.assertIn("cannot load world '%s'" % os.path.join(WORLDS, 'bad_actor.world'), fatal[0])
+        self.assertIn('<actor> is not supported by this simulator', fatal[0])
         self.assertEqual(models(), MODELS)
         self.assertRunning()
 

@@ -33,6 +33,7 @@ function onScene(msg) {
   const previous = select.value;
   select.replaceChildren(...msg.models.map((m) => new Option(m.name, m.name)));
   if (msg.models.some((m) => m.name === previous)) select.value = previous;
+  else select.value = (msg.models.find((m) => m.joints.length) || msg.models[0] || {}).name || '';
   plotModelChanged();
   updateButtons();
 }
