@@ -4,7 +4,7 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/env.sh &&
 ARGS ?=
 
-.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench screenshot clean
+.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning screenshot clean
 
 setup:
 	@bash setup/setup.sh
@@ -37,7 +37,7 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
-## bench: the simulator's speed goals (issue 3), then the locomotion benchmarks (issue 6): ROS-free,
+## bench: the simulator's speed goals, then the locomotion benchmarks (fall, walk, jump): ROS-free,
 ## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min),
 ## then the browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
 bench: setup
@@ -45,6 +45,10 @@ bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.walk_ros $(WALK_ROS_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
+
+## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md
+tuning: setup
+	@$(ENV) python3 -m my_gurdy_description.bench.tuning $(ARGS)
 
 clean:
 	rm -rf build

@@ -7,7 +7,7 @@
   <xacro:arg name="gazebo" default="true"/>
   <!-- meshes:=false is the course's first stage: a basic geometric model, no dae files -->
   <xacro:arg name="meshes" default="true"/>
-  <!-- variants (issue 5), combinable: an extra yaw joint per leg about the head's Z; a pan-tilt
+  <!-- variants, combinable: an extra yaw joint per leg about the head's Z; a pan-tilt
        arm with a camera on the head; prismatic feet that change the legs' length -->
   <xacro:arg name="yaw_joints" default="false"/>
   <xacro:arg name="camera_arm" default="false"/>
@@ -16,7 +16,8 @@
        stronger, faster actuator) instead of the course's limits -->
   <xacro:arg name="jump" default="false"/>
 
-  <xacro:include filename="inc/gurdy.xacro"/>
+  <!-- through $(find): a copy of this file anywhere on disk still finds the macros -->
+  <xacro:include filename="$(find my_gurdy_description)/urdf/inc/gurdy.xacro"/>
 
   <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)" yaw_joints="$(arg yaw_joints)"
                camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"

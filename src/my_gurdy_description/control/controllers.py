@@ -177,17 +177,23 @@ class EffortJointPositionController(Controller):
 
     def set_command(self, position, velocity=None):
         """Position target (and optional velocity target); NaN/inf ignored -> False."""
-        if self._reject(position) or (velocity is not None and self._reject(velocity)):
+        command = self.make_command(position, velocity)
+        if command is None:
             return False
-        position = self.enforce_joint_limits(float(position))
-        velocity = None if velocity is None else float(velocity)
         if self._bank is not None:
-            self._bank.set_target(self._slot, position, velocity)
-        elif velocity is None:
-            self._command = (position, 0.0, False)
+            self._bank.set_target(self._slot, command[0], command[1] if command[2] else None)
         else:
-            self._command = (position, velocity, True)
+            self._command = command     # one swap: position and velocity target together
         return True
+
+    def make_command(self, position, velocity=None):
+        """The command tuple set_command would store, or None for a NaN/inf value."""
+        if self._reject(position) or (velocity is not None and self._reject(velocity)):
+            return None
+        position = self.enforce_joint_limits(float(position))
+        if velocity is None:
+            return (position, 0.0, False)
+        return (position, float(velocity), True)
 
     @property
     def command(self):
@@ -218,7 +224,14 @@ class EffortJointPositionController(Controller):
             if self._bank.update_slot(self._slot, time, period):
                 self.state_updated()
             return
-        position, velocity, has_velocity = self._command
+        self.update_with(self._command, time, period)
+
+    def update_with(self, command, time, period):
+        """update() with `command` (a (position, velocity, has_velocity) tuple), which becomes
+        this controller's command: a group controller hands each member its share this way
+        (not vectorised; the bank keeps its targets itself)."""
+        self._command = command
+        position, velocity, has_velocity = command
         joint = self.joint
         current = joint.position
         kind = self._kind
@@ -365,9 +378,12 @@ class EffortJointGroupPositionController(Controller):
         self.wrong_size = 0
         self.vectorised = all(m.vectorised for m in self.members)
         self._bank = self.members[0]._bank if self.vectorised else None
+        self._commands = None if self.vectorised else tuple(m._command for m in self.members)
 
     def set_command(self, positions):
-        """All targets at once; False (nothing changed) for a wrong length or a non-finite value."""
+        """All targets at once; False (nothing changed) for a wrong length or a non-finite value.
+        The whole command is one tuple, swapped in with one assignment (upstream's realtime
+        buffer): an update running meanwhile sees either the previous command or this one."""
         if len(positions) != len(self.members):
             self.wrong_size += 1
             return False
@@ -378,13 +394,21 @@ class EffortJointGroupPositionController(Controller):
                                    [m.enforce_joint_limits(float(v))
                                     for m, v in zip(self.members, positions)])
             return True
-        for member, value in zip(self.members, positions):
-            member.set_command(value)
+        self._commands = tuple(m.make_command(v) for m, v in zip(self.members, positions))
         return True
+
+    @property
+    def commands(self):
+        """The current targets, in `joints` order."""
+        if self._bank is not None:
+            return [m.command for m in self.members]
+        return [c[0] for c in self._commands]
 
     def starting(self, time):
         for member in self.members:
             member.starting(time)
+        if self._bank is None:
+            self._commands = tuple(m._command for m in self.members)
 
     def stopping(self, time):
         for member in self.members:
@@ -395,8 +419,13 @@ class EffortJointGroupPositionController(Controller):
             member.release()
 
     def update(self, time, period):
-        for member in self.members:
-            member.update(time, period)
+        if self._bank is not None:
+            for member in self.members:
+                member.update(time, period)
+            return
+        commands = self._commands
+        for member, command in zip(self.members, commands):
+            member.update_with(command, time, period)
 
 
 CONTROLLER_TYPES = {c.TYPE: c for c in (

@@ -8,6 +8,7 @@ waits (timeout 0 = forever, as upstream). reset() (for /gazebo/reset_simulation)
 update() restart every running controller first, as gazebo_ros_control's reset_controllers.
 Messages carry upstream's texts and go to `log` (error/warn/info/debug methods).
 """
+import math
 import threading
 import time as _time
 from collections import OrderedDict
@@ -17,6 +18,14 @@ from ..errors import GurdyError
 from .controllers import BASE_CLASS, CONTROLLER_TYPES, RUNNING, STOPPED
 
 BEST_EFFORT, STRICT = 1, 2     # controller_manager_msgs/SwitchController
+
+
+def legal_name(name):
+    """A relative ROS graph name (rosgraph's rules): a controller's parameters and topics
+    live under it."""
+    import rosgraph.names
+    return (isinstance(name, str) and bool(name) and rosgraph.names.is_legal_name(name)
+            and not name.startswith(('/', '~')))
 WAIT_SLICE = 0.05              # s, how often a waiting switch checks for close()
 
 
@@ -110,6 +119,10 @@ class ControllerManager:
             if name in self._controllers:
                 return self._fail("A controller named '%s' was already loaded inside the "
                                   "controller manager" % name)
+            if not legal_name(name):
+                return self._fail("Could not load controller '%s' because its name is not a "
+                                  "legal ROS name (letters, digits, _ and /, each part starting "
+                                  "with a letter)" % name)
             ns = self.controller_namespace(name)
             params = self.get_params(ns)
             type_name = params.get('type') if isinstance(params, dict) else None
@@ -162,6 +175,10 @@ class ControllerManager:
                           "(%d) or ::BEST_EFFORT (%d). Defaulting to ::BEST_EFFORT."
                           % (STRICT, BEST_EFFORT))
             strictness = BEST_EFFORT
+        if strictness not in (BEST_EFFORT, STRICT):
+            return self._fail('Controller Manager: strictness must be %d (BEST_EFFORT) or %d '
+                              '(STRICT), got %r; nothing was switched'
+                              % (BEST_EFFORT, STRICT, strictness), None)
         strict = strictness == STRICT
         with self._lock:
             stop_req = self._lookup(stop, 'stop', strict)
@@ -189,7 +206,12 @@ class ControllerManager:
             return request
 
     def switch(self, start, stop, strictness=STRICT, start_asap=False, timeout=0.0):
-        """request_switch, then wait (wall time; 0 = forever) for the loop to carry it out."""
+        """request_switch, then wait (wall time; 0 = forever) for the loop to carry it out.
+        A NaN or infinite timeout is refused (upstream's ros::Duration makes no sense of it)."""
+        if not isinstance(timeout, (int, float)) or not math.isfinite(timeout):
+            return self._fail('Controller Manager: switch timeout must be a finite number of '
+                              'seconds (0 waits forever), got %r; nothing was switched'
+                              % (timeout,))
         request = self.request_switch(start, stop, strictness, start_asap)
         return request is not None and self.wait(request, timeout)
 
@@ -204,6 +226,13 @@ class ControllerManager:
                     if self._pending is request:
                         self._pending = None
                 self.log.debug('Time Out while Switching the controllers. Exiting cleanly')
+                if self._closed:
+                    self.log.error('Controller Manager: switch not done: the controller manager '
+                                   'shut down')
+                else:
+                    self.log.error('Controller Manager: switch timed out after %g s: no control '
+                                   'update ran to carry it out (is the simulation paused?); '
+                                   'nothing was switched' % timeout)
                 return False
         return True
 

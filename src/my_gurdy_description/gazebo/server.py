@@ -32,7 +32,7 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import sim_publisher
+from ..ros_util import check_model_name, check_ros_name, sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from . import stepping
@@ -67,6 +67,7 @@ class GazeboServer:
                            solver_iterations=spec.ode['sor_pgs_iters'],
                            gui=bool(rospy.get_param('~gui', False)))
         self.sim = Simulation(self.world)
+        self.world.subscribe(self._on_world_event)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
         self.closed = False
@@ -116,8 +117,12 @@ class GazeboServer:
 
     def spawn_urdf_model(self, req):
         name = req.model_name
-        if not name:
-            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - model name is empty.')
+        try:        # names first: a robot that cannot get its ROS interface is not spawned
+            check_model_name(name)
+            if req.robot_namespace:
+                check_ros_name(req.robot_namespace, 'robot namespace')
+        except GurdyError as e:
+            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s.' % e)
         if name in self.world.models:
             return gsrv.SpawnModelResponse(
                 False, 'SpawnModel: Failure - entity [%s] already exists.' % name)
@@ -210,8 +215,10 @@ class GazeboServer:
                 return gsrv.SetModelStateResponse(False, 'SetModelState: %s' % e)
             pos, q = sim_math.compose_pose(fpos, fq, pos, q)
             lin, ang = sim_math.rotate(fq, lin), sim_math.rotate(fq, ang)
-        robot.set_base_pose(pos, q)
-        robot.set_base_twist(lin, ang)
+        try:
+            robot.set_base_state(pos, q, lin, ang)
+        except GurdyError as e:
+            return gsrv.SetModelStateResponse(False, 'SetModelState: %s (nothing set)' % e)
         return gsrv.SetModelStateResponse(True, 'SetModelState: set model state done')
 
     def set_model_configuration(self, req):
@@ -228,7 +235,8 @@ class GazeboServer:
         try:
             robot.set_joint_positions(dict(zip(req.joint_names, req.joint_positions)))
         except GurdyError as e:
-            return gsrv.SetModelConfigurationResponse(False, 'SetModelConfiguration: %s' % e)
+            return gsrv.SetModelConfigurationResponse(
+                False, 'SetModelConfiguration: %s (no joint set)' % e)
         for name, value in zip(req.joint_names, req.joint_positions):
             if name in robot.hw.joints:
                 robot.hw.joints[name].hold_position = value
@@ -236,6 +244,11 @@ class GazeboServer:
         for plugin in self.plugins.get(req.model_name, []):
             plugin.joints_set(self.world.time, req.joint_names)
         return gsrv.SetModelConfigurationResponse(True, 'SetModelConfiguration: success')
+
+    def _on_world_event(self, event, robot):
+        if event == 'restore':    # the guard put it back: its controllers hold the positions
+            for plugin in self.plugins.get(robot.name, []):
+                plugin.joints_set(self.world.time, list(robot.joints))
 
     def get_world_properties(self, req):
         resp = gsrv.GetWorldPropertiesResponse()
