@@ -248,6 +248,10 @@ class GazeboApi(unittest.TestCase):
         self.assertEqual(set_link(state).status_message, 'SetLinkState: link does not exist')
         state.link_name, state.pose.position.z = 'ball::link', NAN
         self.assertFalse(set_link(state).success)
+        state.pose.position.z = 1e9                  # beyond the simulator's bounds
+        resp = set_link(state)
+        self.assertEqual((resp.success, len(resp.status_message.splitlines())), (False, 1))
+        self.assertAlmostEqual(st.model_state('ball').pose.position.x, 0.5, delta=0.1)
         self.assertEqual(models(), MODELS)
 
     def test_10_topics(self):

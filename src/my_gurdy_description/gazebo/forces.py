@@ -54,7 +54,7 @@ def expired(job, t_ns):
 def wrench_in_frame(force, torque, point, frame_pose, body_pose):
     """gazebo_ros's transform for a wrench given in an entity's frame: torque += point x force,
     then both rotated by the frame's pose relative to the body, torque += offset x force. The
-    result is applied as world vectors (upstream issue #310: not back into the world frame)."""
+    result is applied as world vectors (gazebo_ros_pkgs bug 310: not back into the world frame)."""
     torque = tuple(t + c for t, c in zip(torque, cross(point, force)))
     if frame_pose is None:
         return tuple(force), torque

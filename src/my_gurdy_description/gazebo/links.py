@@ -1,7 +1,8 @@
 """Link and force services of gazebo_ros over the World: apply_body_wrench, clear_body_wrenches,
 apply_joint_effort, clear_joint_forces, get_link_state, set_link_state, and the
 /gazebo/link_states topic. Texts are upstream's; bad numbers (NaN, inf) get success false and one
-line, the world unchanged.
+line, the world unchanged (poses and speeds within the bounds set_model_state takes; a force
+that blows a model up is caught by the stepping loop's guard, which puts it back).
 
 set_link_state: pybullet keeps every joint exact, so setting a link moves its whole model
 rigidly (the joints keep their angles) until the link is where asked; in Gazebo the link alone
@@ -11,6 +12,7 @@ import rospy
 from gazebo_msgs import msg as gmsg, srv as gsrv
 
 from .. import sim_math
+from ..errors import GurdyError
 from . import conversions as conv
 from . import entities
 from .forces import EffortJob, ForceJobs, WrenchJob, cross, rigid_cluster, wrench_in_frame
@@ -155,7 +157,10 @@ class LinkServices:
             # upstream subtracts the frame's world velocity, unrotated
             lin = tuple(a - b for a, b in zip(lin, flin))
             ang = tuple(a - b for a, b in zip(ang, fang))
-        move_link(link, pos, q, lin, ang)
+        try:
+            move_link(link, pos, q, lin, ang)
+        except GurdyError as exc:
+            return fail(False, 'SetLinkState: %s (nothing set)' % exc)
         return fail(True, 'SetLinkState: success')
 
     # -------------------------------------------------------------------------- topics
@@ -179,7 +184,6 @@ def move_link(link, pos, q, lin, ang):
     # the base relative to the link stays: base = target * (link^-1 * base)
     rel_pos, rel_q = sim_math.relative_pose(lpos, lq, bpos, bq)
     new_bpos, new_bq = sim_math.compose_pose(pos, q, rel_pos, rel_q)
-    model.set_base_pose(new_bpos, new_bq)
     # rigid motion: v_base = v_link + w x (p_base - p_link)
     r = tuple(b - a for a, b in zip(pos, new_bpos))
-    model.set_base_twist(tuple(v + c for v, c in zip(lin, cross(ang, r))), ang)
+    model.set_base_state(new_bpos, new_bq, tuple(v + c for v, c in zip(lin, cross(ang, r))), ang)

@@ -76,8 +76,9 @@ class FiniteGuard:
         return True
 
     def _bind(self):
+        # static models (the ground plane, SDF <static>) do not move: nothing to check or restore
         self._bodies = [(robot, robot.body_id, robot.client)
-                        for robot in self.world.models.values()]
+                        for robot in self.world.models.values() if not robot.static]
 
     def check(self):
         """Test every model after a step; restore the non-finite ones. Returns how many."""
