@@ -226,12 +226,14 @@ class Spawner:
         rospy.loginfo('Controller Spawner: Loaded controllers: %s' % ', '.join(self.loaded))
         if rospy.is_shutdown() or self.args.stopped:
             return True
-        switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
+        self.start_loaded(rospy.ServiceProxy(self.service('switch_controller'), SwitchController))
+        return True
+
+    def start_loaded(self, switch):
         if switch(self.loaded, [], SwitchControllerRequest.STRICT, False, 0.0).ok:
             rospy.loginfo('Started controllers: %s' % ', '.join(self.loaded))
         else:
             rospy.logerr('Failed to start controllers: %s' % ', '.join(self.loaded))
-        return True
 
     def _already_loaded(self, names):
         """': already loaded: a, b (by another spawner?)' for those of `names` the controller
@@ -253,8 +255,7 @@ class Spawner:
         try:
             unload = rospy.ServiceProxy(self.service('unload_controller'), UnloadController)
             switch = rospy.ServiceProxy(self.service('switch_controller'), SwitchController)
-            rospy.loginfo('Stopping all controllers...')
-            switch([], self.loaded, SwitchControllerRequest.STRICT, False, 0.0)
+            self.stop_controllers(switch)
             rospy.loginfo('Unloading all loaded controllers...')
             for name in reversed(self.loaded):
                 rospy.loginfo('Trying to unload %s' % name)
@@ -264,8 +265,13 @@ class Spawner:
             rospy.logwarn('Controller Spawner error while taking down controllers: %s' % exc)
 
 
-def main(argv=None):
+    def stop_controllers(self, switch):
+        rospy.loginfo('Stopping all controllers...')
+        switch([], self.loaded, SwitchControllerRequest.STRICT, False, 0.0)
+
+
+def main(argv=None, node='spawner', spawner=Spawner):
     argv = rospy.myargv()[1:] if argv is None else argv
     args = parse_args(argv)
-    rospy.init_node('spawner', anonymous=True)
-    return Spawner(args).run()
+    rospy.init_node(node, anonymous=True)
+    return spawner(args).run()
