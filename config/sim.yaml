@@ -46,7 +46,7 @@ sdf_contact:
   # SDF models (spawn_sdf_model, world files) whose collisions give no <kp>/<kd>: Gazebo's ODE
   # caps the contact correction at the surface's max_vel (SDF default 0.01 m/s), so a dropped box
   # lands and stays; pybullet has no such cap, and with the ground's kp 1e12 (ERP ~1) a 1 kg box
-  # dropped from 1 m rebounds 0.2 m (1 ms steps) to 1.5 m (2 ms). These contact values scale with
+  # dropped from 1 m rebounds 0.17 m (1 ms steps) to 1.5 m (2 ms). These contact values scale with
   # the link's mass (bullet's ERP / CFM are then the same for every mass): no rebound at 1 or 2 ms
   # steps, 0.03 mm sink at rest. Figures: python3 -m my_gurdy_description.sim.sdf
   kp_per_kg: 1.0e+5             # N/m per kg
