@@ -101,11 +101,13 @@ class Robot:
     Attributes: name, namespace (gazebo_ros_control robotNamespace), parsed (ParsedUrdf),
     gazebo (GazeboTags), joints (name -> JointData, URDF order), hw (PybulletHW), body_id,
     client, link_index (link name -> pybullet index, -1 = root), spawn_pose, spawn_joints,
-    warnings.
+    warnings, static (the root link fixed in the world, as an SDF <static> model).
     """
 
-    def __init__(self, world, name, parsed, spawn_pose, spawn_joints, namespace=None):
+    def __init__(self, world, name, parsed, spawn_pose, spawn_joints, namespace=None,
+                 static=False):
         self.world = world
+        self.static = bool(static)
         self.client = world.client
         self.name = name
         self.parsed = parsed
@@ -146,7 +148,7 @@ class Robot:
         with written(self.parsed) as path:
             try:
                 body = p.loadURDF(path, self.spawn_pose[0], self.spawn_pose[1], flags=flags,
-                                  physicsClientId=self.client)
+                                  useFixedBase=self.static, physicsClientId=self.client)
             except p.error as e:
                 raise GurdyError("model '%s': pybullet cannot load the URDF: %s"
                                  % (self.name, e)) from None
@@ -169,7 +171,8 @@ class Robot:
         self._configure_joints()
         self._configure_surfaces(params)
         self._configure_self_collision(self_collide)
-        check_total_mass(self.parsed, self.total_mass)     # tiny masses included: < 0.1 %
+        if not self.static:          # pybullet reports a fixed base as massless
+            check_total_mass(self.parsed, self.total_mass)     # tiny masses included: < 0.1 %
         if hasattr(self, 'hw'):
             self.hw.bind()
 
