@@ -11,6 +11,11 @@ else
   export PATH="$_gurdy_root/build/.venv/bin:$PATH"
   export ROS_HOME="${ROS_HOME:-$_gurdy_root/build/.ros_home}"
   export GURDY_ARTIFACTS="${GURDY_ARTIFACTS:-$_gurdy_root/build/artifacts}"
+  # roslaunch and rostest import distutils, which setuptools' shim turns into an import of
+  # setuptools and pkg_resources (~0.2 s of CPU per command); Python 3.11's own distutils serves
+  if [ -d /usr/lib/python3.11/distutils ]; then
+    export SETUPTOOLS_USE_DISTUTILS="${SETUPTOOLS_USE_DISTUTILS:-stdlib}"
+  fi
   # rosbash: roscd, rosls, rosed, ... (Debian ships it as a bash completion file)
   if [ -n "${BASH_VERSION:-}" ] && [ -f /usr/share/bash-completion/completions/rosbash ]; then
     source /usr/share/bash-completion/completions/rosbash

@@ -63,6 +63,11 @@ if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/set
     || { tail -30 "$BUILD/.catkin_make.log"; echo "[setup] error: catkin_make failed (see build/.catkin_make.log)" >&2; exit 1; }
   echo "$src_sum" >"$STAMPS/catkin"
 fi
+# Byte-code caches of the generated messages and of the package (unchanged files are skipped):
+# with PYTHONDONTWRITEBYTECODE set, Python reads caches but never writes them, and compiling
+# the message modules from source cost every node ~0.25 s of CPU at start.
+"$VENV/bin/python3" -m compileall -q -j 0 "$WS/devel/lib/python3/dist-packages" "$ROOT/src" \
+  "$ROOT/test" >/dev/null || true   # a file that does not compile fails its tests instead
 # 4. The web view's page: npm packages pinned by web/package-lock.json (installed in build/.web),
 #    bundled by esbuild into web/dist (view.js, view.css; git-ignored, installed with web/).
 WEB="$BUILD/.web"

@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
 # The whole suite: unit tests without a roscore, the install-space test, then the rostests.
-# Exit non-zero on any failure.
+# Exit non-zero on any failure. The install-space test (mostly catkin_make on one core) runs
+# beside the unit tests; its output follows theirs.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 rc=0
+start=$SECONDS
+mkdir -p build/test_logs
+install_log=build/test_logs/install_space.log
+python3 -m pytest -q -p no:cacheprovider test/install >"$install_log" 2>&1 &
+install_pid=$!
 echo "== unit tests (pytest, no roscore)"
 python3 -m pytest -q test/unit || rc=1
+echo "   (unit tests done at $((SECONDS-start)) s)"
 echo "== install space (catkin_make install in a scratch workspace, spawn_gurdy.launch from it)"
-python3 -m pytest -q test/install || rc=1
+wait $install_pid || rc=1
+cat "$install_log"
+echo "   (install-space test done at $((SECONDS-start)) s)"
 echo "== rostests"
 bash test/run_rostests.sh || rc=1
+echo "suite: $((SECONDS-start)) s wall"
 exit $rc

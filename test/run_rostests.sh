@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Run every test/ros/*.test with rostest (own master on a random port, loopback), collect results.
+# ROSTEST_JOBS (default 2) tests run at a time, the slowest of the last run first; a test named in
+# EXCLUSIVE runs with nothing beside it. ROSTEST_ONLY=<name> runs one.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
@@ -7,36 +9,85 @@ export ROS_HOME="$PWD/build/.ros_home"
 results="$PWD/build/test_results"
 logs="$PWD/build/test_logs"
 mkdir -p "$results" "$logs"   # each test overwrites its own files: runs may overlap
+# The course's own script paces itself on the wall clock (rospy.Rate) against a world at 3x real
+# time, within a wall-time budget: it runs alone.
+EXCLUSIVE=" course_mover_sim "
+jobs_max=${ROSTEST_JOBS:-2}
 shopt -s nullglob
 tests=(test/ros/*.test)
 [[ -n "${ROSTEST_ONLY:-}" ]] && tests=(test/ros/${ROSTEST_ONLY}.test)
+times="$results/rostest_seconds.txt"   # "wall-s name cpu-s" per test, from the last run
+names=()   # slowest first by the last run's wall seconds (new tests first), else by name
+while read -r _ name; do names+=("$name"); done < <(
+  for t in "${tests[@]}"; do
+    name=$(basename "$t" .test)
+    echo "$(awk -v n="$name" '$2 == n {print $1}' "$times" 2>/dev/null | head -1 || true) $name"
+  done | awk '{print ($2 == "" ? 999999 " " $1 : $0)}' | sort -k1,1nr -k2,2)
+: >"$times.new"
 passed=0; failed=0; failed_names=(); flaky=()
+
+cpu_ticks() {  # ticks=CPU (user + system, clock ticks) of this shell's finished children
+  local stat; read -r -a stat <"/proc/$BASHPID/stat"; ticks=$((stat[15] + stat[16]))
+}
 run_one() {  # rostest says SUCCESS with "TESTS: 0" when the test node never reported: a failure
   timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$1.test" >"$logs/$1.log" 2>&1 \
     && ! grep -q 'TESTS: 0$' "$logs/$1.log"
 }
-times="$results/rostest_seconds.txt"; : >"$times"   # wall seconds per test, slowest first at the end
-suite_start=$SECONDS
-for t in "${tests[@]}"; do
-  name=$(basename "$t" .test)
-  echo "-- rostest $name"
-  test_start=$SECONDS
-  if run_one "$name"; then
-    passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
-  else
+job() {  # one test in a background shell; its outcome in $logs/$1.status: rc wall-s cpu-s note
+  local name=$1 start=$SECONDS ticks ticks0 rc note=""
+  cpu_ticks; ticks0=$ticks
+  if run_one "$name"; then rc=0; else
     # Physics driven from other processes has timing jitter: one more run, reported as flaky.
     cp "$logs/$name.log" "$logs/$name.first.log"
-    echo "   failed once (log: build/test_logs/$name.first.log); running it again"
-    grep -A1 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.first.log" | head -6 | sed 's/^/   | /' 
-    if run_one "$name"; then
-      passed=$((passed+1)); flaky+=("$name"); echo "   passed on the second run: FLAKY"
-    else
-      failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
-    fi
+    if run_one "$name"; then rc=0; note=flaky; else rc=1; fi
   fi
-  echo "$((SECONDS-test_start)) $name" >>"$times"; echo "   ($((SECONDS-test_start)) s wall)"
+  cpu_ticks
+  echo "$rc $((SECONDS - start)) $(awk -v t=$((ticks - ticks0)) -v hz="$(getconf CLK_TCK)" \
+    'BEGIN {printf "%.0f", t / hz}') $note" >"$logs/$name.status"
+}
+report() {  # print a finished test's outcome
+  local name=$1 rc wall cpu note
+  read -r rc wall cpu note <"$logs/$name.status"
+  echo "-- rostest $name ($wall s wall, $cpu s CPU)"
+  echo "$wall $name $cpu" >>"$times.new"
+  if [[ $rc == 0 ]]; then
+    passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
+    if [[ $note == flaky ]]; then
+      flaky+=("$name")
+      echo "   failed once (log: build/test_logs/$name.first.log), passed on the second run: FLAKY"
+      grep -A1 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.first.log" | head -6 | sed 's/^/   | /'
+    fi
+  else
+    failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
+  fi
+}
+
+suite_start=$SECONDS
+declare -A running=()   # pid -> name
+reap() {  # wait for one running test to finish and report it
+  local pid
+  wait -n "${!running[@]}"
+  for pid in "${!running[@]}"; do
+    if ! kill -0 "$pid" 2>/dev/null; then
+      wait "$pid" 2>/dev/null; report "${running[$pid]}"; unset "running[$pid]"
+    fi
+  done
+}
+for name in "${names[@]}"; do
+  if [[ $EXCLUSIVE == *" $name "* ]]; then
+    while ((${#running[@]})); do reap; done
+    job "$name"; report "$name"
+    continue
+  fi
+  while ((${#running[@]} >= jobs_max)); do reap; done
+  job "$name" & running[$!]=$name
 done
-echo "rostest wall time: $((SECONDS-suite_start)) s; slowest: $(sort -rn "$times" | head -5 | awk '{printf "%s %ss, ", $2, $1}')"
+while ((${#running[@]})); do reap; done
+echo "rostest wall time: $((SECONDS-suite_start)) s ($jobs_max at a time)"
+echo "per rostest, wall s / CPU s: $(sort -rn "$times.new" | awk '{printf "%s %s/%s, ", $2, $1, $3}')"
+# the tests not run this time keep their last figures
+awk 'NR == FNR {seen[$2] = 1; print; next} !($2 in seen)' "$times.new" "$times" 2>/dev/null >"$times.tmp"
+mv "$times.tmp" "$times"; rm -f "$times.new"
 ((${#flaky[@]} == 0)) || echo "flaky (passed on a second run): ${flaky[*]}"
 echo "rostest: $passed passed, $failed failed"
 ((failed == 0)) || { echo "failed: ${failed_names[*]}"; exit 1; }

@@ -17,7 +17,8 @@
        value="$(eval ' '.join('%s:=%s' % (k, str(v).lower()) for k, v in zip(
               ('meshes', 'gazebo', 'yaw_joints', 'camera_arm', 'prismatic_feet'),
               (meshes, gazebo, yaw_joints, camera_arm, prismatic_feet)) if v != ''))"/>
+  <!-- xacro, its output kept while nothing it read changed (description/xacro_cache.py) -->
   <param if="$(arg _is_xacro)" name="$(arg param)"
-         command="xacro '$(arg model)' $(arg _variant) $(arg xacro_args)"/>
+         command="python3 -m my_gurdy_description.description.xacro_cache '$(arg model)' $(arg _variant) $(arg xacro_args)"/>
   <param unless="$(arg _is_xacro)" name="$(arg param)" textfile="$(arg model)"/>
 </launch>

@@ -33,3 +33,29 @@ def run_timer_node(node_name, make, default_rate=50.0):
     rospy.Timer(rospy.Duration(1.0 / rate), node.tick)
     rospy.spin()
     return 0
+
+
+def wait_for_service(service, timeout=None, poll=0.02):
+    """rospy.wait_for_service, polling the master every `poll` s instead of every 0.3 s (a node
+    waiting for a service that appears while it waits went on 0.15 s late on average).
+
+    timeout in s (None: forever); raises rospy.ROSException on timeout, ROSInterruptException
+    on shutdown, as rospy's."""
+    import time
+    import rosgraph
+    resolved = rospy.resolve_name(service)
+    master = rosgraph.Master(rospy.get_name())
+    deadline = None if timeout is None else time.monotonic() + timeout
+    while not rospy.is_shutdown():
+        try:
+            master.lookupService(resolved)
+        except (rosgraph.MasterError, OSError):
+            pass
+        else:    # registered: rospy's own wait probes the connection, at once this time
+            left = None if deadline is None else max(deadline - time.monotonic(), poll)
+            rospy.wait_for_service(resolved, timeout=left)
+            return
+        if deadline is not None and time.monotonic() >= deadline:
+            raise rospy.ROSException('timeout exceeded while waiting for service %s' % resolved)
+        time.sleep(poll)
+    raise rospy.ROSInterruptException('rospy shutdown')

@@ -1,6 +1,7 @@
 """Helpers shared by the rostest nodes: wait for topics, sample messages, call /gazebo services."""
 import math
 import os
+import subprocess
 import threading
 import time
 
@@ -16,6 +17,23 @@ ARTIFACTS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path
                          'build', 'artifacts')
 JOINTS = ['head_upperlegM%d_joint' % n for n in (1, 2, 3)] + \
     ['upperlegM%d_lowerlegM%d_joint' % (n, n) for n in (1, 2, 3)]
+
+
+_FOUND = {}
+
+
+def rosrun(package, executable):
+    """The command `rosrun package executable` runs, as a list: rosrun finds the executable the
+    first time (so a user's rosrun is what is tested), later commands run what it found, as
+    rosrun would (Debian's rosrun costs ~0.5 s of CPU on its own: catkin_find up to 4 times)."""
+    key = (package, executable)
+    if key not in _FOUND:
+        found = subprocess.run(['rosrun', '--prefix', 'echo', package, executable],
+                               capture_output=True, text=True, timeout=60)
+        path = found.stdout.strip()
+        assert found.returncode == 0 and os.access(path, os.X_OK), found.stdout + found.stderr
+        _FOUND[key] = path
+    return [_FOUND[key]]
 
 
 class Recorder:

@@ -18,12 +18,12 @@ STUCK = '/gurdy/upperlegM2_lowerlegM2_joint_position_controller/pid'
 
 
 def dynparam(ctrl_pid, p):
-    subprocess.run(['rosrun', 'dynamic_reconfigure', 'dynparam', 'set', ctrl_pid, 'p', str(p)],
+    subprocess.run(st.rosrun('dynamic_reconfigure', 'dynparam') + ['set', ctrl_pid, 'p', str(p)],
                    check=True, timeout=60)
 
 
 def mover(*args, timeout=120):
-    proc = subprocess.run(['rosrun', PKG, 'gurdy_joint_mover'] + list(args), stdout=subprocess.PIPE,
+    proc = subprocess.run(st.rosrun(PKG, 'gurdy_joint_mover') + list(args), stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
     return proc.returncode, proc.stdout
 
@@ -94,7 +94,7 @@ class JointMover(unittest.TestCase):
         rospy.wait_for_service('/gazebo/pause_physics', 30)
         pause = rospy.ServiceProxy('/gazebo/pause_physics', Empty)
         unpause = rospy.ServiceProxy('/gazebo/unpause_physics', Empty)
-        proc = subprocess.Popen(['rosrun', PKG, 'gurdy_joint_mover', '--hops', '15', '--wait-timeout', '2'],
+        proc = subprocess.Popen(st.rosrun(PKG, 'gurdy_joint_mover') + ['--hops', '15', '--wait-timeout', '2'],
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
         try:
             out = ''
@@ -120,9 +120,8 @@ class JointMover(unittest.TestCase):
         sent = []
         sub = rospy.Subscriber('/gurdy/head_upperlegM1_joint_position_controller/command',
                                Float64, lambda m: sent.append(m.data))
-        proc = subprocess.Popen(['rosrun', PKG, 'gurdy_joint_mover', '--mode', 'init',
-                                 '--timeout', '1.0'], stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT, universal_newlines=True)
+        proc = subprocess.Popen(st.rosrun(PKG, 'gurdy_joint_mover') + ['--mode', 'init', '--timeout', '1.0'],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
         try:
             deadline = time.time() + 60
             while recovering.get_num_connections() == 0 and time.time() < deadline:

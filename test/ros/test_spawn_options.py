@@ -20,16 +20,16 @@ CONFIG = rosparam.load_file(os.path.join(PKG, 'config', 'gurdy_control.yaml'))[0
 
 
 def spawn_model(*args):
-    return subprocess.run(['rosrun', 'my_gurdy_description', 'spawn_model', '-urdf', '-param',
-                           'robot_description'] + list(args), capture_output=True, text=True,
-                          timeout=120)
+    return subprocess.run(st.rosrun('my_gurdy_description', 'spawn_model') +
+                          ['-urdf', '-param', 'robot_description'] + list(args),
+                          capture_output=True, text=True, timeout=120)
 
 
 def start_controllers(ns):
     rospy.set_param('/' + ns, CONFIG)
-    return subprocess.Popen(['rosrun', 'my_gurdy_description', 'spawner', '--namespace', '/' + ns,
-                             '--timeout', '60'] + list(CONFIG), stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    return subprocess.Popen(st.rosrun('my_gurdy_description', 'spawner') +
+                            ['--namespace', '/' + ns, '--timeout', '60'] + list(CONFIG),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
 class SpawnOptions(unittest.TestCase):
@@ -64,8 +64,9 @@ class SpawnOptions(unittest.TestCase):
         out = spawn_model('-model', 'g9', '-J', 'no_such_joint', '1.0')
         self.assertEqual(out.returncode, 1)
         self.assertNotIn('Traceback', out.stderr)
-        out = subprocess.run(['rosrun', 'my_gurdy_description', 'spawn_model', '-urdf', '-file',
-                              '/nonexistent.urdf', '-model', 'g8'], capture_output=True, text=True, timeout=60)
+        out = subprocess.run(st.rosrun('my_gurdy_description', 'spawn_model') +
+                             ['-urdf', '-file', '/nonexistent.urdf', '-model', 'g8'],
+                             capture_output=True, text=True, timeout=60)
         self.assertEqual(out.returncode, 1)
         self.assertIn('/nonexistent.urdf', out.stderr)
 
@@ -100,8 +101,8 @@ class SpawnOptions(unittest.TestCase):
         self.assertEqual(out.returncode, 0, out.stderr)
         st.wait_sim(0.2)                                  # -unpause: time runs again
         self.assertGreater(st.sim_now(), t0)
-        base = ['rosrun', 'my_gurdy_description', 'spawn_model', '-urdf', '-param',
-                'robot_description', '-z', '0.2']
+        base = st.rosrun('my_gurdy_description', 'spawn_model') + [
+            '-urdf', '-param', 'robot_description', '-z', '0.2']
         waiting = subprocess.Popen(base + ['-model', 'g4', '-robot_namespace', '/g4', '-y', '0.5',
                                            '-wait', 'g5'])
         time.sleep(3.0)

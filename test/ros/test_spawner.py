@@ -9,7 +9,7 @@ import rospy
 import rostest
 from controller_manager_msgs import srv as cm
 
-from sim_testing import service
+from sim_testing import rosrun, service
 
 NS = '/gurdy'
 JSC = 'joint_state_controller'
@@ -18,7 +18,7 @@ WALL = 60.0
 
 
 def spawner(*args):
-    return subprocess.Popen(['rosrun', 'my_gurdy_description', 'spawner'] + list(args),
+    return subprocess.Popen(rosrun('my_gurdy_description', 'spawner') + list(args),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 

@@ -4,6 +4,9 @@ whole simulated trajectories, for one robot and several, across switches, resets
 and group commands."""
 import math
 import random
+import subprocess
+import sys
+import textwrap
 
 import numpy as np
 import pytest
@@ -51,7 +54,20 @@ def _random_gains(rng):
             'antiwindup': rng.random() < 0.5}
 
 
-def test_random_updates_are_bit_identical_to_the_scalar_controller():
+@pytest.fixture(params=['compiled', 'python'])
+def kernels(request, monkeypatch):
+    """The bank's kernels as numba compiled them, or the same functions run as Python (what a
+    server uses while numba loads in the background): both give the scalar path's bits."""
+    ControlBank()                              # the first bank compiles them
+    assert bank_mod.KERNELS.compiled
+    if request.param == 'python':
+        for name, fn in (('slot_update', bank_mod._slot_update), ('compute', bank_mod._compute),
+                         ('saturate', bank_mod._saturate)):
+            monkeypatch.setattr(bank_mod.KERNELS, name, fn)
+    return request.param
+
+
+def test_random_updates_are_bit_identical_to_the_scalar_controller(kernels):
     rng = random.Random(7)
     joints = [_random_joint(rng, n) for n in range(40)]
     params = [{'joint': j.name, 'pid': _random_gains(rng)} for j in joints]
@@ -106,7 +122,7 @@ def test_random_updates_are_bit_identical_to_the_scalar_controller():
             vector[k].starting(t)
 
 
-def test_a_direct_update_call_computes_at_once():
+def test_a_direct_update_call_computes_at_once(kernels):
     world = World()
     try:
         robot = world.spawn('g', GURDY, pose=((0, 0, 0.3), (0, 0, 0)))
@@ -123,7 +139,7 @@ def test_a_direct_update_call_computes_at_once():
         world.close()
 
 
-def test_saturation_matches_gazebo_rules():
+def test_saturation_matches_gazebo_rules(kernels):
     rng = random.Random(3)
     joints = [JointData('j%d' % n, 'revolute', lower=-1.0, upper=1.0, effort_limit=0.7,
                         velocity_limit=0.5, interface='effort') for n in range(200)]
@@ -185,7 +201,7 @@ def _managers(sim, robots, vectorised, group=False):
     return managers
 
 
-def _trajectory(n_robots, vectorised, seconds=1.2, group=False):
+def _trajectory(n_robots, vectorised, seconds=1.2, group=False, at_step=None):
     world, sim, robots = _world(n_robots)
     try:
         managers = _managers(sim, robots, vectorised, group)
@@ -210,6 +226,8 @@ def _trajectory(n_robots, vectorised, seconds=1.2, group=False):
             if step == 800:
                 for m in managers:
                     m.reset()
+            if at_step is not None:
+                at_step(step)
             sim.step()
             for robot in robots:
                 out.extend(j.position for j in robot.joints.values())
@@ -223,6 +241,43 @@ def _trajectory(n_robots, vectorised, seconds=1.2, group=False):
 @pytest.mark.parametrize('n_robots,group', [(1, False), (3, False), (2, True)])
 def test_trajectories_are_bit_identical_to_the_scalar_path(n_robots, group):
     assert _trajectory(n_robots, True, group=group) == _trajectory(n_robots, False, group=group)
+
+
+def test_compiled_kernels_arriving_mid_run_change_no_bit(monkeypatch):
+    """A server starts on the Python kernels and takes the compiled ones when numba has loaded
+    them (load_compiled_kernels(background=True)): the trajectory is the scalar path's."""
+    ControlBank()
+    compiled = {name: getattr(bank_mod.KERNELS, name) for name in ('slot_update', 'compute',
+                                                                   'saturate')}
+    python = {'slot_update': bank_mod._slot_update, 'compute': bank_mod._compute,
+              'saturate': bank_mod._saturate}
+    assert all(compiled[name] is not python[name] for name in compiled)
+
+    def swap(step):
+        for name, fn in (python if step == 0 else compiled if step == 450 else {}).items():
+            monkeypatch.setattr(bank_mod.KERNELS, name, fn)
+    assert _trajectory(1, True, at_step=swap) == _trajectory(1, False)
+
+
+def test_background_loading_serves_at_once_and_swaps_when_done():
+    """In a fresh process: the background load returns at once, a world steps on the Python
+    kernels meanwhile, and the compiled ones are in place once wait_compiled() says so."""
+    code = textwrap.dedent('''
+        from my_gurdy_description.control import bank
+        bank.load_compiled_kernels(background=True)
+        assert not bank.KERNELS.compiled       # returned before numba is even imported
+        from my_gurdy_description.sim.rig import GurdyRig
+        rig = GurdyRig()
+        rig.run(0.05)
+        assert bank.wait_compiled(120)
+        assert bank.KERNELS.compiled
+        rig.run(0.05)
+        rig.close()
+        print('ok')
+    ''')
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         timeout=180)
+    assert out.returncode == 0 and out.stdout.strip().endswith('ok'), out.stderr
 
 
 def test_group_command_is_one_swap():

@@ -278,11 +278,13 @@ def test_the_gurdy_image_changes_when_the_arm_moves(client, gurdy, gurdy_camera)
 def test_render_time_allows_the_update_rate_in_real_time(client, gurdy, gurdy_camera):
     frames = 20
     gurdy_camera.render_link(client, gurdy.body, gurdy.link)           # warm up
-    start = time.perf_counter()
+    # CPU time of this process (TinyRenderer renders in it): what rendering costs the simulation,
+    # whatever else the machine runs meanwhile
+    start = time.process_time()
     for k in range(frames):
         _set(client, gurdy, head_camera_arm_joint=0.05 * k)
         gurdy_camera.render_link(client, gurdy.body, gurdy.link)
-    per_frame = (time.perf_counter() - start) / frames
+    per_frame = (time.process_time() - start) / frames
     print('camera %dx%d: %.1f ms per frame (budget %.0f ms at %g Hz)'
           % (gurdy_camera.width, gurdy_camera.height, 1e3 * per_frame,
              1e3 / gurdy_camera.update_rate, gurdy_camera.update_rate))

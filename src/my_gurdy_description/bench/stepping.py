@@ -11,7 +11,8 @@ pybullet.saveState/restoreState before each timing):
           p.stepSimulation(): bit-for-bit the loop's trajectory, without any Python control
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
-Prints steps/s, sim seconds per wall second and the ratios loop/raw and loop/replay. The three
+Prints steps/s, sim seconds per wall second and the ratios loop/raw (also in CPU time of the
+timing thread, which other processes' load does not stretch) and loop/replay. The three
 are timed in turns (raw, replay, loop, raw, ...) and the best of `repeat` turns counts, so a
 neighbour's load hits them alike.
 
@@ -39,19 +40,25 @@ def _stepping(cid, state, steps):
     return run
 
 
-def _turns(fns, repeat):
-    """Best wall time of each function, timed in turns."""
+def _turns(fns, repeat, cpu=None):
+    """Best wall time of each function, timed in turns; with a list `cpu`, also the best CPU
+    time of this thread for each (unlike wall time, not stretched by other processes' load)."""
     best = [float('inf')] * len(fns)
+    if cpu is not None:
+        cpu[:] = [float('inf')] * len(fns)
     for _ in range(repeat):
         for n, fn in enumerate(fns):
-            t0 = time.perf_counter()
+            c0, t0 = time.thread_time(), time.perf_counter()
             fn()
             best[n] = min(best[n], time.perf_counter() - t0)
+            if cpu is not None:
+                cpu[n] = min(cpu[n], time.thread_time() - c0)
     return best
 
 
 def measure(steps=20000, repeat=3, settle=1.0):
-    """{'raw': steps/s, 'replay': steps/s, 'loop': steps/s, 'time_step': dt}."""
+    """{'raw', 'replay', 'loop': steps per wall s; 'raw_cpu', 'loop_cpu': steps per CPU s of
+    this thread; 'time_step': dt}."""
     rig = GurdyRig()
     try:
         rig.run(settle)
@@ -85,9 +92,10 @@ def measure(steps=20000, repeat=3, settle=1.0):
             hw.read()
             rig.sim.step(steps)
 
-        t_raw, t_replay, t_loop = _turns((raw, replay, loop), repeat)
+        cpu = []
+        t_raw, t_replay, t_loop = _turns((raw, replay, loop), repeat, cpu)
         return {'raw': steps / t_raw, 'replay': steps / t_replay, 'loop': steps / t_loop,
-                'time_step': dt}
+                'raw_cpu': steps / cpu[0], 'loop_cpu': steps / cpu[2], 'time_step': dt}
     finally:
         rig.close()
 
@@ -204,7 +212,8 @@ def main(argv=None):
     dt = r['time_step']
     for key in ('raw', 'replay', 'loop'):
         print('%-7s %8.0f steps/s  %6.1f x real time' % (key, r[key], r[key] * dt))
-    print('loop / raw    = %.2f' % (r['loop'] / r['raw']))
+    print('loop / raw    = %.2f (CPU time of this thread: %.2f)'
+          % (r['loop'] / r['raw'], r['loop_cpu'] / r['raw_cpu']))
     print('loop / replay = %.2f' % (r['loop'] / r['replay']))
     return 0
 

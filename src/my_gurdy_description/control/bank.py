@@ -12,25 +12,25 @@ Pid::computeCommand (the rate form when a velocity target is given), then the jo
 `saturate()` applies gazebo_ros_control's effort saturation and limit gating to one robot's
 columns (PybulletHW.write calls it every step).
 
-The kernels are plain Python loops over the arrays, compiled by numba when it is installed (it is
-pinned in requirements.txt), with the float operations of pid.Pid and angles in the same order,
-so their results are bit-identical to the scalar controllers (test_bank.py checks it on random
-inputs and on whole simulated trajectories). Without numba they run as Python (correct, slower).
+The kernels are plain Python loops over the arrays, compiled by numba (pinned in
+requirements.txt), with the float operations of pid.Pid and angles in the same order, so their
+results are bit-identical to the scalar controllers (test_bank.py checks it on random inputs and
+on whole simulated trajectories) and the Python and the compiled kernels give the same bits.
+The first ControlBank compiles them (or loads numba's cache) before it returns;
+`load_compiled_kernels(background=True)` does it in a thread instead, the Python kernels running
+until it is done: the simulation server starts so, since importing numba and loading its cache
+cost ~0.5 s of CPU. Without numba the kernels run as Python (correct, slower).
 
 Threads: targets and gains are written by rospy callback threads; those writes take `lock`, and
 so does the loop around the kernel, so a group command or a gain change is seen whole or not at
 all.
 """
+import logging
 import math
 import threading
+import types
 
 import numpy as np
-
-try:
-    from numba import njit
-except ImportError:                           # pragma: no cover - numba is in requirements.txt
-    def njit(*_args, **_kwargs):
-        return lambda fn: fn
 
 from .pid import Gains, Pid
 
@@ -55,7 +55,6 @@ KINDS = {'revolute': 0, 'continuous': 1}       # anything else (prismatic): line
 STATE_EVERY = 10                               # a state snapshot every 10th update (upstream)
 
 
-@njit(cache=True)
 def _slot_update(S, SI, J, k, time, dt):
     """One controller update of slot k (controllers.EffortJointPositionController.update with
     pid.Pid, operation for operation). Returns the effort; sets the joint's command."""
@@ -154,7 +153,6 @@ def _slot_update(S, SI, J, k, time, dt):
     return False
 
 
-@njit(cache=True)
 def _compute(S, SI, J, R, due, n_slots, snaps):
     """Every running slot of a due robot, in slot order; clears the due flags. Returns the number
     of slots whose state snapshot is due, their indices in snaps[:n]."""
@@ -170,7 +168,6 @@ def _compute(S, SI, J, R, due, n_slots, snaps):
     return n
 
 
-@njit(cache=True)
 def _saturate(J, start, stop):
     """gazebo_ros_control's EffortJointSaturationHandle on columns start..stop-1: the applied
     effort in J_EFFORT (robot.PybulletHW.write documents the rules)."""
@@ -198,13 +195,79 @@ def _saturate(J, start, stop):
         J[J_EFFORT, c] = cmd
 
 
-@njit(cache=True)
 def read_states(J, start, states, n):
     """Positions and velocities of pybullet.getJointStates' first n entries into columns
-    start..start+n-1."""
+    start..start+n-1 (plain Python: numba's typing of the nested tuples cost more, 4.8 against
+    3.6 us for six joints)."""
     for m in range(n):
-        J[J_POS, start + m] = states[m][0]
-        J[J_VEL, start + m] = states[m][1]
+        s = states[m]
+        J[J_POS, start + m] = s[0]
+        J[J_VEL, start + m] = s[1]
+
+
+class _Kernels:
+    """The kernels in use: the Python functions above until the compiled ones are loaded."""
+    slot_update = staticmethod(_slot_update)
+    compute = staticmethod(_compute)
+    saturate = staticmethod(_saturate)
+    compiled = False
+
+
+KERNELS = _Kernels()
+_loading = {'thread': None, 'done': threading.Event()}
+_loading_lock = threading.Lock()
+
+
+def _compile():
+    """Compile (or load from numba's cache) the kernels, run each once on empty arrays of the
+    types the bank uses so the work is done here, then put them in KERNELS."""
+    try:
+        from numba import njit
+    except ImportError:                       # pragma: no cover - numba is in requirements.txt
+        return
+    slot_update = njit(cache=True)(_slot_update)
+    scope = dict(globals(), _slot_update=slot_update)   # _compute calls the compiled one
+    compute = njit(cache=True)(types.FunctionType(_compute.__code__, scope, '_compute'))
+    saturate = njit(cache=True)(_saturate)
+    S, SI = np.zeros((SLOT_F, 1)), np.zeros((SLOT_I, 1), np.int64)
+    J, R = np.zeros((JOINT_F, 1)), np.zeros((2, 1))
+    slot_update(S, SI, J, 0, 0.0, 0.0)
+    compute(S, SI, J, R, np.zeros(1, np.uint8), 0, np.zeros(1, np.int64))
+    saturate(J, 0, 0)
+    KERNELS.slot_update, KERNELS.compute, KERNELS.saturate = slot_update, compute, saturate
+    KERNELS.compiled = True
+
+
+def _compile_logged():
+    try:
+        _compile()
+    except Exception:                         # pragma: no cover - the Python kernels stay
+        logging.getLogger(__name__).exception('compiling the control kernels failed; the '
+                                              'Python kernels stay in use')
+    finally:
+        _loading['done'].set()
+
+
+def load_compiled_kernels(background=False):
+    """Compile the kernels once per process: now, or (background) in a daemon thread while the
+    Python kernels serve. Later calls do nothing (a foreground call after a background one
+    does not wait: see wait_compiled)."""
+    with _loading_lock:
+        if _loading['thread'] is not None:
+            return
+        _loading['thread'] = threading.Thread(target=_compile_logged, name='control kernels',
+                                              daemon=True)
+        if background:
+            _loading['thread'].start()
+            return
+    _compile_logged()
+
+
+def wait_compiled(timeout=None):
+    """Until a started compilation has finished (True), or timeout s (False)."""
+    if _loading['thread'] is None:
+        return True
+    return _loading['done'].wait(timeout)
 
 
 def _grow(array, size):
@@ -227,6 +290,7 @@ class ControlBank:
     """See the module docstring. One per World; robots join at spawn, leave at delete."""
 
     def __init__(self, capacity=8):
+        load_compiled_kernels()
         self.lock = threading.Lock()
         self.S = np.zeros((SLOT_F, capacity))
         self.SI = np.zeros((SLOT_I, capacity), np.int64)
@@ -355,7 +419,8 @@ class ControlBank:
         if self.any_due:
             self.any_due = False
             with self.lock:
-                n = _compute(self.S, self.SI, self.J, self.R, self.due, self.n_slots, self.snaps)
+                n = KERNELS.compute(self.S, self.SI, self.J, self.R, self.due, self.n_slots,
+                                    self.snaps)
             if n:
                 controllers = self.controllers
                 for k in self.snaps[:n].tolist():
@@ -370,10 +435,10 @@ class ControlBank:
     def update_slot(self, k, time, period):
         """One slot's update now (a controller's update() called outside the stepping loop)."""
         with self.lock:
-            return _slot_update(self.S, self.SI, self.J, k, time, period)
+            return KERNELS.slot_update(self.S, self.SI, self.J, k, time, period)
 
     def saturate(self, cols):
-        _saturate(self.J, cols.start, cols.stop)
+        KERNELS.saturate(self.J, cols.start, cols.stop)
 
     def snapshot_values(self, k):
         """(time, set_point, process_value, process_value_dot, error, time_step, command, p, i, d,

@@ -17,6 +17,7 @@ from controller_manager_msgs.srv import (
     LoadController, LoadControllerResponse, ReloadControllerLibraries,
     ReloadControllerLibrariesResponse, SwitchController, SwitchControllerResponse,
     UnloadController, UnloadControllerResponse)
+from dynamic_reconfigure.encoding import extract_params
 from dynamic_reconfigure.server import Server
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
@@ -62,18 +63,51 @@ class _Io:
             server.update_topic.unregister()
 
 
+class _ReconfigureServer(Server):
+    """dynamic_reconfigure's Server, starting from `initial` values over what the parameter
+    server holds, with one parameter-server call per copy instead of one per parameter: loading
+    a position controller made 25 calls to the master, 18 of them here, each a round trip to a
+    (Python) master process that every node of the launch is calling at the same time."""
+
+    def __init__(self, config_type, callback, namespace, initial):
+        self._initial = initial
+        super().__init__(config_type, callback, namespace)
+
+    def _names(self):
+        return [param['name'] for param in extract_params(self.type.config_description)]
+
+    def _stored(self):
+        stored = rospy.get_param(self.ns.rstrip('/'), {})
+        return stored if isinstance(stored, dict) else {}
+
+    def _copy_from_parameter_server(self):
+        stored = self._stored()
+        for name in self._names():
+            if name in self._initial:
+                self.config[name] = self._initial[name]
+            elif name in stored:
+                self.config[name] = stored[name]
+
+    def _copy_to_parameter_server(self):
+        stored = self._stored()      # the namespace is written whole: keep what else it holds
+        stored.update((name, self.config[name]) for name in self._names())
+        rospy.set_param(self.ns.rstrip('/'), stored)
+
+
 class PidReconfigure:
     """dynamic_reconfigure server `<ctrl>/pid` (control_toolbox/Parameters) over a Pid: starts
     showing the loaded gains; a set_parameters call swaps the Pid's gains live."""
 
     def __init__(self, pid, namespace):
         self._pid = pid
-        self._live = False
-        self.server = Server(ParametersConfig, self._callback, namespace)
         g = pid.gains
-        self.server.update_configuration({'p': g.p, 'i': g.i, 'd': g.d, 'i_clamp_min': g.i_min,
-                                          'i_clamp_max': g.i_max, 'antiwindup': g.antiwindup})
+        self.server = _ReconfigureServer(
+            ParametersConfig, self._callback, namespace,
+            {'p': g.p, 'i': g.i, 'd': g.d, 'i_clamp_min': g.i_min, 'i_clamp_max': g.i_max,
+             'antiwindup': g.antiwindup})
         self._live = True
+
+    _live = False
 
     def _callback(self, config, _level):
         if self._live:

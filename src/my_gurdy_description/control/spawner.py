@@ -25,6 +25,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
 
 from ..errors import GurdyError
+from ..ros_util import wait_for_service
 
 DEFAULT_TIMEOUT = 30.0   # s, as upstream
 POLL = 0.01              # s, --wait-for polling, as upstream
@@ -107,7 +108,7 @@ class Spawner:
         try:
             for name in ('load_controller', 'switch_controller', 'unload_controller'):
                 rospy.loginfo('Controller Spawner: Waiting for service ' + self.service(name))
-                rospy.wait_for_service(self.service(name), timeout=self.timeout)
+                wait_for_service(self.service(name), timeout=self.timeout)
         except rospy.ROSException:
             if rospy.is_shutdown():
                 return 0
@@ -181,13 +182,18 @@ class Spawner:
         return True
 
     def load_and_start(self, names):
-        load = rospy.ServiceProxy(self.service('load_controller'), LoadController)
-        for name in names:
-            rospy.loginfo('Loading controller: ' + name)
-            if load(name).ok:
-                self.loaded.append(name)
-            else:
-                rospy.logerr('Failed to load %s' % name)
+        # one connection for all the loads (a plain proxy asks the master for the service's
+        # address and connects anew on every call)
+        load = rospy.ServiceProxy(self.service('load_controller'), LoadController, persistent=True)
+        try:
+            for name in names:
+                rospy.loginfo('Loading controller: ' + name)
+                if load(name).ok:
+                    self.loaded.append(name)
+                else:
+                    rospy.logerr('Failed to load %s' % name)
+        finally:
+            load.close()
         rospy.loginfo('Controller Spawner: Loaded controllers: %s' % ', '.join(self.loaded))
         if rospy.is_shutdown() or self.args.stopped:
             return

@@ -26,6 +26,7 @@ from std_srvs.srv import Empty, EmptyResponse
 from gazebo_msgs import msg as gmsg, srv as gsrv
 from gurdy_msgs.srv import StepPhysics, StepPhysicsResponse
 
+from ..control import bank as control_bank
 from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
@@ -58,6 +59,8 @@ class GazeboServer:
             raise GurdyError('time_step must be > 0 and real_time_factor >= 0')
         if rospy.get_param('/use_sim_time', None) is None:
             rospy.set_param('/use_sim_time', True)
+        # numba loads the compiled controller kernels meanwhile (the Python ones serve first)
+        control_bank.load_compiled_kernels(background=True)
         self.world = World(time_step=self.time_step, gui=bool(rospy.get_param('~gui', False)))
         self.sim = Simulation(self.world)
         self.lock = threading.RLock()
@@ -281,6 +284,7 @@ class GazeboServer:
             self._clock_wall = time.perf_counter()
             self._clock_msg.clock = rospy.Time(*divmod_ns(self.world.steps, self.time_step))
             self.clock_pub.publish(self._clock_msg)
+            set_own_time(self._clock_msg.clock)
 
     def _publish_model_states(self):
         if self.states_pub.get_num_connections() == 0 or not self.states_throttle.due(self.world.steps):
@@ -329,6 +333,7 @@ class GazeboServer:
         self.closed = True
 
     def close(self):
+        control_bank.wait_compiled(10.0)   # no interpreter shutdown in the middle of an import
         if self.web is not None:
             self.web.close()
         with self.lock:
@@ -336,6 +341,24 @@ class GazeboServer:
             for name in list(self.world.models):
                 self._remove(name)
             self.world.close()
+
+
+def drop_own_clock_subscription():
+    """rospy subscribes every node to /clock when /use_sim_time is set, this one too: it would
+    get each of its own /clock messages back over TCP (at real time ~1000 a second, a receive
+    thread waking each time). The server sets its rospy time itself instead (set_own_time)."""
+    from rospy.impl import simtime
+    sub = getattr(simtime, '_clock_sub', None)
+    if sub is not None:
+        sub.unregister()
+        simtime._clock_sub = None
+
+
+def set_own_time(stamp):
+    """This node's rospy time (log stamps) = the sim time it just published on /clock."""
+    if rospy.rostime.is_wallclock():
+        return
+    rospy.rostime._set_rostime(stamp)
 
 
 def divmod_ns(steps, time_step):
@@ -359,6 +382,7 @@ class RosLogHandler(logging.Handler):
 
 def main():
     rospy.init_node('gazebo')
+    drop_own_clock_subscription()
     package_log = logging.getLogger('my_gurdy_description')
     package_log.addHandler(RosLogHandler())
     package_log.setLevel(logging.INFO)

@@ -12,6 +12,7 @@ import sys
 import rospy
 
 from ..errors import GurdyError
+from ..ros_util import wait_for_service
 
 
 class _Parser(argparse.ArgumentParser):
@@ -84,7 +85,7 @@ class ModelSpawner:
     def _proxy(self, name, srv_type):
         service = '%s/%s' % (self.ns, name)
         rospy.loginfo('Waiting for service %s', service)
-        rospy.wait_for_service(service)
+        wait_for_service(service)
         return rospy.ServiceProxy(service, srv_type)
 
     def wait_for_model(self, model):

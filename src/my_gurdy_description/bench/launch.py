@@ -1,0 +1,262 @@
+"""Benchmark: `roslaunch my_gurdy_description spawn_gurdy.launch` to ready (the first
+/gurdy/joint_states with every controller running), in parts, against an older checkout of the
+package timed in turns with it in the same run.
+
+    python3 -m my_gurdy_description.bench.launch [--repeat N] [--baseline COMMIT | --no-baseline]
+
+The parts (wall seconds from the roslaunch command): description (robot_description set: roslaunch
+has parsed the launch files and run xacro), server (/gazebo/spawn_urdf_model offered), spawned
+(the robot's controller manager offered), controllers (all of them running), ready; plus the
+master (rosmaster --core until it answers; the bench starts one, as a user's roscore does) and the
+xacro command alone. The baseline is COMMIT's tree (`git archive`), built once in
+build/.bench/launch-<commit> (catkin_make of the package and its messages, Python only) and run
+with this checkout's venv, so the ratio compares the package's code and nothing else. Each launch
+runs on the same private master, new and old in turns; the medians count.
+"""
+import argparse
+import os
+import shlex
+import signal
+import statistics
+import subprocess
+import sys
+import tarfile
+import time
+
+# The launch path as the package had it before it was made faster (server imports, numba on the
+# critical path, dynamic_reconfigure's per-parameter calls, 0.3 s service polling).
+DEFAULT_BASELINE = 'b7cf2f7'
+PARTS = ('description', 'server', 'spawned', 'controllers', 'ready')
+
+
+def _repo_root():
+    """The checkout this package comes from (the devel space links its files there)."""
+    from ..resources import package_root
+    here = os.path.dirname(os.path.realpath(os.path.join(package_root(), 'package.xml')))
+    top = subprocess.run(['git', 'rev-parse', '--show-toplevel'], cwd=here, capture_output=True,
+                         text=True)
+    return top.stdout.strip() if top.returncode == 0 else here
+
+
+def baseline_setup(commit, root=None):
+    """The `source .../setup.bash` of a catkin workspace with COMMIT's package and messages
+    (built once; Python messages only). GurdyError when git or the build fails."""
+    from ..errors import GurdyError
+    root = root or _repo_root()
+    rev = subprocess.run(['git', 'rev-parse', '--verify', commit + '^{commit}'], cwd=root,
+                         capture_output=True, text=True)
+    if rev.returncode != 0:
+        raise GurdyError('baseline %s: not a commit of this repository' % commit)
+    sha = rev.stdout.strip()
+    base = os.path.join(root, 'build', '.bench', 'launch-' + sha[:12])
+    setup = os.path.join(base, 'ws', 'devel', 'setup.bash')
+    if os.path.exists(os.path.join(base, 'built')):
+        return setup
+    tree, src = os.path.join(base, 'tree'), os.path.join(base, 'ws', 'src')
+    os.makedirs(tree, exist_ok=True)
+    os.makedirs(src, exist_ok=True)
+    archive = subprocess.run(['git', 'archive', '--format=tar', sha], cwd=root,
+                             capture_output=True)
+    if archive.returncode != 0:
+        raise GurdyError('baseline %s: git archive failed' % commit)
+    import io
+    with tarfile.open(fileobj=io.BytesIO(archive.stdout)) as tar:
+        tar.extractall(tree)
+    links = {'my_gurdy_description': tree}
+    for name in os.listdir(os.path.join(tree, 'msgs')):
+        if os.path.exists(os.path.join(tree, 'msgs', name, 'package.xml')):
+            links[name] = os.path.join(tree, 'msgs', name)
+    for name, target in links.items():
+        if not os.path.lexists(os.path.join(src, name)):
+            os.symlink(target, os.path.join(src, name))
+    # a workspace of its own: no underlay of this checkout's
+    env = {k: v for k, v in os.environ.items() if k not in ('CMAKE_PREFIX_PATH', 'ROS_PACKAGE_PATH',
+                                                           'PYTHONPATH', 'LD_LIBRARY_PATH',
+                                                           'PKG_CONFIG_PATH')}
+    env['ROS_LANG_DISABLE'] = 'gencpp:geneus:genlisp:gennodejs'
+    build = subprocess.run(['catkin_make', '-C', os.path.join(base, 'ws'), '-DCATKIN_ENABLE_TESTING=OFF',
+                            '-DPYTHON_EXECUTABLE=%s' % sys.executable],
+                           cwd=os.path.join(base, 'ws'), env=env, capture_output=True, text=True)
+    if build.returncode != 0:
+        raise GurdyError('baseline %s: catkin_make failed: %s'
+                         % (commit, (build.stdout + build.stderr)[-800:]))
+    open(os.path.join(base, 'built'), 'w').close()
+    return setup
+
+
+def _launch(setup, log):
+    """roslaunch spawn_gurdy.launch (in the workspace of `setup`, or this one) in its own
+    process group."""
+    command = 'exec roslaunch my_gurdy_description spawn_gurdy.launch'
+    if setup:
+        # the other workspace first; this venv's interpreter (pybullet, numba) stays on PATH
+        command = 'source %s && export PATH=%s:$PATH && %s' % (
+            shlex.quote(setup), shlex.quote(os.path.dirname(sys.executable)), command)
+    return subprocess.Popen(['bash', '-c', command], stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+
+
+def _stop(proc):
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+
+
+def _clear_params():
+    import rospy
+    for name in ('/robot_description', '/gurdy', '/gazebo'):
+        if rospy.has_param(name):
+            rospy.delete_param(name)
+
+
+def time_launch(setup=None, timeout=90.0, poll=0.005):
+    """{part: wall s from the roslaunch command} for one launch (see the module docstring)."""
+    import rosgraph
+    import rospy
+    from controller_manager_msgs.srv import ListControllers
+    from sensor_msgs.msg import JointState
+    _clear_params()
+    master = rosgraph.Master('/gurdy_bench_launch')
+    got = []
+    sub = rospy.Subscriber('/gurdy/joint_states', JointState,
+                           lambda _m: got.append(time.perf_counter()))
+    marks = {}
+    log = open(os.devnull, 'w')
+    t0 = time.perf_counter()
+    launch = _launch(setup, log)
+    try:
+        while time.perf_counter() - t0 < timeout:
+            now = time.perf_counter() - t0
+            if 'description' not in marks and rospy.has_param('/robot_description'):
+                marks['description'] = now
+            _, _, services = master.getSystemState()
+            names = {name for name, _ in services}
+            if 'server' not in marks and '/gazebo/spawn_urdf_model' in names:
+                marks['server'] = now
+            if '/gurdy/controller_manager/list_controllers' in names:
+                marks.setdefault('spawned', now)
+                try:
+                    states = rospy.ServiceProxy('/gurdy/controller_manager/list_controllers',
+                                                ListControllers)().controller
+                except rospy.ServiceException:
+                    states = []
+                if len(states) == 7 and all(c.state == 'running' for c in states):
+                    marks['controllers'] = time.perf_counter() - t0
+                    del got[:]
+                    while not got and time.perf_counter() - t0 < timeout:
+                        time.sleep(0.001)
+                    if got:
+                        marks['ready'] = got[0] - t0
+                    break
+            time.sleep(poll)
+    finally:
+        sub.unregister()
+        _stop(launch)
+        log.close()
+    for part in PARTS:           # a part not seen: not reached within the timeout
+        marks.setdefault(part, float('nan'))
+    for a, b in zip(PARTS, PARTS[1:]):   # polled marks may share a poll: keep them in order
+        marks[b] = max(marks[b], marks[a])
+    return marks
+
+
+def time_master(repeat=3):
+    """Median wall s for `rosmaster --core` on a free port to answer."""
+    from ..tools import ros_master
+    times = []
+    for _ in range(repeat):
+        port = ros_master.free_port()
+        uri = 'http://127.0.0.1:%d' % port
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(['rosmaster', '--core', '-p', str(port)],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            while not ros_master.answers(uri, timeout=0.5):
+                time.sleep(0.01)
+            times.append(time.perf_counter() - t0)
+        finally:
+            proc.terminate()
+            proc.wait()
+    return statistics.median(times)
+
+
+def time_xacro(repeat=3):
+    """Median wall s of the xacro command spawn_gurdy.launch runs (description.launch.xml)."""
+    from ..resources import resource
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        subprocess.run(['xacro', resource('urdf', 'gurdy.urdf.xacro')], check=True,
+                       stdout=subprocess.DEVNULL)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def measure(repeat=3, baseline=DEFAULT_BASELINE):
+    """{'new': {part: median s}, 'old': {...} or None, 'master': s, 'xacro': s, 'runs': n};
+    needs a master (ROS_MASTER_URI) and an initialised node."""
+    setup = baseline_setup(baseline) if baseline else None
+    runs = {'new': [], 'old': []}
+    for _ in range(repeat):
+        runs['new'].append(time_launch())
+        if setup:
+            runs['old'].append(time_launch(setup))
+    out = {'master': time_master(), 'xacro': time_xacro(), 'runs': repeat, 'old': None,
+           'spread': {}}
+    for key, rows in runs.items():
+        if rows:
+            out[key] = {part: statistics.median(r[part] for r in rows) for part in PARTS}
+            out['spread'][key] = (min(r['ready'] for r in rows), max(r['ready'] for r in rows))
+    return out
+
+
+def report(result, goal=0.5):
+    """Lines describing a measure() result."""
+    new, old = result['new'], result['old']
+    lines = ['   master (rosmaster --core until it answers) %.2f s; the xacro command alone %.2f s'
+             % (result['master'], result['xacro'])]
+    for label, parts in (('now', new), ('before', old)):
+        if parts:
+            previous, cells = 0.0, []
+            for part in PARTS:
+                cells.append('%s +%.2f' % (part, parts[part] - previous))
+                previous = parts[part]
+            lines.append('   %-6s ready %.2f s (median of %d; %s)'
+                         % (label, parts['ready'], result['runs'], ', '.join(cells)))
+    if old:
+        lines.append('   ready now / before = %.2f (goal <= %.1f); runs: now %.2f-%.2f s, before '
+                     '%.2f-%.2f s' % ((new['ready'] / old['ready'], goal)
+                                     + result['spread']['new'] + result['spread']['old']))
+    return lines
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    parser.add_argument('--repeat', type=int, default=3, help='launches of each (default 3)')
+    parser.add_argument('--baseline', default=DEFAULT_BASELINE,
+                        help='commit to compare with (default %s)' % DEFAULT_BASELINE)
+    parser.add_argument('--no-baseline', action='store_true', help='time this checkout only')
+    args = parser.parse_args(argv)
+    from ..errors import GurdyError
+    from ..tools import ros_master
+    os.environ.pop('ROS_MASTER_URI', None)
+    with ros_master.ensure():
+        import rospy
+        rospy.init_node('gurdy_bench_launch', disable_signals=True)
+        try:
+            result = measure(args.repeat, None if args.no_baseline else args.baseline)
+        except GurdyError as exc:
+            print('bench.launch: error: %s' % exc, file=sys.stderr)
+            return 1
+    print('roslaunch spawn_gurdy.launch -> first joint_states, every controller running')
+    for line in report(result):
+        print(line)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
