@@ -37,13 +37,14 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
-## bench: the simulator's speed goals, then the locomotion benchmarks (fall, walk, jump): ROS-free,
-## then walking through ROS on /gurdy/odom (WALK_ROS_ARGS, e.g. --seconds 10; real time, ~5.5 min),
-## then the browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
+## bench: the simulator's speed goals, then the behaviour benchmarks without ROS
+## (LOCOMOTION_ARGS, e.g. --quick), then through ROS in fast mode and at real time, side by side
+## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min), then the
+## browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
-	@$(ENV) python3 -m my_gurdy_description.bench.walk_ros $(WALK_ROS_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.behaviours $(BEHAVIOUR_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
 
 ## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md

@@ -41,6 +41,9 @@
   <exec_depend>gurdy_msgs</exec_depend>
   <exec_depend>control_msgs</exec_depend>
   <exec_depend>control_toolbox</exec_depend>
+  <!-- this repository's compat/ packages: Gazebo's and ros_control's command lines over this one -->
+  <exec_depend>gazebo_ros</exec_depend>
+  <exec_depend>controller_manager</exec_depend>
   <!-- Python libraries with rosdep keys -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

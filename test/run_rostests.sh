@@ -9,8 +9,13 @@ export ROS_HOME="$PWD/build/.ros_home"
 results="$PWD/build/test_results"
 logs="$PWD/build/test_logs"
 mkdir -p "$results" "$logs"   # each test overwrites its own files: runs may overlap
-# The course's own script paces itself on the wall clock (rospy.Rate) against a world at 3x real
-# time, within a wall-time budget: it runs alone.
+# No test is run twice: a rostest that fails, fails the suite. The behaviour tests (walk_sim,
+# turn_base_sim, fall_recovery_sim, jump_sim, bench_walk_ros) step the paused world with
+# /gazebo/step_physics and repeat bit for bit. One test stays timing-dependent: course_mover_sim
+# runs the course's own script unchanged in its own process (it paces itself with rospy.Rate and
+# reacts to joint_states as they come; nothing can step it), against a world at 3x real time and
+# within a wall-time budget, so its timing depends on the machine's load: it runs alone. Its first
+# failure is printed below like any other.
 EXCLUSIVE=" course_mover_sim "
 jobs_max=${ROSTEST_JOBS:-2}
 shopt -s nullglob
@@ -24,7 +29,7 @@ while read -r _ name; do names+=("$name"); done < <(
     echo "$(awk -v n="$name" '$2 == n {print $1}' "$times" 2>/dev/null | head -1 || true) $name"
   done | awk '{print ($2 == "" ? 999999 " " $1 : $0)}' | sort -k1,1nr -k2,2)
 : >"$times.new"
-passed=0; failed=0; failed_names=(); flaky=()
+passed=0; failed=0; failed_names=()
 
 cpu_ticks() {  # ticks=CPU (user + system, clock ticks) of this shell's finished children
   local stat; read -r -a stat <"/proc/$BASHPID/stat"; ticks=$((stat[15] + stat[16]))
@@ -33,32 +38,26 @@ run_one() {  # rostest says SUCCESS with "TESTS: 0" when the test node never rep
   timeout 600 rostest --results-base-dir "$results" my_gurdy_description "$1.test" >"$logs/$1.log" 2>&1 \
     && ! grep -q 'TESTS: 0$' "$logs/$1.log"
 }
-job() {  # one test in a background shell; its outcome in $logs/$1.status: rc wall-s cpu-s note
-  local name=$1 start=$SECONDS ticks ticks0 rc note=""
+job() {  # one test in a background shell; its outcome in $logs/$1.status: rc wall-s cpu-s
+  local name=$1 start=$SECONDS ticks ticks0 rc=0
   cpu_ticks; ticks0=$ticks
-  if run_one "$name"; then rc=0; else
-    # Physics driven from other processes has timing jitter: one more run, reported as flaky.
-    cp "$logs/$name.log" "$logs/$name.first.log"
-    if run_one "$name"; then rc=0; note=flaky; else rc=1; fi
-  fi
+  run_one "$name" || rc=1
   cpu_ticks
   echo "$rc $((SECONDS - start)) $(awk -v t=$((ticks - ticks0)) -v hz="$(getconf CLK_TCK)" \
-    'BEGIN {printf "%.0f", t / hz}') $note" >"$logs/$name.status"
+    'BEGIN {printf "%.0f", t / hz}')" >"$logs/$name.status"
 }
 report() {  # print a finished test's outcome
-  local name=$1 rc wall cpu note
-  read -r rc wall cpu note <"$logs/$name.status"
+  local name=$1 rc wall cpu
+  read -r rc wall cpu <"$logs/$name.status"
   echo "-- rostest $name ($wall s wall, $cpu s CPU)"
   echo "$wall $name $cpu" >>"$times.new"
   if [[ $rc == 0 ]]; then
     passed=$((passed+1)); grep -E '^ \* RESULT|SUMMARY|TESTS' "$logs/$name.log" | tail -3
-    if [[ $note == flaky ]]; then
-      flaky+=("$name")
-      echo "   failed once (log: build/test_logs/$name.first.log), passed on the second run: FLAKY"
-      grep -A1 '\[FAILURE\]\|\[ERROR\]' "$logs/$name.first.log" | head -6 | sed 's/^/   | /'
-    fi
   else
-    failed=$((failed+1)); failed_names+=("$name"); tail -40 "$logs/$name.log"
+    failed=$((failed+1)); failed_names+=("$name")
+    echo "   FAILED (log: build/test_logs/$name.log); first failure:"
+    grep -m1 -A12 -E '\[(FAILURE|ERROR)\]|FAILURE!|^Traceback' "$logs/$name.log" | sed 's/^/   | /'
+    tail -20 "$logs/$name.log" | sed 's/^/   : /'
   fi
 }
 
@@ -88,6 +87,5 @@ echo "per rostest, wall s / CPU s: $(sort -rn "$times.new" | awk '{printf "%s %s
 # the tests not run this time keep their last figures
 awk 'NR == FNR {seen[$2] = 1; print; next} !($2 in seen)' "$times.new" "$times" 2>/dev/null >"$times.tmp"
 mv "$times.tmp" "$times"; rm -f "$times.new"
-((${#flaky[@]} == 0)) || echo "flaky (passed on a second run): ${flaky[*]}"
 echo "rostest: $passed passed, $failed failed"
 ((failed == 0)) || { echo "failed: ${failed_names[*]}"; exit 1; }

@@ -1,38 +1,56 @@
 """Small rospy helpers shared by the simulator's ROS adapters."""
+import re
 import warnings
 
 import rospy
 
+_PART = re.compile(r'^[A-Za-z][A-Za-z0-9_]*$')
+
+
+def check_ros_name(name, what, private=False):
+    """GurdyError unless `name` is a legal ROS graph name (letters, digits, _ and /, every part
+    starting with a letter; a private ~name only if `private`). rospy would take an illegal one
+    and the master refuse it later, in another thread: checked first, the refusal is one clear
+    line."""
+    import rosgraph.names
+    from .errors import GurdyError
+    parts = name[1 if private and name.startswith('~') else 0:].split('/') \
+        if isinstance(name, str) else ['']
+    # rosgraph's check looks at the first character only: '/1st' would pass it
+    if not isinstance(name, str) or not rosgraph.names.is_legal_name(name) or \
+            not all(_PART.match(p) for p in parts if p):
+        raise GurdyError("%s '%s' is not a legal ROS name (letters, digits, _ and /, each part "
+                         "starting with a letter)" % (what, name))
+    return name
+
+
+def check_model_name(name):
+    """GurdyError unless `name` can name a model: not empty, no whitespace or control
+    characters, no '/' (it may become the robot's namespace) and no '::' (Gazebo's scope
+    separator: 'model::link' names a link in reference frames)."""
+    from .errors import GurdyError
+    if not isinstance(name, str) or not name:
+        raise GurdyError('model name is empty')
+    bad = [c for c in name if c.isspace() or not c.isprintable() or c == '/']
+    if bad or '::' in name:
+        raise GurdyError("model name %r: no whitespace, control characters, '/' or '::' allowed"
+                         % name)
+    return name
+
 
 def sim_publisher(topic, msg_type, latch=False):
-    """A synchronous rospy Publisher (queue_size=None) for the simulation loop's topics.
+    """A synchronous rospy Publisher (queue_size=None) for the simulation loop's topics
+    (GurdyError for an illegal topic name, see check_ros_name).
 
     rospy's queued publishers hand every message to a writer thread per subscriber and then
     `time.sleep(0)` to let it run: ~100 us of GIL hand-over per subscriber and message, which at
     1 kHz (/clock) or in fast mode costs more than the physics. Writing synchronously from the
     loop costs ~10 us per subscriber (local TCP, small messages; a subscriber that stops reading
     would block the loop once the kernel's socket buffer is full, i.e. after seconds)."""
+    check_ros_name(topic, 'topic', private=True)
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')   # rospy warns about queue_size=None
         return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
-
-
-def run_timer_node(node_name, make, default_rate=50.0):
-    """init_node, build the node object with make() (GurdyError -> one logged line, exit 1),
-    then call its tick() at ~rate Hz (ROS time) until shutdown. Returns the exit code."""
-    from .errors import GurdyError
-    rospy.init_node(node_name)
-    try:
-        rate = float(rospy.get_param('~rate', default_rate))
-        if not rate > 0:
-            raise GurdyError('~rate must be > 0, got %r' % rate)
-        node = make()
-    except GurdyError as exc:
-        rospy.logerr('%s: %s', node_name, exc)
-        return 1
-    rospy.Timer(rospy.Duration(1.0 / rate), node.tick)
-    rospy.spin()
-    return 0
 
 
 def wait_for_service(service, timeout=None, poll=0.02):

@@ -1,5 +1,5 @@
 """The package as a ROS user installs it: `catkin_make install` in a scratch workspace (this
-checkout's files and the msgs/ packages in its src/), then, with only the install space sourced,
+checkout's files, the msgs/ and compat/ packages in its src/), then, with only the install space sourced,
 `roslaunch my_gurdy_description spawn_gurdy.launch`: Gurdy spawns, its six command topics and
 /gurdy/joint_states exist, and everything comes from the install space (no source folder on any
 path). Also: `source env.sh` gives rosbash's roscd and rosls.
@@ -61,14 +61,15 @@ def install_space(tmp_path_factory):
     ws = tmp_path_factory.mktemp('install_ws')
     src = ws / 'src'
     for f in tracked_files():
-        if f.startswith('msgs/'):
+        if f.startswith(('msgs/', 'compat/')):
             continue
         dest = src / PACKAGE / f
         dest.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(os.path.join(ROOT, f), dest, follow_symlinks=True)
-    for name in sorted(os.listdir(os.path.join(ROOT, 'msgs'))):
-        if os.path.exists(os.path.join(ROOT, 'msgs', name, 'package.xml')):
-            shutil.copytree(os.path.join(ROOT, 'msgs', name), src / name)
+    for folder in ('msgs', 'compat'):       # the message packages, gazebo_ros, controller_manager
+        for name in sorted(os.listdir(os.path.join(ROOT, folder))):
+            if os.path.exists(os.path.join(ROOT, folder, name, 'package.xml')):
+                shutil.copytree(os.path.join(ROOT, folder, name), src / name)
     env = clean_env(ROS_LANG_DISABLE='gencpp:geneus:genlisp:gennodejs',
                     ROS_HOME=str(ws / 'ros_home'))
     build = bash('catkin_make install -DCMAKE_INSTALL_PREFIX=%s -DCATKIN_ENABLE_TESTING=OFF '

@@ -1,13 +1,11 @@
 """description/xacro_cache.py: the same output as xacro, kept while what xacro read is unchanged."""
 import os
-import shutil
 import subprocess
 import sys
 
 import pytest
 
-from my_gurdy_description.description import xacro_cache
-from my_gurdy_description.description.generate import XACRO_CMD
+from my_gurdy_description.description import xacro_cache, xacro_cli
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 
@@ -20,42 +18,71 @@ def cache(tmp_path, monkeypatch):
 
 @pytest.fixture
 def tree(tmp_path):
-    """A copy of urdf/ and config/gurdy/ (the xacro reads its YAML through relative paths)."""
-    for part in ('urdf', os.path.join('config', 'gurdy')):
-        shutil.copytree(os.path.join(ROOT, part), tmp_path / 'tree' / part)
-    return tmp_path / 'tree'
+    """A top-level xacro that includes a file and loads a YAML file."""
+    (tmp_path / 'inc').mkdir()
+    (tmp_path / 'top.xacro').write_text(
+        '<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+        '  <xacro:arg name="long" default="false"/>\n'
+        '  <xacro:include filename="inc/leg.xacro"/>\n'
+        '  <xacro:leg name="a" length="${xacro.load_yaml(\'inc/sizes.yaml\')[\'a\']}"/>\n'
+        '  <xacro:if value="$(arg long)"><link name="tail"/></xacro:if>\n'
+        '</robot>\n')
+    (tmp_path / 'inc' / 'leg.xacro').write_text(
+        '<robot xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+        '  <xacro:macro name="leg" params="name length">\n'
+        '    <link name="${name}"><visual><geometry><box size="${length} 1 1"/></geometry>'
+        '</visual></link>\n'
+        '  </xacro:macro>\n</robot>\n')
+    (tmp_path / 'inc' / 'sizes.yaml').write_text('a: 0.25\n')
+    return tmp_path
+
+
+UNCACHED = ('import sys; from my_gurdy_description.description import xacro_cli; '
+            'code, out, err = xacro_cli.run(sys.argv[1:]); sys.stdout.write(out); '
+            'sys.stderr.write(err); sys.exit(code)')
 
 
 def xacro(*argv, cwd=None):
-    return subprocess.run(XACRO_CMD + list(argv), capture_output=True, text=True, cwd=cwd)
+    """xacro as the venv's command runs it, without the cache."""
+    return subprocess.run([sys.executable, '-c', UNCACHED] + list(argv), capture_output=True,
+                          text=True, cwd=cwd)
 
 
 def no_xacro(_argv):
     raise AssertionError('xacro ran although nothing changed')
 
 
-def test_same_output_as_xacro_then_from_the_cache(cache, tree, monkeypatch):
-    model = str(tree / 'urdf' / 'gurdy.urdf.xacro')
+def expand(argv):
+    return xacro_cache.expand(argv, xacro_cli.run)
+
+
+def test_same_output_as_xacro_then_from_the_cache(cache):
+    model = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
     want = xacro(model, 'yaw_joints:=true', 'meshes:=false')
-    assert want.returncode == 0
-    assert xacro_cache.expand([model, 'yaw_joints:=true', 'meshes:=false']) == (0, want.stdout,
-                                                                               want.stderr)
+    assert want.returncode == 0 and '<robot' in want.stdout
+    assert expand([model, 'yaw_joints:=true', 'meshes:=false']) == (0, want.stdout, want.stderr)
     assert len(os.listdir(cache)) == 1
-    monkeypatch.setattr(xacro_cache, 'run_xacro', no_xacro)
-    assert xacro_cache.expand([model, 'yaw_joints:=true', 'meshes:=false'])[1] == want.stdout
+    assert xacro_cache.expand([model, 'yaw_joints:=true', 'meshes:=false'], no_xacro) == \
+        (0, want.stdout, want.stderr)
+    assert expand([model, 'yaw_joints:=false', 'meshes:=false'])[1] == \
+        xacro(model, 'yaw_joints:=false', 'meshes:=false').stdout     # other args: another entry
+    assert len(os.listdir(cache)) == 2
 
 
 def test_a_changed_include_or_yaml_file_runs_xacro_again(cache, tree):
-    model = str(tree / 'urdf' / 'gurdy.urdf.xacro')
-    first = xacro_cache.expand([model])[1]
-    joints = tree / 'config' / 'gurdy' / 'joints.yaml'
-    joints.write_text(joints.read_text().replace('0.005', '0.007'))     # a YAML the xacro loads
-    second = xacro_cache.expand([model])[1]
-    assert second != first and second == xacro(model).stdout
-    leg = tree / 'urdf' / 'inc' / 'leg.xacro'                           # an included file
-    leg.write_text(leg.read_text().replace('<joint ', '<joint  ', 1))
-    assert xacro_cache.expand([model])[1] == xacro(model).stdout
-    assert xacro_cache.expand([model, 'camera_arm:=true'])[1] == xacro(model, 'camera_arm:=true').stdout
+    model = str(tree / 'top.xacro')
+    first = expand([model])[1]
+    assert 'size="0.25 1 1"' in first and first == xacro(model).stdout
+    (tree / 'inc' / 'sizes.yaml').write_text('a: 0.5\n')               # a loaded YAML file
+    second = expand([model])[1]
+    assert 'size="0.5 1 1"' in second and second == xacro(model).stdout
+    leg = tree / 'inc' / 'leg.xacro'                                    # an included file
+    leg.write_text(leg.read_text().replace('<visual>', '<collision><geometry><sphere radius="1"/>'
+                                                       '</geometry></collision><visual>'))
+    third = expand([model])[1]
+    assert 'sphere' in third and third == xacro(model).stdout
+    assert 'tail' in expand([model, 'long:=true'])[1]
+    assert xacro_cache.expand([model], no_xacro)[1] == third            # nothing changed since
 
 
 def test_an_environment_variable_it_read_is_part_of_the_key(cache, tmp_path, monkeypatch):
@@ -63,31 +90,32 @@ def test_an_environment_variable_it_read_is_part_of_the_key(cache, tmp_path, mon
     model.write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">'
                      '<link name="$(optenv GURDY_TEST_LINK base)"/></robot>\n')
     monkeypatch.delenv('GURDY_TEST_LINK', raising=False)
-    assert 'name="base"' in xacro_cache.expand([str(model)])[1]
+    assert 'name="base"' in expand([str(model)])[1]
     monkeypatch.setenv('GURDY_TEST_LINK', 'other')
-    assert 'name="other"' in xacro_cache.expand([str(model)])[1]
+    assert 'name="other"' in expand([str(model)])[1]
 
 
 def test_errors_and_options_go_to_xacro_uncached(cache, tmp_path):
     broken = tmp_path / 'broken.xacro'
     broken.write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro">'
                       '<xacro:nope/></robot>\n')
-    code, out, err = xacro_cache.expand([str(broken)])
+    code, out, err = expand([str(broken)])
     want = xacro(str(broken))
     assert (code, out) == (want.returncode, want.stdout) and code != 0 and err == want.stderr
     assert not cache.exists() or not os.listdir(cache)
-    missing = xacro_cache.expand([str(tmp_path / 'missing.xacro')])
+    missing = expand([str(tmp_path / 'missing.xacro')])
     assert missing[0] != 0 and 'missing.xacro' in missing[2]
     model = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
     out_file = tmp_path / 'out.urdf'
-    assert xacro_cache.expand([model, '-o', str(out_file)])[0] == 0
+    assert expand([model, '-o', str(out_file)])[0] == 0
     assert out_file.read_text() == xacro(model).stdout
     assert not cache.exists() or not os.listdir(cache)
 
 
-def test_the_command_line_prints_what_xacro_prints(cache):
+def test_the_xacro_command_prints_what_xacro_prints(cache):
     model = os.path.join(ROOT, 'urdf', 'gurdy.urdf.xacro')
     for _ in range(2):                                   # a miss, then a hit
-        run = subprocess.run([sys.executable, '-m', 'my_gurdy_description.description.xacro_cache',
-                              model, 'prismatic_feet:=true'], capture_output=True, text=True)
+        run = subprocess.run(['xacro', model, 'prismatic_feet:=true'], capture_output=True,
+                             text=True)
         assert run.returncode == 0 and run.stdout == xacro(model, 'prismatic_feet:=true').stdout
+    assert len(os.listdir(cache)) == 1

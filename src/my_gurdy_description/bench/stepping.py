@@ -11,6 +11,9 @@ pybullet.saveState/restoreState before each timing):
           p.stepSimulation(): bit-for-bit the loop's trajectory, without any Python control
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
+  guard   the loop's non-finite state guard (sim/guard.py) alone: its per-step test plus its
+          state keeping (every SNAPSHOT_EVERY steps), per robot and step, and as a share of a
+          loop step
 Prints steps/s, sim seconds per wall second and the ratios loop/raw (also in CPU time of the
 timing thread, which other processes' load does not stretch) and loop/replay. The three
 are timed in turns (raw, replay, loop, raw, ...) and the best of `repeat` turns counts, so a
@@ -28,6 +31,7 @@ import time
 
 import pybullet as p
 
+from ..sim.guard import SNAPSHOT_EVERY
 from ..sim.rig import GurdyRig
 
 
@@ -94,8 +98,22 @@ def measure(steps=20000, repeat=3, settle=1.0):
 
         cpu = []
         t_raw, t_replay, t_loop = _turns((raw, replay, loop), repeat, cpu)
+        guard = rig.sim.guard
+        if rig.world.steps % SNAPSHOT_EVERY == 0:
+            rig.sim.step(1)                  # a step at which check() only tests
+
+        def checks():
+            for _ in range(steps):
+                guard.check()
+
+        def keeps():
+            for _ in range(steps // SNAPSHOT_EVERY):
+                guard.keep(rig.robot)
+        t_guard = sum(_turns((checks, keeps), repeat))
         return {'raw': steps / t_raw, 'replay': steps / t_replay, 'loop': steps / t_loop,
-                'raw_cpu': steps / cpu[0], 'loop_cpu': steps / cpu[2], 'time_step': dt}
+                'raw_cpu': steps / cpu[0], 'loop_cpu': steps / cpu[2],
+                'guard_us': t_guard / steps * 1e6, 'guard_share': t_guard / t_loop,
+                'time_step': dt}
     finally:
         rig.close()
 
@@ -215,6 +233,8 @@ def main(argv=None):
     print('loop / raw    = %.2f (CPU time of this thread: %.2f)'
           % (r['loop'] / r['raw'], r['loop_cpu'] / r['raw_cpu']))
     print('loop / replay = %.2f' % (r['loop'] / r['replay']))
+    print('guard   %.2f us per robot and step = %.1f %% of a loop step'
+          % (r['guard_us'], 100 * r['guard_share']))
     return 0
 
 

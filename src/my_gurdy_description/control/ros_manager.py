@@ -5,6 +5,7 @@ The simulator loop calls, every control period: hw.read(); ros_cm.update(time, p
 (sim time and period in seconds). Nothing here builds a message unless one is due and someone
 subscribes, so update() stays cheap at tens of thousands of calls per second.
 """
+import math
 import threading
 import time as _time
 
@@ -23,11 +24,12 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
 from ..errors import GurdyError
-from ..ros_util import sim_publisher
+from ..ros_util import check_ros_name, sim_publisher
 from .controllers import (EffortJointGroupPositionController, EffortJointPositionController,
                           ForwardCommandController,
                           JointStateController, to_nsec)
 from .manager import ControllerManager
+from .ros_behaviours import ATTACH as BEHAVIOUR_ATTACH
 
 WARN_PERIOD = 5.0        # s (wall) between two warnings about ignored NaN/inf commands
 
@@ -100,19 +102,31 @@ class PidReconfigure:
 
     def __init__(self, pid, namespace):
         self._pid = pid
-        g = pid.gains
-        self.server = _ReconfigureServer(
-            ParametersConfig, self._callback, namespace,
-            {'p': g.p, 'i': g.i, 'd': g.d, 'i_clamp_min': g.i_min, 'i_clamp_max': g.i_max,
-             'antiwindup': g.antiwindup})
+        self._namespace = namespace
+        self.server = _ReconfigureServer(ParametersConfig, self._callback, namespace,
+                                         self._current())
         self._live = True
 
     _live = False
 
+    def _current(self):
+        g = self._pid.gains
+        return {'p': g.p, 'i': g.i, 'd': g.d, 'i_clamp_min': g.i_min, 'i_clamp_max': g.i_max,
+                'antiwindup': g.antiwindup}
+
     def _callback(self, config, _level):
-        if self._live:
-            self._pid.set_gains(config['p'], config['i'], config['d'], config['i_clamp_max'],
-                                config['i_clamp_min'], config['antiwindup'])
+        if not self._live:
+            return config
+        values = [config[k] for k in ('p', 'i', 'd', 'i_clamp_min', 'i_clamp_max')]
+        if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in values):
+            # dynamic_reconfigure's range clamp lets NaN through: the gains stay as they were
+            rospy.logwarn('%s: ignoring non-finite PID gains (p %r, i %r, d %r, i_clamp_min %r, '
+                          'i_clamp_max %r); the gains stay as they were'
+                          % ((self._namespace,) + tuple(values)))
+            config.update(self._current())
+            return config
+        self._pid.set_gains(config['p'], config['i'], config['d'], config['i_clamp_max'],
+                            config['i_clamp_min'], config['antiwindup'])
         return config
 
 
@@ -181,7 +195,8 @@ def _attach_joint_state(controller, io, root):
     controller.on_publish = on_publish
 
 
-ATTACH = ((EffortJointPositionController, _attach_effort_position),
+ATTACH = BEHAVIOUR_ATTACH + (
+          (EffortJointPositionController, _attach_effort_position),
           (EffortJointGroupPositionController, _attach_group_position),
           (ForwardCommandController, _attach_forward),
           (JointStateController, _attach_joint_state))
@@ -201,6 +216,7 @@ class RosControllerManager:
       effort_controllers/JointEffortController, position_controllers/JointPositionController:
         sub <ns>/<ctrl>/command (std_msgs/Float64).
       joint_state_controller/JointStateController: pub <ns>/joint_states (sensor_msgs/JointState).
+      the behaviour controllers: see control/ros_behaviours.py.
     Stamps are sim time (the `time` given to update())."""
 
     def __init__(self, namespace, hw, manager=None):
@@ -213,6 +229,7 @@ class RosControllerManager:
         self._io = {}
         self._services_lock = threading.Lock()
         prefix = self.root + '/controller_manager/'
+        check_ros_name(prefix + 'list_controllers', 'controller manager service')
         self._services = [rospy.Service(prefix + name, srv, self._serialised(handler))
                           for name, srv, handler in (
                               ('list_controllers', ListControllers, self._list),

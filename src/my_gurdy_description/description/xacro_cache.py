@@ -1,22 +1,22 @@
-"""xacro with its output cached by what it read: `python3 -m my_gurdy_description.description.xacro_cache
-IN.xacro [name:=value ...]` prints what `xacro IN.xacro [name:=value ...]` prints, running xacro only
-when something it depends on changed.
+"""xacro's output cached by what xacro read: the venv's `xacro` command (description/xacro_cli.py)
+prints the kept output of `xacro IN.xacro [name:=value ...]`, running xacro only when something it
+depends on changed.
 
 A run records every file xacro opened (the input, its includes, loaded YAML) with a SHA-256 of its
 content and every environment variable it looked up, and keeps the output (and xacro's warnings)
 in $ROS_HOME/xacro_cache (~/.ros by default), under a key made of the input's absolute path, the
-args, xacro's version and the working directory. The next run with the same key prints the kept
-output when every recorded file still has its content and every recorded variable its value
-(hashing a dozen small files: milliseconds), else runs xacro again. Any other option line, and any
-xacro failure, goes to xacro as it is, uncached. spawn_gurdy.launch loads robot_description
-through it: xacro on the launch's critical path cost ~0.3 s of CPU per launch.
+args, the code of xacro and of these two modules, and the working directory. The next run with
+the same key prints the kept output when every recorded file still has its content and every
+recorded variable its value (hashing a dozen small files: milliseconds), else runs xacro again.
+Any other command line (options), and any xacro failure, goes to xacro as it is, uncached. (A
+package that $(find) would find elsewhere without ROS_PACKAGE_PATH changing is not noticed.)
+roslaunch runs xacro for spawn_gurdy.launch's robot_description before it starts any node:
+~0.15 s of CPU, and the cached answer ~0.03 s.
 """
 import builtins
 import hashlib
-import io
 import json
 import os
-import sys
 
 ENTRIES = 64                    # cache entries kept (the least recently used go)
 
@@ -35,10 +35,12 @@ def _digest(path):
 
 
 def _key(argv):
-    """The input, the args, the working directory and xacro's own code (not imported)."""
+    """The input, the args, the working directory and the code that makes the output (xacro's,
+    not imported, and this package's two modules)."""
     from importlib.util import find_spec
     spec = find_spec('xacro')
-    code = _digest(spec.origin) if spec is not None and spec.origin else None
+    code = [_digest(spec.origin) if spec is not None and spec.origin else None,
+            _digest(__file__), _digest(os.path.join(os.path.dirname(__file__), 'xacro_cli.py'))]
     text = json.dumps([code, os.path.abspath(argv[0]), argv[1:], os.getcwd()])
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 
@@ -63,9 +65,9 @@ class _EnvironRecorder(dict):
         return dict.__contains__(self, name)
 
 
-def run_xacro(argv):
-    """(exit code, stdout, stderr, files read {path: sha256}, variables read {name: value})."""
-    import xacro
+def recorded(run, argv):
+    """run(argv) -> (code, stdout, stderr), plus the files it opened for reading {path: sha256}
+    and the environment variables it looked up {name: value}."""
     files, env = {}, {}
     real_open, real_environ = builtins.open, os.environ
 
@@ -74,20 +76,12 @@ def run_xacro(argv):
             files[os.path.abspath(os.fsdecode(file))] = None
         return real_open(file, mode, *args, **kwargs)
 
-    out, err = io.StringIO(), io.StringIO()
-    saved = sys.argv, sys.stdout, sys.stderr
-    sys.argv, sys.stdout, sys.stderr = ['xacro'] + list(argv), out, err
     builtins.open, os.environ = recording_open, _EnvironRecorder(real_environ, env)
-    code = 0
     try:
-        try:
-            xacro.main()
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        code, out, err = run(argv)
     finally:
         builtins.open, os.environ = real_open, real_environ
-        sys.argv, sys.stdout, sys.stderr = saved
-    return code, out.getvalue(), err.getvalue(), {p: _digest(p) for p in files}, env
+    return code, out, err, {p: _digest(p) for p in files}, env
 
 
 def _fresh(entry):
@@ -110,12 +104,11 @@ def _store(directory, key, entry):
             pass
 
 
-def expand(argv):
-    """(exit code, stdout, stderr) of `xacro argv`, from the cache when it is fresh."""
+def expand(argv, run):
+    """(exit code, stdout, stderr) of run(argv) (xacro_cli.run), from the cache when fresh."""
     if not argv or argv[0].startswith('-') or any(a.startswith('-') or ':=' not in a
                                                    for a in argv[1:]):
-        code, out, err, _, _ = run_xacro(argv)      # options, or no input: xacro's business
-        return code, out, err
+        return run(argv)                            # options, or no input: uncached
     directory = cache_dir()
     key = _key(argv)
     path = os.path.join(directory, key + '.json')
@@ -127,21 +120,10 @@ def expand(argv):
             return 0, entry['stdout'], entry['stderr']
     except (OSError, ValueError, KeyError):
         pass
-    code, out, err, files, env = run_xacro(argv)
+    code, out, err, files, env = recorded(run, argv)
     if code == 0 and None not in files.values():
         try:
             _store(directory, key, {'files': files, 'env': env, 'stdout': out, 'stderr': err})
         except OSError:
             pass                                    # no cache: still the right output
     return code, out, err
-
-
-def main(argv=None):
-    code, out, err = expand(sys.argv[1:] if argv is None else argv)
-    sys.stdout.write(out)
-    sys.stderr.write(err)
-    return code
-
-
-if __name__ == '__main__':
-    sys.exit(main())

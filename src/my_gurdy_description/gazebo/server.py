@@ -7,11 +7,13 @@ ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
             ~reset_simulation ~reset_world ~pause_physics ~unpause_physics (std_srvs/Empty)
             ~step_physics (gurdy_msgs/StepPhysics: N steps while paused, see gazebo/stepping.py)
   Topics    /clock (rosgraph_msgs/Clock)   ~model_states (gazebo_msgs/ModelStates)
-  Params    ~time_step (0.001)  ~real_time_factor (1.0; 0 = as fast as possible)  ~paused (false)
-            ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
+  Params    ~world_name (worlds/empty.world: its physics and models, see gazebo/worlds.py)
+            ~time_step, ~real_time_factor (0 = as fast as possible): override the world's
+            ~paused (false)  ~gui (false)  ~pub_clock_frequency (0 = every step)  ~verbose (false)
             ~web (false) ~web_host ~web_port ~web_rate: the browser view (web/view.py)
   Sets      /use_sim_time true (unless already set false).
-Per spawned model, its <gazebo> plugins get their own ROS interfaces (see gazebo/plugins.py).
+The rest of gazebo_ros' API is gazebo/api.py's. Per spawned model, its <gazebo> plugins get
+their own ROS interfaces (see gazebo/plugins.py).
 
 Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
 the services answer. Services and the stepping loop share one lock, so a service sees a whole step.
@@ -31,11 +33,13 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import sim_publisher
+from ..ros_util import check_model_name, check_ros_name, sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from . import stepping
 from .pacing import Pacer, Throttle
+from . import worlds
+from .api import GazeboApi
 from ..web import view as web_view
 
 
@@ -51,8 +55,9 @@ class GazeboServer:
     """The /gazebo services and topics; see the module docstring for the ROS API."""
 
     def __init__(self):
-        self.time_step = float(rospy.get_param('~time_step', 0.001))
-        self.real_time_factor = float(rospy.get_param('~real_time_factor', 1.0))
+        spec = worlds.load_spec(rospy.get_param('~world_name', 'worlds/empty.world'))
+        self.time_step = float(rospy.get_param('~time_step', spec.time_step))
+        self.real_time_factor = float(rospy.get_param('~real_time_factor', spec.real_time_factor))
         self.paused = bool(rospy.get_param('~paused', False))
         self.verbose = bool(rospy.get_param('~verbose', False))
         if self.time_step <= 0 or self.real_time_factor < 0:
@@ -61,23 +66,31 @@ class GazeboServer:
             rospy.set_param('/use_sim_time', True)
         # numba loads the compiled controller kernels meanwhile (the Python ones serve first)
         control_bank.load_compiled_kernels(background=True)
-        self.world = World(time_step=self.time_step, gui=bool(rospy.get_param('~gui', False)))
+        self.world = World(time_step=self.time_step, gravity=spec.gravity, ground=False,
+                           solver_iterations=spec.ode['sor_pgs_iters'],
+                           gui=bool(rospy.get_param('~gui', False)))
         self.sim = Simulation(self.world)
+        self.world.subscribe(self._on_world_event)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
         self.closed = False
         self.clock_pub = sim_publisher('/clock', Clock)
         self.states_pub = sim_publisher('~model_states', gmsg.ModelStates)
-        clock_hz = float(rospy.get_param('~pub_clock_frequency', 0))
-        self.clock_throttle = Throttle(clock_hz, self.time_step)
+        self.clock_throttle_hz = float(rospy.get_param('~pub_clock_frequency', 0))
+        self.clock_throttle = Throttle(self.clock_throttle_hz, self.time_step)
         self.states_throttle = Throttle(0, self.time_step)
         self._clock_msg = Clock()
         self._clock_wall = 0.0
-        self._clock_wall_period = CLOCK_WALL_PERIOD['fast' if self.real_time_factor == 0
-                                                    else 'real_time']
+        self.refresh_pacing()
         self._advertise()
+        self.api = GazeboApi(self, spec)
         self._publish_clock(force=True)
         self.web = web_view.start(self)
+
+    def refresh_pacing(self):
+        """After a change of time_step or real_time_factor (the loop picks them up)."""
+        self._clock_wall_period = CLOCK_WALL_PERIOD['fast' if self.real_time_factor == 0
+                                                    else 'real_time']
 
     # ---- services ---------------------------------------------------------------------------
     def _advertise(self):
@@ -107,8 +120,12 @@ class GazeboServer:
 
     def spawn_urdf_model(self, req):
         name = req.model_name
-        if not name:
-            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - model name is empty.')
+        try:        # names first: a robot that cannot get its ROS interface is not spawned
+            check_model_name(name)
+            if req.robot_namespace:
+                check_ros_name(req.robot_namespace, 'robot namespace')
+        except GurdyError as e:
+            return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s.' % e)
         if name in self.world.models:
             return gsrv.SpawnModelResponse(
                 False, 'SpawnModel: Failure - entity [%s] already exists.' % name)
@@ -201,8 +218,10 @@ class GazeboServer:
                 return gsrv.SetModelStateResponse(False, 'SetModelState: %s' % e)
             pos, q = sim_math.compose_pose(fpos, fq, pos, q)
             lin, ang = sim_math.rotate(fq, lin), sim_math.rotate(fq, ang)
-        robot.set_base_pose(pos, q)
-        robot.set_base_twist(lin, ang)
+        try:
+            robot.set_base_state(pos, q, lin, ang)
+        except GurdyError as e:
+            return gsrv.SetModelStateResponse(False, 'SetModelState: %s (nothing set)' % e)
         return gsrv.SetModelStateResponse(True, 'SetModelState: set model state done')
 
     def set_model_configuration(self, req):
@@ -219,7 +238,8 @@ class GazeboServer:
         try:
             robot.set_joint_positions(dict(zip(req.joint_names, req.joint_positions)))
         except GurdyError as e:
-            return gsrv.SetModelConfigurationResponse(False, 'SetModelConfiguration: %s' % e)
+            return gsrv.SetModelConfigurationResponse(
+                False, 'SetModelConfiguration: %s (no joint set)' % e)
         for name, value in zip(req.joint_names, req.joint_positions):
             if name in robot.hw.joints:
                 robot.hw.joints[name].hold_position = value
@@ -227,6 +247,11 @@ class GazeboServer:
         for plugin in self.plugins.get(req.model_name, []):
             plugin.joints_set(self.world.time, req.joint_names)
         return gsrv.SetModelConfigurationResponse(True, 'SetModelConfiguration: success')
+
+    def _on_world_event(self, event, robot):
+        if event == 'restore':    # the guard put it back: its controllers hold the positions
+            for plugin in self.plugins.get(robot.name, []):
+                plugin.joints_set(self.world.time, list(robot.joints))
 
     def get_world_properties(self, req):
         resp = gsrv.GetWorldPropertiesResponse()
@@ -272,7 +297,7 @@ class GazeboServer:
 
     # ---- stepping ---------------------------------------------------------------------------
     def _sim_stamp(self):
-        return rospy.Time(*divmod_ns(self.world.steps, self.time_step))
+        return rospy.Time(*divmod(self.world.time_ns, 1000000000))
 
     def _now(self):
         return rospy.Time.from_sec(self.world.time)
@@ -282,7 +307,7 @@ class GazeboServer:
         if force or (self.clock_throttle.due(self.world.steps)
                      and time.perf_counter() - self._clock_wall >= self._clock_wall_period):
             self._clock_wall = time.perf_counter()
-            self._clock_msg.clock = rospy.Time(*divmod_ns(self.world.steps, self.time_step))
+            self._clock_msg.clock = self._sim_stamp()
             self.clock_pub.publish(self._clock_msg)
             set_own_time(self._clock_msg.clock)
 
@@ -301,13 +326,17 @@ class GazeboServer:
         self.sim.step(n)
         self._publish_clock()
         self._publish_model_states()
+        self.api.after_step()
 
     def spin(self):
         """Step until shutdown: paced to real_time_factor, or (0) as fast as possible in
         batches of FAST_BATCH steps per lock hold (services wait at most one batch)."""
-        pacer = Pacer(self.time_step, self.real_time_factor)
-        batch = FAST_BATCH if self.real_time_factor == 0 else 1
+        pacing = None
         while not rospy.is_shutdown():
+            if pacing != (self.time_step, self.real_time_factor):   # set_physics_properties
+                pacing = (self.time_step, self.real_time_factor)
+                pacer = Pacer(*pacing)
+                batch = FAST_BATCH if self.real_time_factor == 0 else 1
             with self.lock:
                 if self.closed:
                     break
@@ -338,6 +367,7 @@ class GazeboServer:
             self.web.close()
         with self.lock:
             self.closed = True
+            self.api.shutdown()
             for name in list(self.world.models):
                 self._remove(name)
             self.world.close()
@@ -361,12 +391,6 @@ def set_own_time(stamp):
     rospy.rostime._set_rostime(stamp)
 
 
-def divmod_ns(steps, time_step):
-    """(secs, nsecs) of steps * time_step, exact for step sizes that are whole nanoseconds."""
-    ns = steps * int(round(time_step * 1e9))
-    return divmod(ns, 1000000000)
-
-
 class RosLogHandler(logging.Handler):
     """The library's `logging` records (warnings about unsupported tags, ...) as rosout."""
     LEVELS = ((logging.ERROR, rospy.logerr), (logging.WARNING, rospy.logwarn),
@@ -382,6 +406,11 @@ class RosLogHandler(logging.Handler):
 
 def main():
     rospy.init_node('gazebo')
+    return serve()
+
+
+def serve():
+    """The server in this (initialised) node until shutdown; exit code."""
     drop_own_clock_subscription()
     package_log = logging.getLogger('my_gurdy_description')
     package_log.addHandler(RosLogHandler())

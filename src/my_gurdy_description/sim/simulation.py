@@ -5,8 +5,9 @@ One `step()` is (as gazebo_ros_control's Update for every robot, then the physic
     world.bank.compute(): the position controllers of every robot whose controller manager
                           ran, in one vectorised update (control/bank.py)
     for every robot: hw.write()  (every step: efforts apply for one physics step, as ODE forces)
-then one physics step, then every due sensor hook: fn(time, reading) with the state after the
-step, stamped with the new time.
+then one physics step, the non-finite state guard (sim/guard.py: a model whose state turned
+NaN/inf is put back to its last finite state), then every due sensor hook: fn(time, reading)
+with the state after the step, stamped with the new time.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
@@ -16,6 +17,7 @@ server (gazebo/server.py) paces this loop against the wall clock; here it runs a
 """
 from ..errors import GurdyError
 from ..timing import steps_in, steps_per_period
+from .guard import FiniteGuard
 
 
 class Hook:
@@ -50,6 +52,7 @@ class Simulation:
         self._entry_list = []
         self._sensors = []
         world.subscribe(self._on_world_event)
+        self.guard = FiniteGuard(world)
 
     # ------------------------------------------------------------------------ registration
     def add_robot(self, robot):
@@ -114,10 +117,12 @@ class Simulation:
         """Run n lockstep iterations (read -> control -> write -> physics -> sensors)."""
         world = self.world
         dt = world.time_step
+        t0, k0 = world.time_base
         bank = world.bank
+        guard_check = self.guard.check
         for _ in range(n):
             k = world.steps
-            t = k * dt
+            t = t0 + (k - k0) * dt
             entries = self._entry_list
             for entry in entries:
                 controls = entry.controls
@@ -134,15 +139,29 @@ class Simulation:
             for entry in entries:
                 entry.hw.write()
             world.step()
+            guard_check()
             if self._sensors:
                 k += 1
                 for hook in self._sensors:
                     if k >= hook.next_step:
                         hook.next_step += hook.every
+                        ts = t0 + (k - k0) * dt
                         reading = hook.sensor.update(
-                            k * dt, hook.robot.imu_body_state(hook.sensor.body_name))
+                            ts, hook.robot.imu_body_state(hook.sensor.body_name))
                         if hook.fn is not None:
-                            hook.fn(k * dt, reading)
+                            hook.fn(ts, reading)
+
+    def set_time_step(self, time_step):
+        """A new physics step (World.set_time_step): a hook that ran every step still does (as
+        gazebo_ros_control with the default control period), the others keep their period in
+        sim time (rounded to whole new steps, at least one); each hook is due at once."""
+        self.world.set_time_step(time_step)
+        hooks = [h for e in self._entry_list for h in e.controls] + self._sensors
+        for hook in hooks:
+            if hook.every > 1:
+                hook.every = max(1, int(round(hook.period / time_step)))
+            hook.period = hook.every * time_step
+            hook.next_step = self.world.steps + (1 if hook.sensor is not None else 0)
 
     def run(self, seconds):
         """Step for `seconds` of sim time (rounded to whole steps)."""
