@@ -31,6 +31,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
 
 from ..errors import GurdyError
+from ..ros_util import wait_for_service
 
 DEFAULT_TIMEOUT = 30.0   # s, as upstream
 POLL = 0.01              # s, --wait-for polling, as upstream
@@ -114,7 +115,7 @@ class Spawner:
         try:
             for name in ('load_controller', 'switch_controller', 'unload_controller'):
                 rospy.loginfo('Controller Spawner: Waiting for service ' + self.service(name))
-                rospy.wait_for_service(self.service(name), timeout=self.timeout)
+                wait_for_service(self.service(name), timeout=self.timeout)
         except rospy.ROSException:
             if rospy.is_shutdown():
                 return 0
@@ -209,14 +210,19 @@ class Spawner:
 
     def load_and_start(self, names):
         """Load, then start (unless --stopped); False when none of `names` loaded."""
-        load = rospy.ServiceProxy(self.service('load_controller'), LoadController)
+        # one connection for all the loads (a plain proxy asks the master for the service's
+        # address and connects anew on every call)
+        load = rospy.ServiceProxy(self.service('load_controller'), LoadController, persistent=True)
         failed = []
-        for name in names:
-            rospy.loginfo('Loading controller: ' + name)
-            if load(name).ok:
-                self.loaded.append(name)
-            else:
-                failed.append(name)
+        try:
+            for name in names:
+                rospy.loginfo('Loading controller: ' + name)
+                if load(name).ok:
+                    self.loaded.append(name)
+                else:
+                    failed.append(name)
+        finally:
+            load.close()
         if not self.loaded:
             rospy.logerr('Controller Spawner: none of the controllers loaded (%s)%s; exiting'
                          % (', '.join(failed), self._already_loaded(failed)))
