@@ -72,7 +72,14 @@ reap() {  # wait for one running test to finish and report it
     fi
   done
 }
+# Tests that need a file beside the checkout: skipped, with the reason, where it is absent.
+declare -A needs=([course_mover_sim]=../shared/course/course_joint_mover.py)
+skipped=()
 for name in "${names[@]}"; do
+  if [[ -n "${needs[$name]:-}" && ! -f "${needs[$name]}" ]]; then
+    echo "-- rostest $name: skipped: ${needs[$name]} is not beside this checkout"
+    skipped+=("$name"); continue
+  fi
   if [[ $EXCLUSIVE == *" $name "* ]]; then
     while ((${#running[@]})); do reap; done
     job "$name"; report "$name"
@@ -87,5 +94,5 @@ echo "per rostest, wall s / CPU s: $(sort -rn "$times.new" | awk '{printf "%s %s
 # the tests not run this time keep their last figures
 awk 'NR == FNR {seen[$2] = 1; print; next} !($2 in seen)' "$times.new" "$times" 2>/dev/null >"$times.tmp"
 mv "$times.tmp" "$times"; rm -f "$times.new"
-echo "rostest: $passed passed, $failed failed"
+echo "rostest: $passed passed, $failed failed, ${#skipped[@]} skipped${skipped:+ (${skipped[*]})}"
 ((failed == 0)) || { echo "failed: ${failed_names[*]}"; exit 1; }

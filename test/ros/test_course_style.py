@@ -152,8 +152,8 @@ class CourseStyle(unittest.TestCase):
                 time.sleep(0.05)
             st.wait_sim(0.3)
             for hip, knee in ((-0.6, -0.8), (-0.2, -0.3)):
-                for joint in st.JOINTS:
-                    pubs[joint].publish(hip if joint.startswith('head') else knee)
+                # sent while paused: all six commands are recorded at one sim time, one move
+                st.send_paused(pubs, {j: hip if j.startswith('head') else knee for j in st.JOINTS})
                 st.wait_sim(1.0)
             os.killpg(record.pid, signal.SIGINT)
             record.wait(60)
