@@ -42,6 +42,16 @@ joints:
   # course's hop upright with every move <= 0.5 s
   default_friction_share: 0.05
 
+sdf_contact:
+  # SDF models (spawn_sdf_model, world files) whose collisions give no <kp>/<kd>: Gazebo's ODE
+  # caps the contact correction at the surface's max_vel (SDF default 0.01 m/s), so a dropped box
+  # lands and stays; pybullet has no such cap, and with the ground's kp 1e12 (ERP ~1) a 1 kg box
+  # dropped from 1 m rebounds 0.17 m (1 ms steps) to 1.5 m (2 ms). These contact values scale with
+  # the link's mass (bullet's ERP / CFM are then the same for every mass): no rebound at 1 or 2 ms
+  # steps, 0.03 mm sink at rest. Figures: python3 -m my_gurdy_description.sim.sdf
+  kp_per_kg: 1.0e+5             # N/m per kg
+  kd_per_kg: 3.0e+3             # N s/m per kg
+
 limits:
   friction_cap: 10.0          # pybullet's cap on the combined friction (btManifoldResult)
   max_joint_velocity: 1000.0  # rad/s: lifts pybullet's 100 rad/s clamp (Gazebo does not clamp);

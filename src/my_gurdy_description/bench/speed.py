@@ -43,9 +43,9 @@ def _stop(proc):
 def _server_process(launch):
     import psutil
     for child in psutil.Process(launch.pid).children(recursive=True):
-        if any('gazebo_server' in part for part in child.cmdline()):
+        if any(part.endswith('/gzserver') for part in child.cmdline()):
             return child
-    raise RuntimeError('no gazebo_server process under roslaunch')
+    raise RuntimeError('no simulation server (gzserver) process under roslaunch')
 
 
 class ClockWatch:

@@ -12,7 +12,8 @@ Two differences from PyPI's own `xacro` command:
   with "AttributeError: module 'xml' has no attribute 'parsers'"). The line is expat's for XML
   errors, else the first line of the file where the name the error is about appears.
 `make setup` installs this as the venv's `xacro` command, so roslaunch's `command="xacro ..."`,
-`make urdf` and a shell after `source env.sh` all use it.
+`make urdf` and a shell after `source env.sh` all use it. Its output is cached by what xacro read
+(description/xacro_cache.py): spawn_gurdy.launch runs xacro on its critical path.
 """
 import contextlib
 import io
@@ -102,30 +103,41 @@ def one_line(stderr_text, fallback='xacro failed'):
     return message + (' (%s)' % ', '.join(where) if where else '')
 
 
-def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
+def run(argv):
+    """(exit code, stdout, stderr) of xacro on argv, with the two differences above."""
     try:
         xacro = _load_xacro()
     except ImportError as exc:
-        print('xacro: error: cannot import xacro (%s); run `make setup`' % exc, file=sys.stderr)
-        return 2
-    captured = io.StringIO()
+        return 2, '', 'xacro: error: cannot import xacro (%s); run `make setup`\n' % exc
+    out, captured = io.StringIO(), io.StringIO()
+    saved = sys.argv
     sys.argv = ['xacro'] + list(argv)
     code = 0
-    with contextlib.redirect_stderr(captured):
-        try:
-            xacro.main()
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
-        except Exception as exc:     # anything xacro did not report itself
-            print('error: %s' % (exc or type(exc).__name__), file=sys.stderr)
-            code = 2
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(captured):
+            try:
+                xacro.main()
+            except SystemExit as exc:
+                code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+            except Exception as exc:     # anything xacro did not report itself
+                print('error: %s' % (exc or type(exc).__name__), file=sys.stderr)
+                code = 2
+    finally:
+        sys.argv = saved
     text = captured.getvalue()
     if code:
-        print('xacro: error: %s' % one_line(text), file=sys.stderr)
-        return 2
-    sys.stderr.write(text)           # xacro's warnings, unchanged
-    return 0
+        return 2, out.getvalue(), 'xacro: error: %s\n' % one_line(text)
+    return 0, out.getvalue(), text   # xacro's warnings, unchanged
+
+
+def main(argv=None):
+    """xacro on argv; the output comes from description/xacro_cache.py's cache while nothing
+    xacro read has changed."""
+    from .xacro_cache import expand
+    code, out, err = expand(sys.argv[1:] if argv is None else argv, run)
+    sys.stdout.write(out)
+    sys.stderr.write(err)
+    return code
 
 
 if __name__ == '__main__':
