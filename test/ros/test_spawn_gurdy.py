@@ -80,20 +80,27 @@ class SpawnGurdy(unittest.TestCase):
         self.assertGreater(s.pose.position.z, 0.05)
 
     def test_06_command_moves_and_holds(self):
+        """From a reset, stepped (/gazebo/step_physics): every command sent while paused, so the
+        0.5 s sim counts from when it takes effect and the run repeats bit for bit."""
         pubs = st.command_publishers(JOINTS)
-        # each step sent while paused, so the 0.5 s sim counts from when it takes effect
-        start = st.send_paused(pubs, {'head_upperlegM1_joint': -1.0})
-        took = st.wait_joints_at({'head_upperlegM1_joint': -1.0}, sim_timeout=0.5, start=start)
-        self.assertLessEqual(took, 0.5)
-        st.wait_sim(1.0)
-        pos, _ = st.joint_positions()
-        self.assertAlmostEqual(pos['head_upperlegM1_joint'], -1.0, delta=0.1)
-        # the course's init pose: all upper legs to -1.55, then lower legs to -1.55
-        init_upper = {**{j: -1.55 for j in UPPER}, **{j: 0.0 for j in LOWER}}
-        start = st.send_paused(pubs, init_upper)
-        st.wait_joints_at(init_upper, sim_timeout=0.5, start=start)
-        start = st.send_paused(pubs, {j: -1.55 for j in LOWER})
-        st.wait_joints_at({j: -1.55 for j in JOINTS}, sim_timeout=0.5, start=start)
+        stepper = st.Stepper()
+        try:
+            st.gazebo('reset_simulation')()
+            stepper.advance(1000)                         # standing, settled
+            stepper.send(pubs, {'head_upperlegM1_joint': -1.0})
+            took = stepper.joints_at({'head_upperlegM1_joint': -1.0}, sim_timeout=0.5)
+            self.assertLessEqual(took, 0.5)
+            pos = stepper.advance(1000)
+            self.assertAlmostEqual(pos['head_upperlegM1_joint'], -1.0, delta=0.1)
+            # the course's init pose: all upper legs to -1.55, then lower legs to -1.55
+            init_upper = {**{j: -1.55 for j in UPPER}, **{j: 0.0 for j in LOWER}}
+            stepper.send(pubs, init_upper)
+            stepper.joints_at(init_upper, sim_timeout=0.5)
+            stepper.send(pubs, {j: -1.55 for j in LOWER})
+            print('init_lower: %.2f s sim' % stepper.joints_at({j: -1.55 for j in JOINTS},
+                                                               sim_timeout=0.5))
+        finally:
+            stepper.close()
 
     def test_07_commands_clamped_to_limits(self):
         pubs = st.command_publishers(JOINTS)
