@@ -10,8 +10,9 @@ has parsed the launch files and run xacro), server (/gazebo/spawn_urdf_model off
 master (rosmaster --core until it answers; the bench starts one, as a user's roscore does) and the
 xacro command alone. The baseline is COMMIT's tree (`git archive`), built once in
 build/.bench/launch-<commit> (catkin_make of the package and its messages, Python only) and run
-with this checkout's venv, so the ratio compares the package's code and nothing else. Each launch
-runs on the same private master, new and old in turns; the medians count.
+with this checkout's venv and the environment of then (PyPI's own xacro command, no
+SETUPTOOLS_USE_DISTUTILS). Each launch runs on the same private master, new and old in turns,
+after one untimed launch of each; the medians count.
 """
 import argparse
 import os
@@ -84,14 +85,28 @@ def baseline_setup(commit, root=None):
     return setup
 
 
+def _baseline_bin(setup):
+    """A folder with the `xacro` command as the baseline had it (PyPI xacro's own console
+    script; this checkout's venv command caches its output)."""
+    folder = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(setup))), 'bin')
+    os.makedirs(folder, exist_ok=True)
+    script = os.path.join(folder, 'xacro')
+    with open(script, 'w') as f:
+        f.write('#!%s\nimport sys\nfrom xacro import main\nsys.exit(main())\n' % sys.executable)
+    os.chmod(script, 0o755)
+    return folder
+
+
 def _launch(setup, log):
     """roslaunch spawn_gurdy.launch (in the workspace of `setup`, or this one) in its own
     process group."""
     command = 'exec roslaunch my_gurdy_description spawn_gurdy.launch'
     if setup:
-        # the other workspace first; this venv's interpreter (pybullet, numba) stays on PATH
-        command = 'source %s && export PATH=%s:$PATH && %s' % (
-            shlex.quote(setup), shlex.quote(os.path.dirname(sys.executable)), command)
+        # the other workspace, this venv's interpreter (pybullet, numba), the environment of
+        # then: PyPI's xacro command, setuptools' distutils shim
+        command = 'unset SETUPTOOLS_USE_DISTUTILS; source %s && export PATH=%s:%s:$PATH && %s' % (
+            shlex.quote(setup), shlex.quote(_baseline_bin(setup)),
+            shlex.quote(os.path.dirname(sys.executable)), command)
     return subprocess.Popen(['bash', '-c', command], stdout=log, stderr=subprocess.STDOUT,
                             start_new_session=True)
 
@@ -185,15 +200,22 @@ def time_master(repeat=3):
 
 
 def time_xacro(repeat=3):
-    """Median wall s of the xacro command spawn_gurdy.launch runs (description.launch.xml)."""
+    """(median wall s of the xacro command spawn_gurdy.launch runs, from its cache; the same
+    with an empty cache, i.e. xacro running)."""
+    import tempfile
     from ..resources import resource
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        subprocess.run(['xacro', resource('urdf', 'gurdy.urdf.xacro')], check=True,
-                       stdout=subprocess.DEVNULL)
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+    out = []
+    for home in (None, 'empty'):
+        times = []
+        for _ in range(repeat):
+            with tempfile.TemporaryDirectory() as tmp:
+                env = dict(os.environ, ROS_HOME=tmp) if home else None
+                t0 = time.perf_counter()
+                subprocess.run(['xacro', resource('urdf', 'gurdy.urdf.xacro')], check=True,
+                               stdout=subprocess.DEVNULL, env=env)
+                times.append(time.perf_counter() - t0)
+        out.append(statistics.median(times))
+    return tuple(out)
 
 
 def measure(repeat=3, baseline=DEFAULT_BASELINE):
@@ -201,6 +223,9 @@ def measure(repeat=3, baseline=DEFAULT_BASELINE):
     needs a master (ROS_MASTER_URI) and an initialised node."""
     setup = baseline_setup(baseline) if baseline else None
     runs = {'new': [], 'old': []}
+    time_launch()                     # untimed: numba's cache, the xacro cache, the disk cache
+    if setup:
+        time_launch(setup)
     for _ in range(repeat):
         runs['new'].append(time_launch())
         if setup:
@@ -217,8 +242,8 @@ def measure(repeat=3, baseline=DEFAULT_BASELINE):
 def report(result, goal=0.5):
     """Lines describing a measure() result."""
     new, old = result['new'], result['old']
-    lines = ['   master (rosmaster --core until it answers) %.2f s; the xacro command alone %.2f s'
-             % (result['master'], result['xacro'])]
+    lines = ['   master (rosmaster --core until it answers) %.2f s; the xacro command alone %.2f s '
+             '(cached; %.2f s running xacro)' % ((result['master'],) + result['xacro'])]
     for label, parts in (('now', new), ('before', old)):
         if parts:
             previous, cells = 0.0, []

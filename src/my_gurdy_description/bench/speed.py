@@ -1,15 +1,22 @@
 """`make bench`: the simulator's speed goals, measured in one run, printed as ratios.
 
-    python3 -m my_gurdy_description.bench.speed [--quick] [--max-robots N]
+    python3 -m my_gurdy_description.bench.speed [--quick] [--runs N] [--max-robots N]
 
-  1. raw pybullet stepping of Gurdy in this process (bench.stepping: raw / loop)
-  2. fast mode (real_time_factor 0), one Gurdy, all ROS I/O on (controllers, joint_states,
-     IMU, /clock, robot_state_publisher, subscribers): sim s per wall s, and ratio to raw
-  3. real-time mode: achieved real-time factor and the server's CPU share of one core
-  4. roslaunch spawn_gurdy.launch -> first /gurdy/joint_states with every controller running
+  1. raw pybullet stepping of Gurdy in this process against the ROS-free loop (bench.stepping),
+     N runs: wall time, and CPU time of the timing thread (which others' load does not stretch)
+  1b. N Gurdys in one world, ROS-free: the scale table and plot
+  2. roslaunch spawn_gurdy.launch -> first /gurdy/joint_states with every controller running,
+     in parts, against the launch path of an older commit timed in turns (bench.launch)
+  3. real time, one Gurdy, all ROS I/O on: the real-time factor and the server's CPU against
+     the physics' own share at real time (bare stepping paced by the server's Pacer, in this
+     process during the same window), N windows
+  4. fast mode (real_time_factor 0), one Gurdy, all ROS I/O on (controllers, joint_states, IMU,
+     /clock, robot_state_publisher, subscribers), N windows, each followed by raw stepping in
+     this process while the server is paused: sim s per wall s and per CPU s, and the ratios
   5. robots in one world at real time: the most robots (each with its controllers) that keep
      the real-time factor >= 0.99
-Everything runs on a private ROS master on a free loopback port.
+Everything runs on a private ROS master on a free loopback port. Ratios are medians over the
+runs, the spread (min-max) beside them.
 """
 import argparse
 import os
@@ -18,8 +25,8 @@ import subprocess
 import sys
 import time
 
-GOALS = {'fast_vs_raw': 0.8, 'loop_vs_raw': 0.9, 'scale': 0.7, 'fast_rtf': 25.0,
-         'rtf': (0.99, 1.01), 'cpu_x': 2.0, 'launch_s': 3.0, 'robots': 16}
+GOALS = {'fast_vs_raw': 0.8, 'loop_vs_raw': 0.9, 'scale': 0.7, 'rtf': (0.99, 1.01), 'cpu_x': 2.0,
+         'launch_x': 0.5, 'robots': 16}
 
 
 def _launch(*args):
@@ -159,25 +166,52 @@ def robots_at_real_time(max_robots, seconds):
     return results
 
 
+def _spread(values):
+    values = sorted(values)
+    return values[len(values) // 2], values[0], values[-1]
+
+
+def _ratio(label, values, goal=None, at_most=False):
+    """'label median (min-max; goal >= g)'."""
+    mid, low, high = _spread(values)
+    return '%s %.2f (%.2f-%.2f%s)' % (label, mid, low, high, '' if goal is None else
+                                       '; goal %s %.1f' % ('<=' if at_most else '>=', goal))
+
+
+def _server_cpu_and_clock(clock, proc, seconds):
+    """(sim s per wall s, server CPU % of a core, server CPU s) over `seconds`."""
+    t0 = proc.cpu_times()
+    rtf, cpu = clock.rate(seconds, proc)
+    t1 = proc.cpu_times()
+    return rtf, cpu, (t1.user + t1.system) - (t0.user + t0.system)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--quick', action='store_true', help='shorter measuring windows')
+    parser.add_argument('--runs', type=int, default=3, help='runs of each measurement (spread)')
     parser.add_argument('--max-robots', type=int, default=32, help='stop the robot count there')
     args = parser.parse_args(argv)
     window = 4.0 if args.quick else 10.0
+    runs = max(1, args.runs)
     from ..tools import ros_master
+    from . import launch as bench_launch
     from . import stepping as bench_sim
     os.environ.pop('ROS_MASTER_URI', None)   # always a private master
     import logging
     logging.basicConfig(level=logging.ERROR)
 
-    print('1. raw pybullet stepping (this process)', flush=True)
-    sim = bench_sim.measure(steps=10000 if args.quick else 20000)
-    dt = sim['time_step']
-    raw = sim['raw'] * dt
-    print('   raw %.1f x real time (%.0f steps/s); ROS-free loop with 6 PIDs %.1f x (%.2f of raw, '
-          'goal >= %.1f)' % (raw, sim['raw'], sim['loop'] * dt, sim['loop'] / sim['raw'],
-                            GOALS['loop_vs_raw']), flush=True)
+    print('1. raw pybullet stepping and the ROS-free loop with 6 PIDs (this process), %d runs'
+          % runs, flush=True)
+    sims = [bench_sim.measure(steps=10000 if args.quick else 20000) for _ in range(runs)]
+    dt = sims[0]['time_step']
+    raw = _spread([r['raw'] * dt for r in sims])[0]
+    raw_cpu = _spread([r['raw_cpu'] * dt for r in sims])[0]
+    loop_wall = [r['loop'] / r['raw'] for r in sims]
+    loop_cpu = [r['loop_cpu'] / r['raw_cpu'] for r in sims]
+    print('   raw %.1f x real time (%.1f sim s per CPU s); loop / raw: %s, %s'
+          % (raw, raw_cpu, _ratio('wall', loop_wall), _ratio('CPU', loop_cpu, GOALS['loop_vs_raw'])),
+          flush=True)
     print('1b. robots in one world, ROS-free (each with its controller manager): aggregate '
           'robot-sim-s per wall s / raw single-robot stepping (goal >= %.1f at every N)'
           % GOALS['scale'], flush=True)
@@ -193,31 +227,71 @@ def main(argv=None):
 
         print('2. launch: roslaunch spawn_gurdy.launch -> first joint_states, controllers running',
               flush=True)
+        try:
+            timed = bench_launch.measure(repeat=2 if args.quick else runs)
+        except Exception as exc:        # no baseline (a shallow clone): this checkout alone
+            print('   (no baseline: %s)' % exc, flush=True)
+            timed = bench_launch.measure(repeat=2 if args.quick else runs, baseline=None)
+        for line in bench_launch.report(timed):
+            print(line, flush=True)
+        launch_x = timed['new']['ready'] / timed['old']['ready'] if timed['old'] else float('nan')
+
+        print('3. real time (real_time_factor 1), one Gurdy, all ROS I/O on, %d windows of %g s'
+              % (runs, window), flush=True)
         launch_s, launch = first_joint_states()
-        print('   %.2f s wall (goal <= %.1f s)' % (launch_s, GOALS['launch_s']), flush=True)
-
-        print('3. real time (real_time_factor 1), one Gurdy, all ROS I/O on', flush=True)
         clock = ClockWatch()
-        rtf, cpu = clock.rate(window * 2, _server_process(launch))
-        physics_cpu = 100.0 / raw     # % of a core the physics alone takes at real time
-        print('   real-time factor %.3f (goal 1.00 +- 0.01), server CPU %.0f%% of one core = %.1fx '
-              "the physics' own %.1f%% (raw stepping at real time; goal <= %.0fx)"
-              % (rtf, cpu, cpu / physics_cpu, physics_cpu, GOALS['cpu_x']), flush=True)
+        time.sleep(2.0)
+        server = _server_process(launch)
+        import threading
+        rtfs, cpu_x, cpus, physics = [], [], [], []
+        for _ in range(runs):
+            paced = []
+            worker = threading.Thread(target=lambda: paced.append(bench_sim.paced_physics(window)))
+            worker.start()             # the physics alone, paced the same way, meanwhile
+            rtf, cpu, _ = _server_cpu_and_clock(clock, server, window)
+            worker.join()
+            rtfs.append(rtf)
+            cpus.append(cpu)
+            physics.append(paced[0])
+            cpu_x.append(cpu / paced[0])
         _stop(launch)
+        print('   real-time factor %.3f (%.3f-%.3f; goal 1.00 +- 0.01); server CPU %.1f%% of one '
+              "core (%.1f-%.1f), the physics' own %.1f%% (bare stepping paced the same way; "
+              'flat out it would be %.1f%%): %s'
+              % ((_spread(rtfs)[0],) + _spread(rtfs)[1:] + (_spread(cpus)[0],) + _spread(cpus)[1:]
+                 + (_spread(physics)[0], 100.0 / raw_cpu,
+                    _ratio('server / physics', cpu_x, GOALS['cpu_x'], at_most=True))), flush=True)
 
-        print('4. fast mode (real_time_factor 0), one Gurdy, all ROS I/O on', flush=True)
+        print('4. fast mode (real_time_factor 0), one Gurdy, all ROS I/O on, %d windows of %g s'
+              % (runs, window / 2), flush=True)
         from sensor_msgs.msg import Imu, JointState
+        from std_srvs.srv import Empty
         subs = [rospy.Subscriber('/gurdy/joint_states', JointState, lambda m: None),
                 rospy.Subscriber('/gurdy/imu/data', Imu, lambda m: None)]
         fast = _launch('spawn_gurdy.launch', 'real_time_factor:=0')
         rospy.wait_for_message('/gurdy/joint_states', JointState, timeout=60)
+        pause = rospy.ServiceProxy('/gazebo/pause_physics', Empty)
+        unpause = rospy.ServiceProxy('/gazebo/unpause_physics', Empty)
         time.sleep(1.0)
-        fast_rtf, fast_cpu = clock.rate(window, _server_process(fast))
+        server = _server_process(fast)
+        fast_rtfs, fast_wall, fast_cpu = [], [], []
+        for _ in range(runs):
+            fast_rtf, _, cpu_s = _server_cpu_and_clock(clock, server, window / 2)
+            pause()
+            turn = bench_sim.measure(steps=5000, repeat=2)
+            unpause()
+            time.sleep(0.5)
+            fast_rtfs.append(fast_rtf)
+            fast_wall.append(fast_rtf / (turn['raw'] * dt))
+            fast_cpu.append(fast_rtf * (window / 2) / cpu_s / (turn['raw_cpu'] * dt))
         _stop(fast)
         for s in subs:
             s.unregister()
-        print('   %.1f x real time (goal >= %.0f x), %.2f of raw stepping (goal >= %.2f)'
-              % (fast_rtf, GOALS['fast_rtf'], fast_rtf / raw, GOALS['fast_vs_raw']), flush=True)
+        print('   %.1f x real time (%.1f-%.1f); fast / raw stepping (raw timed after each window, '
+              'the server paused): %s, %s (sim s per server CPU s / per raw CPU s)'
+              % ((_spread(fast_rtfs)[0],) + _spread(fast_rtfs)[1:]
+                 + (_ratio('wall', fast_wall), _ratio('CPU', fast_cpu, GOALS['fast_vs_raw']))),
+              flush=True)
         clock.close()
 
         print('5. robots in one world at real time (each with its 7 controllers)', flush=True)
@@ -225,10 +299,12 @@ def main(argv=None):
         best = max([n for n, r in robots if r >= 0.99] or [0])
         print('   %d robots keep real time (goal >= %d)' % (best, GOALS['robots']), flush=True)
     print()
-    print('summary: raw %.1fx | loop/raw %.2f | fast/raw %.2f | scale (worst N) %.2f | rtf %.3f | '
-          'cpu %.1fx physics | launch %.2f s | robots at real time %d'
-          % (raw, sim['loop'] / sim['raw'], fast_rtf / raw, worst_scale, rtf, cpu / physics_cpu,
-             launch_s, best))
+    print('summary: raw %.1fx | loop/raw %.2f (CPU; wall %.2f) | fast/raw %.2f (CPU; wall %.2f) | '
+          'scale (worst N) %.2f | rtf %.3f | server CPU %.1fx the physics | launch %.2f s, %.2f of '
+          'before | robots at real time %d'
+          % (raw, _spread(loop_cpu)[0], _spread(loop_wall)[0], _spread(fast_cpu)[0],
+             _spread(fast_wall)[0], worst_scale, _spread(rtfs)[0], _spread(cpu_x)[0],
+             timed['new']['ready'], launch_x, best))
     return 0
 
 

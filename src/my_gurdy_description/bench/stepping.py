@@ -118,6 +118,28 @@ def measure(steps=20000, repeat=3, settle=1.0):
         rig.close()
 
 
+def paced_physics(seconds=5.0, real_time_factor=1.0):
+    """% of one core (CPU time of this thread) that bare pybullet stepping of a standing Gurdy
+    takes paced to real_time_factor by the simulation server's Pacer: the physics' own share at
+    real time. A paced loop runs a few steps between two sleeps, each burst on cold caches, so a
+    step costs more than in a flat-out loop (measured here: 39 us flat out, 62 us in bursts of
+    4), and the sleeps themselves cost CPU; the server pays both, as this does."""
+    from ..gazebo.pacing import Pacer
+    rig = GurdyRig()
+    try:
+        rig.run(0.5)
+        cid, dt = rig.world.client, rig.world.time_step
+        pacer = Pacer(dt, real_time_factor)
+        steps = int(seconds * real_time_factor / dt)
+        c0, t0 = time.thread_time(), time.perf_counter()
+        for _ in range(steps):
+            p.stepSimulation(physicsClientId=cid)
+            pacer.wait()
+        return 100.0 * (time.thread_time() - c0) / (time.perf_counter() - t0)
+    finally:
+        rig.close()
+
+
 def _control_params():
     import yaml
     from ..resources import resource

@@ -3,6 +3,11 @@ import time
 
 from ..timing import steps_near_rate
 
+# s ahead of the wall schedule before a real-time loop sleeps: it runs in bursts of ~4 steps (a
+# sleep and its wake-up cost ~20 us of CPU here, and a step after a sleep runs on cold caches:
+# bench/stepping.py paced_physics measures it)
+SLACK = 0.004
+
 
 class Pacer:
     """Sleeps so that sim time runs at real_time_factor x wall time (0 = never sleeps).
@@ -11,7 +16,7 @@ class Pacer:
     seconds, so a 1 kHz loop costs few system calls. When it falls behind by more than `resync`
     seconds (a stall), it restarts the schedule instead of running flat out to catch up."""
 
-    def __init__(self, time_step, real_time_factor, slack=0.002, resync=0.1, clock=time.perf_counter,
+    def __init__(self, time_step, real_time_factor, slack=SLACK, resync=0.1, clock=time.perf_counter,
                  sleep=time.sleep):
         self.period = time_step / real_time_factor if real_time_factor > 0 else 0.0
         self.slack, self.resync = slack, resync

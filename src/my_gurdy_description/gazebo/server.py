@@ -19,6 +19,7 @@ Lockstep: sim time advances only with physics steps; while paused nothing steps 
 the services answer. Services and the stepping loop share one lock, so a service sees a whole step.
 """
 import logging
+import os
 import threading
 import time
 
@@ -45,10 +46,17 @@ from ..web import view as web_view
 
 # /clock is due every step (or at pub_clock_frequency), but is sent at most once per this much
 # wall time: every node with use_sim_time subscribes to it, and each subscriber costs a socket
-# write (~50-100 us on this machine). Real time: ~every step. Fast mode: 500 per wall second,
-# i.e. sim time seen in ~0.04 s increments at 20x.
-CLOCK_WALL_PERIOD = {'real_time': 0.0008, 'fast': 0.002}   # s
+# write and the node a wake-up. Real time: every 4 ms, once per burst of steps between two sleeps
+# of the loop (pacing.SLACK); a publish to 3 subscribers cost ~45 us of CPU, about a physics
+# step (python3 -m my_gurdy_description.bench.speed prints the server's CPU). Fast mode: 500 per
+# wall second, i.e. sim time seen in ~0.04 s increments at 20x.
+CLOCK_WALL_PERIOD = {'real_time': 0.004, 'fast': 0.002}   # s
 FAST_BATCH = 20             # fast mode: steps per lock hold, between two yields to services
+# Fast mode steps on the CPU its nodes leave (the loop thread at nice 10): a node that is due
+# runs at once, so its reaction costs less sim time, and a test's own processes are not slowed
+# by a server spinning beside them on a two-core machine. Real time: the niceness it started
+# with.
+FAST_NICE = 10
 
 
 class GazeboServer:
@@ -82,15 +90,17 @@ class GazeboServer:
         self._clock_msg = Clock()
         self._clock_wall = 0.0
         self.refresh_pacing()
-        self._advertise()
-        self.api = GazeboApi(self, spec)
+        with self.lock:     # a service call waits until the world file's models are in
+            self._advertise()
+            self.api = GazeboApi(self, spec)
         self._publish_clock(force=True)
         self.web = web_view.start(self)
 
     def refresh_pacing(self):
         """After a change of time_step or real_time_factor (the loop picks them up)."""
-        self._clock_wall_period = CLOCK_WALL_PERIOD['fast' if self.real_time_factor == 0
-                                                    else 'real_time']
+        fast = self.real_time_factor == 0
+        self._clock_wall_period = CLOCK_WALL_PERIOD['fast' if fast else 'real_time']
+        set_priority(FAST_NICE if fast else 0)
 
     # ---- services ---------------------------------------------------------------------------
     def _advertise(self):
@@ -371,6 +381,19 @@ class GazeboServer:
             for name in list(self.world.models):
                 self._remove(name)
             self.world.close()
+
+
+_BASE_NICE = os.nice(0)
+
+
+def set_priority(extra):
+    """The stepping loop's (main thread's) niceness = the one the process started with + extra
+    (Linux: per thread; the threads serving ROS keep theirs. Lowering it again may need
+    privileges: then it stays)."""
+    try:
+        os.setpriority(os.PRIO_PROCESS, threading.main_thread().native_id, _BASE_NICE + extra)
+    except OSError:
+        pass
 
 
 def drop_own_clock_subscription():

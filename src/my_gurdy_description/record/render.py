@@ -132,6 +132,50 @@ class Replay:
             return rgba[:, :, :3], np.asarray(seg).reshape(height, width) >= 0
         return rgba
 
+    def draw_robot(self, size, view, proj):
+        """(RGB (H, W, 3), drawn (H, W) bool) of the robot alone as draw(..., mask=True) gives it,
+        with TinyRenderer drawing only the rectangle the robot's bounding box covers (an
+        off-centre projection of that rectangle: the same pixel centres, a fraction of the
+        pixels to clear and copy)."""
+        width, height = size
+        box = self.screen_box(size, view, proj)
+        if box is None:                        # behind the camera or off screen
+            return np.zeros((height, width, 3), np.uint8), np.zeros((height, width), bool)
+        x0, y0, x1, y1 = box
+        if (x1 - x0) * (y1 - y0) >= width * height:
+            return self.draw(size, view, proj, shadow=0, mask=True)
+        rgb, drawn = self.draw((x1 - x0, y1 - y0), view, crop_projection(proj, size, box),
+                               shadow=0, mask=True)
+        full_rgb = np.zeros((height, width, 3), np.uint8)
+        full_drawn = np.zeros((height, width), bool)
+        full_rgb[y0:y1, x0:x1] = rgb
+        full_drawn[y0:y1, x0:x1] = drawn
+        return full_rgb, full_drawn
+
+    def screen_box(self, size, view, proj, pad=2):
+        """(x0, y0, x1, y1) pixels of the image `size` that the robot's axis-aligned bounding
+        box covers (padded, clipped), the whole image if a corner is behind the camera, or None
+        when it is all off screen."""
+        cid, body = self.cid, self.body
+        boxes = [p.getAABB(body, link, physicsClientId=cid)
+                 for link in range(-1, p.getNumJoints(body, physicsClientId=cid))]
+        lo = np.min([b[0] for b in boxes], axis=0)
+        hi = np.max([b[1] for b in boxes], axis=0)
+        corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])])
+        clip = corners @ (_matrix(proj) @ _matrix(view)).T
+        width, height = size
+        if np.any(clip[:, 3] <= 1e-6):
+            return 0, 0, width, height
+        u, v = clip[:, 0] / clip[:, 3], clip[:, 1] / clip[:, 3]
+        x0 = max(0, int(math.floor((u.min() + 1) / 2 * width)) - pad)
+        x1 = min(width, int(math.ceil((u.max() + 1) / 2 * width)) + pad)
+        y0 = max(0, int(math.floor((1 - v.max()) / 2 * height)) - pad)
+        y1 = min(height, int(math.ceil((1 - v.min()) / 2 * height)) + pad)
+        if x1 <= x0 or y1 <= y0:
+            return None
+        return x0, y0, x1, y1
+
     def render(self, target, size=(320, 240), **camera):
         """RGB image (H, W, 3) uint8 of the scene seen looking at `target` (x, y, z)."""
         rgba = self.draw(size, *self.camera(target, size, **camera))
@@ -158,6 +202,20 @@ class Replay:
 def _matrix(values):
     """pybullet's column-major 16 floats as a 4x4 array."""
     return np.asarray(values, float).reshape(4, 4).T
+
+
+def crop_projection(proj, size, box):
+    """The projection (pybullet's 16 floats) that maps the pixel rectangle `box` (x0, y0, x1,
+    y1) of an image `size` seen through `proj` onto a whole image of the rectangle's size:
+    NDC x' = (x - centre) * scale in clip coordinates, the depth rows unchanged."""
+    width, height = size
+    x0, y0, x1, y1 = box
+    u0, u1 = 2.0 * x0 / width - 1, 2.0 * x1 / width - 1
+    v0, v1 = 1 - 2.0 * y1 / height, 1 - 2.0 * y0 / height
+    m = _matrix(proj).copy()
+    m[0] = (m[0] - (u0 + u1) / 2 * m[3]) * (2.0 / (u1 - u0))
+    m[1] = (m[1] - (v0 + v1) / 2 * m[3]) * (2.0 / (v1 - v0))
+    return m.T.reshape(-1).tolist()
 
 
 class GroundPainter:
@@ -187,7 +245,10 @@ class GroundPainter:
 
     @staticmethod
     def _cells(x, y):
-        return ((np.floor(x / SHOWN_CHECKER) + np.floor(y / SHOWN_CHECKER)) % 2).astype(bool)
+        """Odd squares (the parity of the two square indices, in integers: a float modulo cost
+        as much as the rest of the frame's ground)."""
+        return ((np.floor(x / SHOWN_CHECKER).astype(np.int32) +
+                 np.floor(y / SHOWN_CHECKER).astype(np.int32)) & 1).astype(bool)
 
     @staticmethod
     def _cast(size, view, proj):
@@ -209,21 +270,22 @@ class GroundPainter:
     def paint(self, size, view, proj, shadow=None):
         """RGB (H, W, 3) uint8: the ground (and the sky beyond it) for this camera."""
         hit, x, y = self._cast(size, view, proj)
-        code = hit * (1 + self._cells(x, y))
+        code = self._cells(x, y).astype(np.uint8)
+        code += 1
+        code *= hit
         if shadow is not None:
             matrix, mask = shadow
             m = matrix.astype(np.float32)
-            with np.errstate(divide='ignore', invalid='ignore'):
-                w = m[3, 0] * x + m[3, 1] * y + m[3, 3]
-                col = (m[0, 0] * x + m[0, 1] * y + m[0, 3]) / w
-                row = (m[1, 0] * x + m[1, 1] * y + m[1, 3]) / w
             n_rows, n_cols = mask.shape
-            col = np.nan_to_num((col + 1) * (n_cols / 2), nan=-1, posinf=-1, neginf=-1)
-            row = np.nan_to_num((1 - row) * (n_rows / 2), nan=-1, posinf=-1, neginf=-1)
-            inside = hit & (col >= 0) & (col < n_cols) & (row >= 0) & (row < n_rows)
-            dark = np.zeros_like(hit)
-            dark[inside] = mask[row[inside].astype(np.int64), col[inside].astype(np.int64)]
-            code = code + 2 * dark
+            with np.errstate(divide='ignore', invalid='ignore'):
+                inv_w = 1 / (m[3, 0] * x + m[3, 1] * y + m[3, 3])
+                col = ((m[0, 0] * x + m[0, 1] * y + m[0, 3]) * inv_w + 1) * (n_cols / 2)
+                row = (1 - (m[1, 0] * x + m[1, 1] * y + m[1, 3]) * inv_w) * (n_rows / 2)
+                # NaN and inf compare false: such pixels are outside the light's view
+                inside = hit & (col >= 0) & (col < n_cols) & (row >= 0) & (row < n_rows)
+            where = np.nonzero(inside)
+            code[where] += 2 * mask[row[where].astype(np.intp),
+                                     col[where].astype(np.intp)].astype(np.uint8)
         return self.palette[code]
 
 
@@ -285,15 +347,31 @@ def states_at(recording, times):
 
 
 # ----------------------------------------------------------------------------------- pictures
+def _font_metrics():
+    """(ascent, descent) of the font ImageDraw writes with by default."""
+    if '_metrics' not in _FONT:
+        _FONT['_metrics'] = ImageDraw.Draw(Image.new('RGB', (1, 1))).getfont().getmetrics()
+    return _FONT['_metrics']
+
+
+_FONT = {}
+
+
 def _label(image, lines):
-    """The lines written top left on a light band."""
-    img = Image.fromarray(image).convert('RGBA')
-    band = Image.new('RGBA', img.size, (0, 0, 0, 0))
+    """The lines written top left on a light band (composited on the rows the band and the text
+    cover only: the rest of the frame is left as it is)."""
+    height, width = image.shape[:2]
+    ascent, descent = _font_metrics()
+    rows = min(height, max(5 + 12 * len(lines), 3 + 12 * (len(lines) - 1) + ascent + descent + 1))
+    img = Image.fromarray(image[:rows]).convert('RGBA')
+    band = Image.new('RGBA', (width, rows), (0, 0, 0, 0))
     draw = ImageDraw.Draw(band)
-    draw.rectangle((0, 0, img.size[0], 4 + 12 * len(lines)), fill=(255, 255, 255, 170))
+    draw.rectangle((0, 0, width, 4 + 12 * len(lines)), fill=(255, 255, 255, 170))
     for i, text in enumerate(lines):
         draw.text((5, 3 + 12 * i), text, fill=(25, 28, 34, 255))
-    return np.asarray(Image.alpha_composite(img, band).convert('RGB'))
+    out = image.copy()
+    out[:rows] = np.asarray(Image.alpha_composite(img, band).convert('RGB'))
+    return out
 
 
 def _caption(recording, t, t0, speed, quat):
@@ -331,7 +409,10 @@ def _draw_frames(indices):
             replay.pose(pos[i], quat[i], joints[i])
             view, proj = replay.camera((target[i, 0], target[i, 1], 0.02 + 0.4 * target[i, 2]),
                                        size)
-            robot, drawn = replay.draw(size, view, proj, shadow=0, mask=True)
+            if job['crop']:
+                robot, drawn = replay.draw_robot(size, view, proj)
+            else:
+                robot, drawn = replay.draw(size, view, proj, shadow=0, mask=True)
             image = painter.paint(size, view, proj, replay.shadow_map(pos[i]))
             image[drawn] = robot[drawn]
             frames.append(_label(image, _caption(recording, times[i], start, speed, quat[i])))
@@ -341,14 +422,16 @@ def _draw_frames(indices):
 
 
 def render_frames(recording, urdf_path, fps=20.0, speed=0.5, size=(320, 240), lead=0.3, tail=0.5,
-                  workers=None):
+                  workers=None, crop=True):
     """The run (its session, from `lead` s before to `tail` s after) as a list of RGB frames,
-    drawn by `workers` processes (default: one per core, at most 4)."""
+    drawn by `workers` processes (default: one per core, at most 4); TinyRenderer draws only
+    the rectangle around the robot unless crop=False (Replay.draw_robot)."""
     plan = _frame_plan(recording, fps, speed, lead, tail)
     n = len(plan[1])
     workers = max(1, min(n, workers or min(4, os.cpu_count() or 1)))
     _WORK['job'] = {'recording': recording, 'urdf': urdf_path, 'size': tuple(size),
-                    'speed': speed, 'plan': plan, 'painter': GroundPainter(urdf_path)}
+                    'speed': speed, 'plan': plan, 'painter': GroundPainter(urdf_path),
+                    'crop': crop}
     try:
         chunks = [list(range(k, n, workers)) for k in range(workers)]
         if workers == 1:

@@ -120,17 +120,21 @@ class VirtualDisplay:
         self.stop()
 
 
-def list_windows(display):
-    """Every viewable top-level-ish window on ``display`` as :class:`Window` records."""
+def list_windows(display, title=None):
+    """Every viewable top-level-ish window on ``display`` (whose title matches the regex
+    ``title``, if given) as :class:`Window` records."""
     _require('xwininfo')
     out = subprocess.run(['xwininfo', '-display', display.name, '-root', '-tree'],
                          capture_output=True, text=True, check=False).stdout
+    pattern = re.compile(title) if title is not None else None
     windows = []
     for line in out.splitlines():
         match = _TREE_LINE.match(line)
         if match:
-            wid, title, width, height, x, y = match.groups()
-            windows.append(Window(wid, title, int(x), int(y), int(width), int(height)))
+            wid, name, width, height, x, y = match.groups()
+            if pattern is None or pattern.search(name):
+                windows.append(Window(wid, name, int(x), int(y), int(width), int(height)))
+    # one xwininfo per window: only for the ones the title picked (a Qt program has dozens)
     return [w for w in windows if _is_viewable(display, w.id)]
 
 
@@ -142,8 +146,7 @@ def _is_viewable(display, window_id):
 
 def find_window(display, title):
     """The largest viewable window whose title matches the regex ``title``, or None."""
-    pattern = re.compile(title)
-    matches = [w for w in list_windows(display) if pattern.search(w.title) and w.width > 1]
+    matches = [w for w in list_windows(display, title) if w.width > 1]
     return max(matches, key=lambda w: w.width * w.height, default=None)
 
 
