@@ -37,12 +37,13 @@ graph: setup
 meshes: setup
 	@$(ENV) python3 -m my_gurdy_description.tools.meshes models/gurdy/meshes
 
-## bench: the simulator's speed goals, then the behaviour benchmarks without ROS
+## bench: the simulator's speed goals, the demo GIF's rendering time, then the behaviour benchmarks without ROS
 ## (LOCOMOTION_ARGS, e.g. --quick), then through ROS in fast mode and at real time, side by side
 ## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min), then the
 ## browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
+	@$(ENV) { test -f build/artifacts/demo.bag || python3 -m my_gurdy_description.tools.demo --no-pictures >/dev/null; } && python3 -m my_gurdy_description.bench.render
 	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.behaviours $(BEHAVIOUR_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
