@@ -15,6 +15,8 @@ import math
 
 BAD_FLOATS = (('NaN', math.nan), ('inf', math.inf), ('-inf', -math.inf), ('1e300', 1e300))
 HUGE = '1e300'      # a finite value: refused, or accepted when it harms nothing (a timeout)
+# A float32 field cannot carry 1e300 (the client cannot serialise it): its huge value is 3e38.
+BAD_FLOATS32 = BAD_FLOATS[:3] + (('3e38', 3e38),)
 BAD_NAMES = ('no_such_thing', 'bad name!', '')
 # Services with no request fields (pause, reset, lists) change or tell the world by design.
 NO_INPUT = ('std_srvs/Empty', 'gazebo_msgs/GetWorldProperties',
@@ -38,16 +40,17 @@ def _call(proxy, req):
 
 # ------------------------------------------------------------------------- the generic pass
 def _float_paths(msg, prefix=()):
-    """Paths (tuples of slot names / indices) of every float in a message instance."""
+    """(path, type) of every float in a message instance: a path is a tuple of slot names and
+    indices, the type 'float64' or 'float32'."""
     paths = []
     for slot, kind in zip(msg.__slots__, msg._slot_types):
         value = getattr(msg, slot)
         base = kind.split('[')[0]
         if base in ('float64', 'float32'):
             if kind.endswith(']'):
-                paths += [prefix + (slot, k) for k in range(len(value))]
+                paths += [(prefix + (slot, k), base) for k in range(len(value))]
             else:
-                paths.append(prefix + (slot,))
+                paths.append((prefix + (slot,), base))
         elif hasattr(value, '__slots__'):
             paths += _float_paths(value, prefix + (slot,))
         elif isinstance(value, list) and value and hasattr(value[0], '__slots__'):
@@ -106,8 +109,8 @@ def generic_cases(services, world):
             continue
         base = fill_request(cls._request_class(), world)
         proxy = rospy.ServiceProxy(name, cls)
-        for path in _float_paths(base):
-            for label, value in BAD_FLOATS:
+        for path, ftype in _float_paths(base):
+            for label, value in (BAD_FLOATS32 if ftype == 'float32' else BAD_FLOATS):
                 req = copy.deepcopy(base)
                 _set(req, path, value)
                 what = '%s %s=%s' % (name, '.'.join(str(p) for p in path), label)
