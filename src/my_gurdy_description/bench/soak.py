@@ -130,9 +130,12 @@ class Session:
         return self.service('/gazebo/get_model_state', GetModelState)(MODEL, '')
 
     def world_models(self):
+        """The models in the world but the empty world's own ground_plane (listed, as Gazebo
+        lists it, by get_world_properties)."""
         from gazebo_msgs.srv import GetWorldProperties
-        return list(self.service('/gazebo/get_world_properties', GetWorldProperties)()
-                    .model_names)
+        return [name for name in self.service('/gazebo/get_world_properties',
+                                              GetWorldProperties)().model_names
+                if name != 'ground_plane']
 
     def joint_positions(self):
         msg = self.joints.last
