@@ -8,18 +8,7 @@ from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gazebo.pacing import Pacer, Throttle
 from my_gurdy_description.gazebo.spawn_model import parse_args, read_model_xml
 
-
-class FakeClock:
-    def __init__(self):
-        self.t = 0.0
-        self.slept = []
-
-    def __call__(self):
-        return self.t
-
-    def sleep(self, s):
-        self.slept.append(s)
-        self.t += s
+from fake_wall_clock import FakeClock
 
 
 def test_pacer_real_time_sleeps_to_schedule():

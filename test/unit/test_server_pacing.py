@@ -9,18 +9,7 @@ import pytest
 from my_gurdy_description.gazebo import pacing
 from my_gurdy_description.gazebo.pacing import Pacer
 
-
-class FakeClock:
-    def __init__(self):
-        self.t = 0.0
-        self.slept = []
-
-    def __call__(self):
-        return self.t
-
-    def sleep(self, s):
-        self.slept.append(s)
-        self.t += s
+from fake_wall_clock import FakeClock
 
 
 def test_real_time_sleeps_once_per_slack_and_never_runs_further_ahead():
