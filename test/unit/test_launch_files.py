@@ -192,3 +192,12 @@ def test_behaviour_launch_files_start_their_controller_from_its_params(launch, c
         assert h.controller(controller).TYPE == type_
     finally:
         h.close()
+
+
+@pytest.mark.parametrize('args,expected', [((), ''), (('real_time_factor:=0',), '0'),
+                                           (('real_time_factor:=2.5',), '2.5')])
+def test_empty_world_always_sets_the_pacing_params(args, expected):
+    """'' = the world file's: a value an earlier run left on the same master is replaced."""
+    params = load(os.path.join(LAUNCH, 'empty_world.launch'), *args).params
+    assert params['/gazebo/real_time_factor'].value == expected
+    assert params['/gazebo/time_step'].value == ''

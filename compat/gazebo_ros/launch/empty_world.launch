@@ -40,8 +40,10 @@
         respawn="$(arg respawn_gazebo)" output="$(arg output)" required="$(arg server_required)"
         args="$(arg _server_args)">
     <param name="gui" value="$(arg gui)"/>
-    <param if="$(eval str(time_step) != '')" name="time_step" value="$(arg time_step)"/>
-    <param if="$(eval str(real_time_factor) != '')" name="real_time_factor" value="$(arg real_time_factor)"/>
+    <!-- always set ('' = the world file's), so that a value left on the parameter server by an
+         earlier run on the same master does not stay in force -->
+    <param name="time_step" type="str" value="$(arg time_step)"/>
+    <param name="real_time_factor" type="str" value="$(arg real_time_factor)"/>
     <param name="web" value="$(arg web)"/>
     <param name="web_host" value="$(arg web_host)"/>
     <param name="web_port" value="$(arg web_port)"/>

@@ -59,13 +59,25 @@ FAST_BATCH = 20             # fast mode: steps per lock hold, between two yields
 FAST_NICE = 10
 
 
+def _number_param(name, default):
+    """A number parameter; absent or '' (the launch file's empty default, which also replaces a
+    value an earlier run left on the parameter server) gives the world file's value."""
+    value = rospy.get_param(name, '')
+    if value == '':
+        return float(default)
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise GurdyError('%s must be a number, got %r' % (rospy.resolve_name(name), value))
+
+
 class GazeboServer:
     """The /gazebo services and topics; see the module docstring for the ROS API."""
 
     def __init__(self):
         spec = worlds.load_spec(rospy.get_param('~world_name', 'worlds/empty.world'))
-        self.time_step = float(rospy.get_param('~time_step', spec.time_step))
-        self.real_time_factor = float(rospy.get_param('~real_time_factor', spec.real_time_factor))
+        self.time_step = _number_param('~time_step', spec.time_step)
+        self.real_time_factor = _number_param('~real_time_factor', spec.real_time_factor)
         self.paused = bool(rospy.get_param('~paused', False))
         self.verbose = bool(rospy.get_param('~verbose', False))
         if self.time_step <= 0 or self.real_time_factor < 0:
