@@ -14,7 +14,7 @@ test: setup
 	@$(ENV) bash test/run_all.sh
 
 unit: setup
-	@$(ENV) python3 -m pytest -q test/unit
+	@$(ENV) python3 -m pytest -q -n "$${UNIT_JOBS:-2}" test/unit
 
 rostest: setup
 	@$(ENV) bash test/run_rostests.sh

@@ -60,6 +60,7 @@
   <test_depend>rostopic</test_depend>
   <test_depend>tf2_ros</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-pytest-xdist</test_depend>  <!-- the unit tests in two processes (pip, requirements.txt) -->
   <test_depend>xvfb</test_depend>          <!-- rviz screenshots under a virtual display -->
   <test_depend>imagemagick</test_depend>   <!-- import: the screenshot grabber -->
   <test_depend>x11-utils</test_depend>     <!-- xwininfo -->

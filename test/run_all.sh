@@ -10,8 +10,10 @@ mkdir -p build/test_logs
 install_log=build/test_logs/install_space.log
 python3 -m pytest -q -p no:cacheprovider test/install >"$install_log" 2>&1 &
 install_pid=$!
-echo "== unit tests (pytest, no roscore)"
-python3 -m pytest -q test/unit || rc=1
+# The unit tests in UNIT_JOBS worker processes (pytest-xdist; default 2, the cores of the machine
+# the suite is sized for): 69 s in one process, 47 s in two on a quiet 2-core machine.
+echo "== unit tests (pytest, no roscore, ${UNIT_JOBS:=2} workers)"
+python3 -m pytest -q -n "$UNIT_JOBS" test/unit || rc=1
 echo "   (unit tests done at $((SECONDS-start)) s)"
 echo "== install space (catkin_make install in a scratch workspace, spawn_gurdy.launch from it)"
 wait $install_pid || rc=1
