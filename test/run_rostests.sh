@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Run every test/ros/*.test with rostest (own master on a random port, loopback), collect results.
-# ROSTEST_JOBS (default 2) tests run at a time, the slowest of the last run first; a test named in
-# EXCLUSIVE runs with nothing beside it. ROSTEST_ONLY=<name> runs one.
+# ROSTEST_JOBS (default 2) tests run at a time, the slowest of the last run first (in a fresh
+# checkout, of test/ros/seconds.txt); a test named in EXCLUSIVE runs with nothing beside it, and
+# two tests named in RENDERING never run side by side. ROSTEST_ONLY=<name> runs one.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
@@ -17,16 +18,21 @@ mkdir -p "$results" "$logs"   # each test overwrites its own files: runs may ove
 # within a wall-time budget, so its timing depends on the machine's load: it runs alone. Its first
 # failure is printed below like any other.
 EXCLUSIVE=" course_mover_sim "
+# Tests that draw with the CPU (rviz and Chromium on Mesa's llvmpipe, the demo's TinyRenderer
+# frames in one worker per core): two of them side by side took 116 + 29 s where each alone took
+# 28 + 10 s (variant_screenshots, urdf_visualize), so each runs beside a test that does not draw.
+RENDERING=" urdf_visualize variant_screenshots joint_state_publisher_gui web_view demo_pictures "
 jobs_max=${ROSTEST_JOBS:-2}
 shopt -s nullglob
 tests=(test/ros/*.test)
 [[ -n "${ROSTEST_ONLY:-}" ]] && tests=(test/ros/${ROSTEST_ONLY}.test)
 times="$results/rostest_seconds.txt"   # "wall-s name cpu-s" per test, from the last run
+order=$times; [[ -f $order ]] || order=test/ros/seconds.txt   # a quiet run's, for a fresh checkout
 names=()   # slowest first by the last run's wall seconds (new tests first), else by name
 while read -r _ name; do names+=("$name"); done < <(
   for t in "${tests[@]}"; do
     name=$(basename "$t" .test)
-    echo "$(awk -v n="$name" '$2 == n {print $1}' "$times" 2>/dev/null | head -1 || true) $name"
+    echo "$(awk -v n="$name" '$2 == n {print $1}' "$order" 2>/dev/null | head -1 || true) $name"
   done | awk '{print ($2 == "" ? 999999 " " $1 : $0)}' | sort -k1,1nr -k2,2)
 : >"$times.new"
 passed=0; failed=0; failed_names=()
@@ -74,18 +80,34 @@ reap() {  # wait for one running test to finish and report it
 }
 # Tests that need a file beside the checkout: skipped, with the reason, where it is absent.
 declare -A needs=([course_mover_sim]=../shared/course/course_joint_mover.py)
-skipped=()
+skipped=(); pending=()
 for name in "${names[@]}"; do
   if [[ -n "${needs[$name]:-}" && ! -f "${needs[$name]}" ]]; then
     echo "-- rostest $name: skipped: ${needs[$name]} is not beside this checkout"
-    skipped+=("$name"); continue
+    skipped+=("$name")
+  else
+    pending+=("$name")
   fi
+done
+rendering_runs() {
+  local pid
+  for pid in "${!running[@]}"; do [[ $RENDERING == *" ${running[$pid]} "* ]] && return 0; done
+  return 1
+}
+while ((${#pending[@]})); do
+  while ((${#running[@]} >= jobs_max)); do reap; done
+  pick=-1   # the first pending test that may start now
+  for i in "${!pending[@]}"; do
+    [[ $RENDERING == *" ${pending[$i]} "* ]] && rendering_runs && continue
+    pick=$i; break
+  done
+  if ((pick < 0)); then reap; continue; fi
+  name=${pending[$pick]}; unset "pending[$pick]"; pending=("${pending[@]}")
   if [[ $EXCLUSIVE == *" $name "* ]]; then
     while ((${#running[@]})); do reap; done
     job "$name"; report "$name"
     continue
   fi
-  while ((${#running[@]} >= jobs_max)); do reap; done
   job "$name" & running[$!]=$name
 done
 while ((${#running[@]})); do reap; done
