@@ -63,8 +63,10 @@ class VariantScreenshotsTest(unittest.TestCase):
         command.append('rvizconfig:=' + rviz_config)
         with open(os.path.join(ARTEFACTS, 'variant_%s.log' % name), 'w') as log:
             with screenshot.running(command, display, log=log) as proc:
-                screenshot.shoot(proc, shot, urdf_visualize.RVIZ_WINDOW, display, accept=accept,
-                                 timeout=180)
+                taken = screenshot.shoot(proc, shot, urdf_visualize.RVIZ_WINDOW, display,
+                                         accept=accept, timeout=180)
+                rospy.loginfo('variant %s: window after %.1f s, picture after %.1f s, %s', name,
+                              taken.window_seconds, taken.seconds, taken.grabs)
                 state = rospy.wait_for_message('/joint_states', JointState, timeout=30)
                 buffer = tf2_ros.Buffer()
                 listener = tf2_ros.TransformListener(buffer)

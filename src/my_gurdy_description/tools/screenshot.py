@@ -161,7 +161,10 @@ def grab(display, path, window_id='root'):
     return path
 
 
-Shot = namedtuple('Shot', 'path window seconds')
+# seconds in all, window_seconds until the window was there; grabs: a Grabs
+Shot = namedtuple('Shot', 'path window seconds window_seconds grabs')
+# grabs taken, refused by `accept`, accepted but unlike the one before
+Grabs = namedtuple('Grabs', 'taken refused changed')
 
 
 @contextlib.contextmanager
@@ -195,9 +198,10 @@ def shoot(proc, out, window, display, accept=None, timeout=90.0, interval=1.0):
     os.makedirs(os.path.dirname(out), exist_ok=True)
     started = time.monotonic()
     found = _wait_for_window(display, window, proc, started + timeout)
-    _grab_until_accepted(display, out, lambda image: accept(image, found), proc,
-                         started + timeout, interval)
-    return Shot(out, found, time.monotonic() - started)
+    window_seconds = time.monotonic() - started
+    grabs = _grab_until_accepted(display, out, lambda image: accept(image, found), proc,
+                                 started + timeout, interval)
+    return Shot(out, found, time.monotonic() - started, window_seconds, grabs)
 
 
 def _check_running(display, proc, what):
@@ -218,16 +222,21 @@ def _wait_for_window(display, title, proc, deadline):
 
 
 def _grab_until_accepted(display, out, accept, proc, deadline, interval):
+    """Grab until two grabs in a row are equal and accepted; returns Grabs (the counts)."""
     previous = None
+    counts = Grabs(0, 0, 0)
     with tempfile.TemporaryDirectory(prefix='gurdy_shot_') as tmp:
         frame = os.path.join(tmp, 'frame.png')
         while True:
             _check_running(display, proc, 'waiting for the picture')
             image = image_check.load_rgb(grab(display, frame))
             good = accept(image)
-            if good and previous is not None and np.array_equal(image, previous):
+            same = good and previous is not None and np.array_equal(image, previous)
+            counts = Grabs(counts.taken + 1, counts.refused + (not good),
+                           counts.changed + (good and previous is not None and not same))
+            if same:
                 shutil.copyfile(frame, out)
-                return
+                return counts
             previous = image if good else None
             if time.monotonic() >= deadline:
                 shutil.copyfile(frame, out)
