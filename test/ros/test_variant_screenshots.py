@@ -57,14 +57,15 @@ class VariantScreenshotsTest(unittest.TestCase):
         model = parse_urdf(run_xacro(XACRO, {a: 'true' for a in args}), name)
         shot = os.path.join(ARTEFACTS, 'variant_%s.png' % name)
         seen = {}
-        accept = urdf_visualize.robot_check(urdf_visualize.rviz_colours(),
-                                            urdf_visualize.link_colour(model), seen)
+        colours = urdf_visualize.rviz_colours()
+        accept = urdf_visualize.robot_check(colours, urdf_visualize.link_colour(model), seen)
         command = urdf_visualize.launch_command(XACRO, gui=False) + ['%s:=true' % a for a in args]
         command.append('rvizconfig:=' + rviz_config)
         with open(os.path.join(ARTEFACTS, 'variant_%s.log' % name), 'w') as log:
             with screenshot.running(command, display, log=log) as proc:
                 taken = screenshot.shoot(proc, shot, urdf_visualize.RVIZ_WINDOW, display,
-                                         accept=accept, timeout=180)
+                                         accept=accept, timeout=180,
+                                         steady=urdf_visualize.view_part(colours))
                 rospy.loginfo('variant %s: window after %.1f s, picture after %.1f s, %s', name,
                               taken.window_seconds, taken.seconds, taken.grabs)
                 state = rospy.wait_for_message('/joint_states', JointState, timeout=30)

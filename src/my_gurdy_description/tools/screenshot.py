@@ -184,13 +184,14 @@ def capture(command, out, window, display, accept=None, env=None, timeout=90.0, 
         return shoot(proc, out, window, display, accept=accept, timeout=timeout)
 
 
-def shoot(proc, out, window, display, accept=None, timeout=90.0, interval=1.0):
+def shoot(proc, out, window, display, accept=None, timeout=90.0, interval=1.0, steady=None):
     """Wait for ``proc``'s window ``window`` (regex on the title), screenshot the screen into ``out``.
 
     ``accept(image, window)`` (the whole screen as an HxWx3 uint8 array, and the
     :class:`Window` found) says whether the picture shows what it should; default: not blank
-    (:func:`image_check.is_blank`). The picture is taken when two grabs in a row are equal and
-    accepted. Returns a :class:`Shot`; on timeout the last grab is still written and GurdyError
+    (:func:`image_check.is_blank`). The picture is taken when two grabs in a row are accepted
+    and equal: the whole screen, or what ``steady(image, window)`` returns of each (the part
+    that must have stopped changing). Returns a :class:`Shot`; on timeout the last grab is still written and GurdyError
     raised.
     """
     accept = accept or (lambda image, found: not image_check.is_blank(image))
@@ -199,7 +200,8 @@ def shoot(proc, out, window, display, accept=None, timeout=90.0, interval=1.0):
     started = time.monotonic()
     found = _wait_for_window(display, window, proc, started + timeout)
     window_seconds = time.monotonic() - started
-    grabs = _grab_until_accepted(display, out, lambda image: accept(image, found), proc,
+    part = (lambda image: steady(image, found)) if steady else (lambda image: image)
+    grabs = _grab_until_accepted(display, out, lambda image: accept(image, found), part, proc,
                                  started + timeout, interval)
     return Shot(out, found, time.monotonic() - started, window_seconds, grabs)
 
@@ -221,7 +223,7 @@ def _wait_for_window(display, title, proc, deadline):
     raise GurdyError('no window matching %r appeared on %s' % (title, display.name))
 
 
-def _grab_until_accepted(display, out, accept, proc, deadline, interval):
+def _grab_until_accepted(display, out, accept, part, proc, deadline, interval):
     """Grab until two grabs in a row are equal and accepted; returns Grabs (the counts)."""
     previous = None
     counts = Grabs(0, 0, 0)
@@ -231,6 +233,7 @@ def _grab_until_accepted(display, out, accept, proc, deadline, interval):
             _check_running(display, proc, 'waiting for the picture')
             image = image_check.load_rgb(grab(display, frame))
             good = accept(image)
+            image = part(image) if good else None
             same = good and previous is not None and np.array_equal(image, previous)
             counts = Grabs(counts.taken + 1, counts.refused + (not good),
                            counts.changed + (good and previous is not None and not same))

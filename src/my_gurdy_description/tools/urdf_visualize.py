@@ -134,6 +134,16 @@ def robot_check(colours, robot_rgb, seen):
     return accept
 
 
+def view_part(colours):
+    """A steady(image, window) for screenshot.shoot: rviz's 3D view only. Its status bar shows
+    the frame rate, which on a loaded machine differs from one grab to the next (two equal
+    grabs in a row took 34 s instead of 8)."""
+    def steady(image, window):
+        inside = window_image(image, window)
+        return image_check.crop(inside, view_region(inside, colours['background']))
+    return steady
+
+
 def launch_command(model, gui=True):
     """The course's command: roslaunch my_gurdy_description urdf_visualize.launch model:=..."""
     return ['roslaunch', 'my_gurdy_description', 'urdf_visualize.launch', 'model:=%s' % model,
@@ -154,11 +164,13 @@ def take(model, out, gui=True, timeout=120.0, log=None, model_arg=None, while_ru
     ``while_running()``: called after the screenshot, while everything still runs."""
     robot_rgb = link_colour(load_model(model))
     accept_seen = {}
-    accept = robot_check(rviz_colours(), robot_rgb, accept_seen)
+    colours = rviz_colours()
+    accept = robot_check(colours, robot_rgb, accept_seen)
     with ros_master.ensure(), screenshot.VirtualDisplay() as display:
         command = launch_command(model_arg or model, gui)
         with screenshot.running(command, display, log=log) as proc:
-            screenshot.shoot(proc, out, RVIZ_WINDOW, display, accept=accept, timeout=timeout)
+            screenshot.shoot(proc, out, RVIZ_WINDOW, display, accept=accept, timeout=timeout,
+                             steady=view_part(colours))
             if while_running is not None:
                 while_running()
     return accept_seen
