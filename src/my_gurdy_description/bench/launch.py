@@ -17,12 +17,13 @@ after one untimed launch of each; the medians count.
 import argparse
 import os
 import shlex
-import signal
 import statistics
 import subprocess
 import sys
 import tarfile
 import time
+
+from ..tools.screenshot import stop_process_group
 
 # The launch path as the package had it before it was made faster (server imports, numba on the
 # critical path, dynamic_reconfigure's per-parameter calls, 0.3 s service polling).
@@ -111,16 +112,6 @@ def _launch(setup, log):
                             start_new_session=True)
 
 
-def _stop(proc):
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
-
-
 def _clear_params():
     import rospy
     for name in ('/robot_description', '/gurdy', '/gazebo'):
@@ -128,11 +119,22 @@ def _clear_params():
             rospy.delete_param(name)
 
 
+def gurdy_controllers_running(count=7):
+    """True when /gurdy's controller manager runs `count` controllers, all of them running."""
+    import rospy
+    from controller_manager_msgs.srv import ListControllers
+    try:
+        states = rospy.ServiceProxy('/gurdy/controller_manager/list_controllers',
+                                    ListControllers)().controller
+    except rospy.ServiceException:
+        return False
+    return len(states) == count and all(c.state == 'running' for c in states)
+
+
 def time_launch(setup=None, timeout=90.0, poll=0.005):
     """{part: wall s from the roslaunch command} for one launch (see the module docstring)."""
     import rosgraph
     import rospy
-    from controller_manager_msgs.srv import ListControllers
     from sensor_msgs.msg import JointState
     _clear_params()
     master = rosgraph.Master('/gurdy_bench_launch')
@@ -154,12 +156,7 @@ def time_launch(setup=None, timeout=90.0, poll=0.005):
                 marks['server'] = now
             if '/gurdy/controller_manager/list_controllers' in names:
                 marks.setdefault('spawned', now)
-                try:
-                    states = rospy.ServiceProxy('/gurdy/controller_manager/list_controllers',
-                                                ListControllers)().controller
-                except rospy.ServiceException:
-                    states = []
-                if len(states) == 7 and all(c.state == 'running' for c in states):
+                if gurdy_controllers_running():
                     marks['controllers'] = time.perf_counter() - t0
                     del got[:]
                     while not got and time.perf_counter() - t0 < timeout:
@@ -170,7 +167,7 @@ def time_launch(setup=None, timeout=90.0, poll=0.005):
             time.sleep(poll)
     finally:
         sub.unregister()
-        _stop(launch)
+        stop_process_group(launch, grace=30.0)
         log.close()
     for part in PARTS:           # a part not seen: not reached within the timeout
         marks.setdefault(part, float('nan'))

@@ -13,6 +13,7 @@ import xmlrpc.client
 from ..errors import GurdyError
 from ..resources import artifacts_dir, resource
 from .speed import ClockWatch
+from ..tools.screenshot import stop_process_group
 
 CALLER = '/gurdy_soak'
 _STARTED = time.monotonic()
@@ -165,7 +166,7 @@ class LaunchedGraph:
 
     def stop(self):
         for proc in self.restarted + ([self.proc] if self.proc else []):
-            _stop(proc)
+            stop_process_group(proc, grace=15.0)
         self.restarted = []
 
 
@@ -179,20 +180,6 @@ def alive(pid):
             return f.read().split(') ', 1)[1][0] != 'Z'
     except OSError:
         return False
-
-
-def _stop(proc, timeout=15.0):
-    """SIGINT to the process group, then SIGKILL if it lingers."""
-    if proc.poll() is not None:
-        return
-    try:
-        os.killpg(proc.pid, signal.SIGINT)
-        proc.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-    except ProcessLookupError:
-        pass
 
 
 # ------------------------------------------------------------------------------ watching topics

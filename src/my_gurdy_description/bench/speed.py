@@ -20,7 +20,6 @@ runs, the spread (min-max) beside them.
 """
 import argparse
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -37,13 +36,8 @@ def _launch(*args):
 
 
 def _stop(proc):
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
+    from ..tools.screenshot import stop_process_group
+    stop_process_group(proc, grace=20.0)
     time.sleep(0.5)
 
 
@@ -93,8 +87,8 @@ def first_joint_states(timeout=60):
     """Wall seconds from roslaunch spawn_gurdy.launch to the first joint_states message with
     every controller of the namespace running; also returns the launch process."""
     import rospy
-    from controller_manager_msgs.srv import ListControllers
     from sensor_msgs.msg import JointState
+    from .launch import gurdy_controllers_running
     got = []
     sub = rospy.Subscriber('/gurdy/joint_states', JointState, lambda m: got.append(time.perf_counter()))
     t0 = time.perf_counter()
@@ -102,12 +96,7 @@ def first_joint_states(timeout=60):
     deadline = t0 + timeout
     while time.perf_counter() < deadline:
         if got:
-            try:
-                states = rospy.ServiceProxy('/gurdy/controller_manager/list_controllers',
-                                            ListControllers)().controller
-            except rospy.ServiceException:
-                states = []
-            if len(states) == 7 and all(c.state == 'running' for c in states):
+            if gurdy_controllers_running():
                 first = [t for t in got if t >= got[0]][0]
                 sub.unregister()
                 return first - t0, launch
