@@ -155,8 +155,10 @@ class Unspawner:
                        if c.name in self.names and c.state == 'running']
             if running:
                 rospy.loginfo('Inhibiting controllers: %s' % ', '.join(running))
-                switch_srv([], running, SwitchControllerRequest.BEST_EFFORT, False, 0.0)
+                # noted before the call: a Ctrl-C that comes once the manager has stopped them,
+                # but before the reply is here, must still start them again
                 self.inhibited.update(running)
+                switch_srv([], running, SwitchControllerRequest.BEST_EFFORT, False, 0.0)
             self._stop.wait(UNSPAWN_PERIOD)
 
     def restore(self):
