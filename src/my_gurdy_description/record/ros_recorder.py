@@ -1,6 +1,8 @@
 """Recording a live run as a rosbag with `rosbag record` (the program a user runs), started and
 stopped from Python: `BagRecorder(path, topics).start()` returns once the recorder has
-subscribed to every topic; `stop()` ends it (SIGINT, as Ctrl-C) and waits for the bag to close.
+subscribed to every topic and opened its bag (`<path>.active`: rosbag record opens it in its
+writer thread after subscribing, and a Ctrl-C before that leaves no bag); `stop()` ends it
+(SIGINT, as Ctrl-C) and waits for the bag to close.
 
 `demo_topics(ns, joints)` are the topics `make demo` keeps: /clock, <ns>/joint_states,
 <ns>/imu/data, <ns>/odom, the commands of the joints' position controllers, /tf, /tf_static.
@@ -43,12 +45,15 @@ class BagRecorder:
                 raise GurdyError('rosbag record exited (%d) before recording' % self.proc.returncode)
             _, subscribers, _ = master.getSystemState()
             subscribed = {topic for topic, nodes in subscribers if self.node in nodes}
-            if subscribed >= set(self.topics):
+            opened = os.path.exists(self.path + '.active')
+            if subscribed >= set(self.topics) and opened:
                 return self
             if time.monotonic() > deadline:
                 self.stop()
-                raise GurdyError('rosbag record did not subscribe to %s within %.0f s'
-                                 % (', '.join(sorted(set(self.topics) - subscribed)), timeout))
+                missing = sorted(set(self.topics) - subscribed)
+                raise GurdyError('rosbag record did not %s within %.0f s' % (
+                    'subscribe to ' + ', '.join(missing) if missing else 'open ' + self.path
+                    + '.active', timeout))
             time.sleep(0.05)
 
     def stop(self, timeout=30.0):
