@@ -1,8 +1,9 @@
 """Recording a live run as a rosbag with `rosbag record` (the program a user runs), started and
 stopped from Python: `BagRecorder(path, topics).start()` returns once the recorder has
-subscribed to every topic and opened its bag (`<path>.active`: rosbag record opens it in its
-writer thread after subscribing, and a Ctrl-C before that leaves no bag); `stop()` ends it
-(SIGINT, as Ctrl-C) and waits for the bag to close.
+subscribed to every topic and opened its bag (`<path>.active`, which its writer thread opens
+after subscribing); `stop()` ends it (SIGINT, as Ctrl-C) and waits for the bag to close: until
+every process of the recorder is gone, since `rosbag` leaves the writing to a child `record`
+process that renames `<path>.active` to `<path>` after the `rosbag` process itself has exited.
 
 `demo_topics(ns, joints)` are the topics `make demo` keeps: /clock, <ns>/joint_states,
 <ns>/imu/data, <ns>/odom, the commands of the joints' position controllers, /tf, /tf_static.
@@ -60,14 +61,31 @@ class BagRecorder:
         """End the recording; the path of the closed bag."""
         if self.proc is None:
             return self.path
+        group = self.proc.pid
         if self.proc.poll() is None:
-            os.killpg(self.proc.pid, signal.SIGINT)
-            try:
-                self.proc.wait(timeout)
-            except subprocess.TimeoutExpired:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-                self.proc.wait()
+            os.killpg(group, signal.SIGINT)
+        deadline = time.monotonic() + timeout
+        while _group_alive(group):
+            if time.monotonic() > deadline:
+                os.killpg(group, signal.SIGKILL)
+                break
+            if self.proc.poll() is None:
+                try:
+                    self.proc.wait(0.05)
+                except subprocess.TimeoutExpired:
+                    pass
+            else:
+                time.sleep(0.05)
+        self.proc.wait()
         self.proc = None
         if not os.path.exists(self.path):
             raise GurdyError('rosbag record left no %s' % self.path)
         return self.path
+
+
+def _group_alive(group):
+    try:
+        os.killpg(group, 0)
+    except ProcessLookupError:
+        return False
+    return True
