@@ -2,7 +2,7 @@
 stopped from Python: `BagRecorder(path, topics).start()` returns once the recorder has
 subscribed to every topic and opened its bag (`<path>.active`, which its writer thread opens
 after subscribing); `stop()` ends it (SIGINT, as Ctrl-C) and waits for the bag to close: until
-every process of the recorder is gone, since `rosbag` leaves the writing to a child `record`
+every process of the recorder has ended, since `rosbag` leaves the writing to a child `record`
 process that renames `<path>.active` to `<path>` after the `rosbag` process itself has exited.
 
 `demo_topics(ns, joints)` are the topics `make demo` keeps: /clock, <ns>/joint_states,
@@ -84,8 +84,16 @@ class BagRecorder:
 
 
 def _group_alive(group):
-    try:
-        os.killpg(group, 0)
-    except ProcessLookupError:
-        return False
-    return True
+    """Is a process of the process group `group` still running (not a zombie waiting for
+    whoever reaps it: the `record` child is left to init when `rosbag` exits first)?"""
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            with open('/proc/%s/stat' % entry) as f:
+                fields = f.read().rsplit(')', 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[2]) == group and fields[0] != 'Z':
+            return True
+    return False
