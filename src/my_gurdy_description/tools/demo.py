@@ -166,10 +166,12 @@ def run_session(mover_argv, real_time, out):
             return Session(summary.results if summary else [], (first[0], end[0]),
                            (first[1], end[1]), error)
         finally:
-            if recorder is not None:
-                recorder.stop()
-            rospy.signal_shutdown('demo done')
-            screenshot.stop_process_group(sim)
+            try:
+                if recorder is not None:
+                    recorder.stop()
+            finally:                             # the simulation stops even when the bag failed
+                rospy.signal_shutdown('demo done')
+                screenshot.stop_process_group(sim)
 
 
 def _wait_connected(mover, subscribers, timeout=30.0):
