@@ -109,3 +109,67 @@ def test_reset_simulation_restarts_the_schedules(sim):
     sim.step(25)
     assert calls == pytest.approx([0.0, 0.01, 0.02])
     assert readings == pytest.approx([0.01, 0.02])
+
+
+def _walk_run(sim, robot, steps, each_step=None):
+    """A controller driving every joint to a sine target; the joint trajectory, bit for bit."""
+    joints = [j for j in robot.joints.values() if j.interface == 'effort']
+    trace = []
+
+    def control(t, period):
+        for n, j in enumerate(joints):
+            j.command = 2.0 * ((t * (n + 1)) % 0.4 - 0.2) - 4.0 * j.position - 0.1 * j.velocity
+        trace.append(tuple(v for j in joints for v in (j.position, j.velocity)))
+    sim.add_control(robot, control)
+    if each_step is None:
+        sim.step(steps)
+    else:
+        for _ in range(steps):
+            each_step()
+            sim.step(1)
+    return trace
+
+
+def test_the_read_after_a_step_gives_the_same_trajectory_as_a_read_before_control():
+    runs = []
+    for fresh_reads in (True, False):
+        world = World()
+        try:
+            sim = Simulation(world)
+            robot = world.spawn('g', GURDY, pose=((0, 0, 0.2), (0, 0, 0)))
+            # a world event before every step drops the read made after the last one: every
+            # control update then reads the joints itself, just before it runs
+            forget = None if fresh_reads else (lambda: world.state_set(robot))
+            runs.append(_walk_run(sim, robot, 400, forget))
+        finally:
+            world.close()
+    assert len(runs[0]) == 400 and runs[0] == runs[1]
+    assert len(set(runs[0])) > 300                 # the joints moved all along
+
+
+def test_a_state_set_between_steps_is_what_the_next_control_update_reads(sim):
+    robot = sim.world.spawn('g', GURDY, pose=((0, 0, 0.3), (0, 0, 0)))
+    joint = robot.joints['head_upperlegM1_joint']
+    seen = []
+    sim.add_control(robot, lambda t, period: seen.append(joint.position))
+    sim.step(5)
+    robot.set_joint_positions({'head_upperlegM1_joint': -0.7})
+    sim.step(1)
+    assert seen[-1] == pytest.approx(-0.7, abs=1e-12)
+
+
+def test_joints_read_after_the_step_are_read_once_a_step(sim, monkeypatch):
+    robot = sim.world.spawn('g', GURDY, pose=((0, 0, 0.3), (0, 0, 0)))
+    sim.add_control(robot, lambda t, period: None)
+    sim.step(3)
+    import pybullet
+    calls = {'getJointStates': 0, 'getBaseVelocity': 0}
+    for name in calls:
+        real = getattr(pybullet, name)
+
+        def counted(*args, _real=real, _name=name, **kw):
+            calls[_name] += 1
+            return _real(*args, **kw)
+        monkeypatch.setattr(pybullet, name, counted)
+    sim.step(7)          # no guard snapshot due in these steps (every 50)
+    assert calls == {'getJointStates': 7, 'getBaseVelocity': 0}

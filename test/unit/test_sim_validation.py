@@ -189,3 +189,17 @@ def test_repeated_blow_ups_are_reported_once_per_second(world, caplog):
     assert sim.guard.restores == 7 and len(lines) == 2
     assert lines[1].endswith('(5 more restores since the last report)')
     assert finite(robot)
+
+
+def test_the_guard_restores_a_controlled_model_from_its_joint_read(world):
+    sim = Simulation(world)
+    robot = spawn(world)
+    seen = []
+    sim.add_control(robot, lambda t, period: seen.append(
+        tuple(j.velocity for j in robot.joints.values() if j.interface == 'effort')))
+    sim.step(SNAPSHOT_EVERY * 2 + 3)
+    blow_up(robot)       # between two steps, behind the World's back: the step after it blows up
+    sim.step(1)
+    assert sim.guard.restores == 1 and finite(robot)
+    sim.step(5)
+    assert all(math.isfinite(v) for velocities in seen for v in velocities)

@@ -3,7 +3,9 @@
     python3 -m my_gurdy_description.bench.speed [--quick] [--runs N] [--max-robots N]
 
   1. raw pybullet stepping of Gurdy in this process against the ROS-free loop (bench.stepping),
-     N runs: wall time, and CPU time of the timing thread (which others' load does not stretch)
+     N runs: wall time, and CPU time of the timing thread (which others' load does not stretch);
+     and the pybullet calls a loop reading and writing the joints every step makes, alone (the
+     most any such loop through pybullet's Python API could reach)
   1b. N Gurdys in one world, ROS-free: the scale table and plot
   2. roslaunch spawn_gurdy.launch -> first /gurdy/joint_states with every controller running,
      in parts, against the launch path of an older commit timed in turns (bench.launch)
@@ -198,9 +200,12 @@ def main(argv=None):
     raw_cpu = _spread([r['raw_cpu'] * dt for r in sims])[0]
     loop_wall = [r['loop'] / r['raw'] for r in sims]
     loop_cpu = [r['loop_cpu'] / r['raw_cpu'] for r in sims]
+    calls_cpu = [r['calls_cpu'] / r['raw_cpu'] for r in sims]
     print('   raw %.1f x real time (%.1f sim s per CPU s); loop / raw: %s, %s'
           % (raw, raw_cpu, _ratio('wall', loop_wall), _ratio('CPU', loop_cpu, GOALS['loop_vs_raw'])),
           flush=True)
+    print('   the pybullet calls alone (a torque write, a step and a joint read, no Python '
+          'between): / raw %s' % _ratio('CPU', calls_cpu), flush=True)
     print('1b. robots in one world, ROS-free (each with its controller manager): aggregate '
           'robot-sim-s per wall s / raw single-robot stepping (goal >= %.1f at every N)'
           % GOALS['scale'], flush=True)
@@ -288,10 +293,12 @@ def main(argv=None):
         best = max([n for n, r in robots if r >= 0.99] or [0])
         print('   %d robots keep real time (goal >= %d)' % (best, GOALS['robots']), flush=True)
     print()
-    print('summary: raw %.1fx | loop/raw %.2f (CPU; wall %.2f) | fast/raw %.2f (CPU; wall %.2f) | '
+    print('summary: raw %.1fx | calls/raw %.2f | loop/raw %.2f (CPU; wall %.2f) | '
+          'fast/raw %.2f (CPU; wall %.2f) | '
           'scale (worst N) %.2f | rtf %.3f | server CPU %.1fx the physics | launch %.2f s, %.2f of '
           'before | robots at real time %d'
-          % (raw, _spread(loop_cpu)[0], _spread(loop_wall)[0], _spread(fast_cpu)[0],
+          % (raw, _spread(calls_cpu)[0], _spread(loop_cpu)[0], _spread(loop_wall)[0],
+             _spread(fast_cpu)[0],
              _spread(fast_wall)[0], worst_scale, _spread(rtfs)[0], _spread(cpu_x)[0],
              timed['new']['ready'], launch_x, best))
     return 0

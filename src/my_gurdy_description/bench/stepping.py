@@ -9,6 +9,9 @@ pybullet.saveState/restoreState before each timing):
   raw     p.stepSimulation() only (no torques: the legs go limp, the contact load differs a bit)
   replay  p.setJointMotorControlArray(TORQUE_CONTROL) with the efforts the loop applied, then
           p.stepSimulation(): bit-for-bit the loop's trajectory, without any Python control
+  calls   replay plus p.getJointStates() of the joints every step: the pybullet calls any loop
+          that reads and writes the joints every step through pybullet's Python API makes,
+          without any Python of its own (the most such a loop could reach)
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
   guard   the loop's non-finite state guard (sim/guard.py) alone: its per-step test plus its
@@ -77,7 +80,7 @@ def measure(steps=20000, repeat=3, settle=1.0):
             efforts.append([j.effort for j in joints])   # applied by the previous write()
         hook = rig.sim.add_control(rig.robot, record)
         p.restoreState(state, physicsClientId=cid)
-        hw.read()
+        rig.world.state_set(rig.robot)
         rig.sim.step(steps + 1)
         rig.sim.remove_hook(hook)
         efforts = efforts[1:steps + 1]
@@ -91,13 +94,23 @@ def measure(steps=20000, repeat=3, settle=1.0):
                                             physicsClientId=cid)
                 p.stepSimulation(physicsClientId=cid)
 
+        read_idx = hw.read_indices
+
+        def calls():
+            p.restoreState(state, physicsClientId=cid)
+            for forces in efforts:
+                p.setJointMotorControlArray(body, idx, p.TORQUE_CONTROL, forces=forces,
+                                            physicsClientId=cid)
+                p.stepSimulation(physicsClientId=cid)
+                p.getJointStates(body, read_idx, physicsClientId=cid)
+
         def loop():
             p.restoreState(state, physicsClientId=cid)
-            hw.read()
+            rig.world.state_set(rig.robot)
             rig.sim.step(steps)
 
         cpu = []
-        t_raw, t_replay, t_loop = _turns((raw, replay, loop), repeat, cpu)
+        t_raw, t_replay, t_calls, t_loop = _turns((raw, replay, calls, loop), repeat, cpu)
         guard = rig.sim.guard
         if rig.world.steps % SNAPSHOT_EVERY == 0:
             rig.sim.step(1)                  # a step at which check() only tests
@@ -110,8 +123,9 @@ def measure(steps=20000, repeat=3, settle=1.0):
             for _ in range(steps // SNAPSHOT_EVERY):
                 guard.keep(rig.robot)
         t_guard = sum(_turns((checks, keeps), repeat))
-        return {'raw': steps / t_raw, 'replay': steps / t_replay, 'loop': steps / t_loop,
-                'raw_cpu': steps / cpu[0], 'loop_cpu': steps / cpu[2],
+        return {'raw': steps / t_raw, 'replay': steps / t_replay, 'calls': steps / t_calls,
+                'loop': steps / t_loop, 'raw_cpu': steps / cpu[0], 'calls_cpu': steps / cpu[2],
+                'loop_cpu': steps / cpu[3],
                 'guard_us': t_guard / steps * 1e6, 'guard_share': t_guard / t_loop,
                 'time_step': dt}
     finally:
@@ -194,6 +208,8 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
 
                 def loop():
                     p.restoreState(state, physicsClientId=cid)
+                    for robot in _robots:
+                        world.state_set(robot)
                     sim.step(steps)
                 t_raw1, t_phys, t_loop = _turns((raw1, physics, loop), repeat)
             finally:
@@ -250,10 +266,12 @@ def main(argv=None):
             print('plot: %s' % plot_scale(rows, args.plot))
     r = measure(args.steps, args.repeat)
     dt = r['time_step']
-    for key in ('raw', 'replay', 'loop'):
+    for key in ('raw', 'replay', 'calls', 'loop'):
         print('%-7s %8.0f steps/s  %6.1f x real time' % (key, r[key], r[key] * dt))
     print('loop / raw    = %.2f (CPU time of this thread: %.2f)'
           % (r['loop'] / r['raw'], r['loop_cpu'] / r['raw_cpu']))
+    print('calls / raw   = %.2f (CPU: %.2f): the pybullet calls alone'
+          % (r['calls'] / r['raw'], r['calls_cpu'] / r['raw_cpu']))
     print('loop / replay = %.2f' % (r['loop'] / r['replay']))
     print('guard   %.2f us per robot and step = %.1f %% of a loop step'
           % (r['guard_us'], 100 * r['guard_share']))

@@ -10,7 +10,7 @@ control update was due: the controller's error (shortest_angular_distance_with_l
 revolute joints, shortest_angular_distance for continuous ones, linear for prismatic ones), then
 Pid::computeCommand (the rate form when a velocity target is given), then the joint's command.
 `saturate()` applies gazebo_ros_control's effort saturation and limit gating to one robot's
-columns (PybulletHW.write calls it every step).
+columns, `saturate_all()` to every robot's (the stepping loop calls it every step).
 
 The kernels are plain Python loops over the arrays, compiled by numba (pinned in
 requirements.txt), with the float operations of pid.Pid and angles in the same order, so their
@@ -197,12 +197,17 @@ def _saturate(J, start, stop):
 
 def read_states(J, start, states, n):
     """Positions and velocities of pybullet.getJointStates' first n entries into columns
-    start..start+n-1 (plain Python: numba's typing of the nested tuples cost more, 4.8 against
-    3.6 us for six joints)."""
+    start..start+n-1; returns their sum (finite when every value is). Plain Python: numba's
+    typing of the nested tuples cost more (4.8 against 3.6 us for six joints)."""
+    pos, vel = J[J_POS], J[J_VEL]
+    total = 0.0
     for m in range(n):
         s = states[m]
-        J[J_POS, start + m] = s[0]
-        J[J_VEL, start + m] = s[1]
+        x, v = s[0], s[1]
+        pos[start + m] = x
+        vel[start + m] = v
+        total += x + v
+    return total
 
 
 class _Kernels:
@@ -457,6 +462,11 @@ class ControlBank:
 
     def saturate(self, cols):
         KERNELS.saturate(self.J, cols.start, cols.stop)
+
+    def saturate_all(self):
+        """saturate() of every robot's columns, in one kernel call (the stepping loop's, every
+        step, before the robots' motor writes)."""
+        KERNELS.saturate(self.J, 0, self.n_joints)
 
     def snapshot_values(self, k):
         """(time, set_point, process_value, process_value_dot, error, time_step, command, p, i, d,

@@ -7,8 +7,10 @@ step it appears and puts the model back:
 
 * after every physics step, each model's base velocity is read (one pybullet call per model)
   and tested with one sum: a non-finite value anywhere in a multibody reaches the base velocity
-  in the same step (the articulated-body solve couples them), and the pose only integrates
-  velocities that pybullet clamps at limits.max_joint_velocity;
+  and every joint velocity in the same step (the articulated-body solve couples them), and the
+  pose only integrates velocities that pybullet clamps at limits.max_joint_velocity. A model
+  whose joints the stepping loop has just read (for its next control update) is tested on
+  those values instead, without a call of its own;
 * a finite model's whole state (base pose and velocity, every joint's position and velocity,
   raw pybullet coordinates) is kept every SNAPSHOT_EVERY steps, and right after a spawn, a
   service's set_model_state / set_model_configuration, or a reset;
@@ -80,12 +82,18 @@ class FiniteGuard:
         self._bodies = [(robot, robot.body_id, robot.client)
                         for robot in self.world.models.values() if not robot.static]
 
-    def check(self):
-        """Test every model after a step; restore the non-finite ones. Returns how many."""
+    def check(self, tested=None):
+        """Test every model after a step; restore the non-finite ones. Returns how many.
+        `tested`: names of models already known finite at this step (every joint position and
+        velocity just read: the stepping loop's read for the next control update)."""
         restored = 0
         snapshot = self.world.steps % SNAPSHOT_EVERY == 0
         velocity, finite = p.getBaseVelocity, math.isfinite
         for robot, body, cid in self._bodies:
+            if tested is not None and robot.name in tested:
+                if snapshot:
+                    self.keep(robot)
+                continue
             lin, ang = velocity(body, cid)
             if finite(lin[0] + lin[1] + lin[2] + ang[0] + ang[1] + ang[2]):
                 if snapshot:

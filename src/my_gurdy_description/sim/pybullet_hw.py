@@ -88,6 +88,11 @@ class PybulletHW(RobotHW):
         self._position_idx = [r.joint_index[j.name] for j in self._position]
         self._velocity_idx = [r.joint_index[j.name] for j in self._velocity]
 
+    @property
+    def read_indices(self):
+        """The pybullet joint indices read() reads, in its order."""
+        return list(self._all_idx)
+
     def reset(self):
         """Forget the position handles' previous commands and the applied efforts."""
         for name in self._prev_pos_cmd:
@@ -98,25 +103,27 @@ class PybulletHW(RobotHW):
 
     def read(self):
         """Every non-fixed joint's position (unwrapped: pybullet's raw joint coordinate) and
-        velocity, with one getJointStates call; then the active sensor handles."""
+        velocity, with one getJointStates call; then the active sensor handles. Returns whether
+        every value read is finite (None for a robot without moving joints)."""
         self.sensors.read()
         if not self._all_idx:
-            return
+            return None
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)
         cols = self.bank_columns
-        n = cols.stop - cols.start
-        if n:
-            bank.read_states(self.bank.J, cols.start, states, n)
-        if self._plain:
-            for j, s in zip(self._plain, states[n:]):
-                j.position = s[0]
-                j.velocity = s[1]
+        total = bank.read_states(self.bank.J, cols.start, states, cols.stop - cols.start)
+        for j, s in zip(self._plain, states[cols.stop - cols.start:]):
+            j.position = s[0]
+            j.velocity = s[1]
+            total += s[0] + s[1]
+        return total - total == 0.0       # inf - inf and NaN - NaN are NaN
 
-    def write(self):
-        """Apply every actuated joint's command for the next physics step."""
+    def write(self, saturated=False):
+        """Apply every actuated joint's command for the next physics step (`saturated`: the
+        bank's saturation already ran for this step, ControlBank.saturate_all)."""
         if self._effort:
             cols = self.bank_columns
-            self.bank.saturate(cols)
+            if not saturated:
+                self.bank.saturate(cols)
             forces = self.bank.J[bank.J_EFFORT, cols.start:cols.stop].tolist()
             p.setJointMotorControlArray(self._body, self._effort_idx, p.TORQUE_CONTROL,
                                         forces=forces, physicsClientId=self._cid)

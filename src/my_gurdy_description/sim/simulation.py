@@ -4,10 +4,18 @@ One `step()` is (as gazebo_ros_control's Update for every robot, then the physic
     for every robot with a due control hook:  hw.read(); fn(time, period) for each due hook
     world.bank.compute(): the position controllers of every robot whose controller manager
                           ran, in one vectorised update (control/bank.py)
-    for every robot: hw.write()  (every step: efforts apply for one physics step, as ODE forces)
+    world.bank.saturate_all(); for every robot: hw.write()  (every step: efforts apply for one
+                          physics step, as ODE forces)
 then one physics step, the non-finite state guard (sim/guard.py: a model whose state turned
 NaN/inf is put back to its last finite state), then every due sensor hook: fn(time, reading)
 with the state after the step, stamped with the new time.
+
+The hw.read() of a robot whose control is due at the next step happens right after the physics
+step, before the guard (which tests the robot on the values read instead of reading its base
+velocity), and serves that next control update unless a world event (a service setting a state,
+a spawn, a reset, a restore) came in between: the same values a read at the next step would
+give, with one pybullet call per robot and step fewer. State set behind the World's back (a
+direct pybullet call) needs world.state_set(robot) to be seen by the next control update.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
 step); `period` is the hook's period. Periods must be whole multiples of the physics step
@@ -33,14 +41,24 @@ class Hook:
         self.sensor = sensor
 
 
+NEVER = float('inf')
+
+
 class _Entry:
-    """A registered robot with its control hooks."""
-    __slots__ = ('robot', 'hw', 'controls')
+    """A registered robot with its control hooks: `next_due`, the step at which one is due next;
+    `fresh`, its joints were read right after the last step."""
+    __slots__ = ('robot', 'hw', 'controls', 'next_due', 'fresh')
 
     def __init__(self, robot):
         self.robot = robot
         self.hw = robot.hw
         self.controls = []
+        self.next_due = NEVER
+        self.fresh = False
+
+    def schedule(self):
+        """Recompute next_due after its hooks changed."""
+        self.next_due = min((h.next_step for h in self.controls), default=NEVER)
 
 
 class Simulation:
@@ -80,6 +98,7 @@ class Simulation:
         every = steps_per_period(period, self.world.time_step, "model '%s' control" % robot.name)
         hook = Hook(robot, fn, every, self.world.time_step, self.world.steps)
         entry.controls.append(hook)
+        entry.schedule()
         return hook
 
     def add_sensor(self, robot, sensor, fn=None):
@@ -98,16 +117,20 @@ class Simulation:
         entry = self._entries.get(hook.robot.name)
         if entry is not None and hook in entry.controls:
             entry.controls.remove(hook)
+            entry.schedule()
         if hook in self._sensors:
             self._sensors.remove(hook)
 
     def _on_world_event(self, event, robot):
+        for entry in self._entry_list:
+            entry.fresh = False     # the state may have been set: read it again
         if event == 'delete':
             self.remove_robot(robot)
         elif event == 'reset_simulation':
             for entry in self._entry_list:
                 for hook in entry.controls:
                     hook.next_step = 0
+                entry.schedule()
             for hook in self._sensors:
                 hook.next_step = hook.every
                 hook.sensor.start(0.0, hook.robot.imu_body_state(hook.sensor.body_name))
@@ -125,23 +148,41 @@ class Simulation:
             t = t0 + (k - k0) * dt
             entries = self._entry_list
             for entry in entries:
-                controls = entry.controls
-                if controls:
-                    read = False
-                    for hook in controls:
+                if entry.next_due <= k:
+                    read = entry.fresh
+                    next_due = None
+                    for hook in entry.controls:
                         if k >= hook.next_step:
                             if not read:
                                 entry.hw.read()
                                 read = True
                             hook.fn(t, hook.period)
                             hook.next_step += hook.every
+                        if next_due is None or hook.next_step < next_due:
+                            next_due = hook.next_step
+                    entry.next_due = NEVER if next_due is None else next_due
+                entry.fresh = False
             bank.compute()          # every due position controller of every robot at once
+            bank.saturate_all()     # gazebo_ros_control's effort limits, every robot at once
             for entry in entries:
-                entry.hw.write()
+                entry.hw.write(True)
             world.step()
-            guard_check()
+            # The robots whose control is due at the next step read their joints now: the read
+            # the next step's control uses (nothing changes the state in between; anything that
+            # does between two step() calls is a world event, which drops these reads) and the
+            # guard's test of them (a non-finite value anywhere reaches every joint velocity).
+            k += 1
+            tested = None
+            for entry in entries:
+                if entry.next_due <= k:
+                    finite = entry.hw.read()
+                    if finite:
+                        entry.fresh = True
+                        if tested is None:
+                            tested = set()
+                        tested.add(entry.robot.name)
+            guard_check(tested)
             if self._sensors:
-                k += 1
                 for hook in self._sensors:
                     if k >= hook.next_step:
                         hook.next_step += hook.every
@@ -162,6 +203,8 @@ class Simulation:
                 hook.every = max(1, int(round(hook.period / time_step)))
             hook.period = hook.every * time_step
             hook.next_step = self.world.steps + (1 if hook.sensor is not None else 0)
+        for entry in self._entry_list:
+            entry.schedule()
 
     def run(self, seconds):
         """Step for `seconds` of sim time (rounded to whole steps)."""
