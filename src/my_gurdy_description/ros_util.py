@@ -72,6 +72,17 @@ def sim_publisher(topic, msg_type, latch=False):
         return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
 
 
+def drop_clock_subscription():
+    """Unsubscribe this node from /clock (rospy subscribes every node when /use_sim_time is
+    set); its rospy time stays at the last /clock it got. Every subscriber costs the simulation
+    server a socket write per /clock message."""
+    from rospy.impl import simtime
+    sub = getattr(simtime, '_clock_sub', None)
+    if sub is not None:
+        sub.unregister()
+        simtime._clock_sub = None
+
+
 def wait_for_service(service, timeout=None, poll=0.02):
     """rospy.wait_for_service, polling the master every `poll` s instead of every 0.3 s (a node
     waiting for a service that appears while it waits went on 0.15 s late on average).
