@@ -25,7 +25,8 @@ neighbour's load hits them alike.
 --scale: N Gurdys in one World, each with the controller manager the server runs (the 7
 controllers of config/gurdy_control.yaml), stepped by one Simulation: aggregate robot-sim-seconds
 per wall second, as a share of raw single-robot stepping timed in turns with it; also raw
-stepping of the N robots alone (the physics' own scaling). Plot in --plot.
+stepping of the N robots alone (the physics' own scaling) and with each robot's joint read and
+torque write per step (the pybullet calls of the loop, no Python of its own). Plot in --plot.
 """
 import argparse
 import logging
@@ -187,9 +188,10 @@ def scaled_world(n_robots):
 
 
 def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
-    """[{'robots', 'loop', 'physics', 'raw1'}]: aggregate robot-sim-s per wall s of the loop and of
-    raw stepping of the same robots, and raw single-robot stepping (sim s per wall s), timed in
-    turns per N; `robot_steps` robot-steps per timing."""
+    """[{'robots', 'loop', 'physics', 'calls', 'raw1'}]: aggregate robot-sim-s per wall s of the
+    loop, of raw stepping of the same robots and of that with their pybullet calls, and raw
+    single-robot stepping (sim s per wall s), timed in turns per N; `robot_steps` robot-steps per
+    timing."""
     rig = GurdyRig()
     rows = []
     try:
@@ -205,22 +207,36 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
 
                 raw1 = _stepping(cid1, state1, steps * n)
                 physics = _stepping(cid, state, steps)
+                bodies = [(r.body_id, r.hw.read_indices, r.hw.effort_indices) for r in _robots]
+
+                def calls():
+                    p.restoreState(state, physicsClientId=cid)
+                    for _ in range(steps):
+                        for body, read_idx, effort_idx in bodies:
+                            p.setJointMotorControlArray(body, effort_idx, p.TORQUE_CONTROL,
+                                                        forces=[0.0] * len(effort_idx),
+                                                        physicsClientId=cid)
+                        p.stepSimulation(physicsClientId=cid)
+                        for body, read_idx, effort_idx in bodies:
+                            p.getJointStates(body, read_idx, physicsClientId=cid)
 
                 def loop():
                     p.restoreState(state, physicsClientId=cid)
                     for robot in _robots:
                         world.state_set(robot)
                     sim.step(steps)
-                t_raw1, t_phys, t_loop = _turns((raw1, physics, loop), repeat)
+                t_raw1, t_phys, t_calls, t_loop = _turns((raw1, physics, calls, loop), repeat)
             finally:
                 world.close()
             rows.append({'robots': n, 'raw1': steps * n * dt / t_raw1,
-                         'physics': n * steps * dt / t_phys, 'loop': n * steps * dt / t_loop})
+                         'physics': n * steps * dt / t_phys, 'calls': n * steps * dt / t_calls,
+                         'loop': n * steps * dt / t_loop})
             r = rows[-1]
             print('  %2d robots: loop %6.1f robot-sim-s/s (%.2f of raw single-robot %.1f x), '
-                  'raw stepping of them %6.1f (%.2f)'
+                  'raw stepping of them %6.1f (%.2f), with their joint reads and torque writes '
+                  '%6.1f (%.2f)'
                   % (n, r['loop'], r['loop'] / r['raw1'], r['raw1'], r['physics'],
-                     r['physics'] / r['raw1']), flush=True)
+                     r['physics'] / r['raw1'], r['calls'], r['calls'] / r['raw1']), flush=True)
     finally:
         rig.close()
     return rows
@@ -234,6 +250,8 @@ def plot_scale(rows, path):
     n = [r['robots'] for r in rows]
     ax.plot(n, [r['loop'] / r['raw1'] for r in rows], 'o-', label='loop: 7 controllers per robot')
     ax.plot(n, [r['physics'] / r['raw1'] for r in rows], 's--', label='raw stepping of the N robots')
+    ax.plot(n, [r['calls'] / r['raw1'] for r in rows], 'd:',
+            label='... with their joint reads and torque writes')
     ax.axhline(0.7, color='grey', lw=0.8, ls=':', label='goal 0.7')
     ax.set_xscale('log', base=2)
     ax.set_xticks(n)

@@ -93,6 +93,11 @@ class PybulletHW(RobotHW):
         """The pybullet joint indices read() reads, in its order."""
         return list(self._all_idx)
 
+    @property
+    def effort_indices(self):
+        """The pybullet joint indices of write()'s torque write, in its order."""
+        return list(self._effort_idx)
+
     def reset(self):
         """Forget the position handles' previous commands and the applied efforts."""
         for name in self._prev_pos_cmd:
