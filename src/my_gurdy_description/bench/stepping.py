@@ -88,22 +88,17 @@ def measure(steps=20000, repeat=3, settle=1.0):
 
         raw = _stepping(cid, state, steps)
 
-        def replay():
-            p.restoreState(state, physicsClientId=cid)
-            for forces in efforts:
-                p.setJointMotorControlArray(body, idx, p.TORQUE_CONTROL, forces=forces,
-                                            physicsClientId=cid)
-                p.stepSimulation(physicsClientId=cid)
-
-        read_idx = hw.read_indices
-
-        def calls():
-            p.restoreState(state, physicsClientId=cid)
-            for forces in efforts:
-                p.setJointMotorControlArray(body, idx, p.TORQUE_CONTROL, forces=forces,
-                                            physicsClientId=cid)
-                p.stepSimulation(physicsClientId=cid)
-                p.getJointStates(body, read_idx, physicsClientId=cid)
+        def replaying(read_idx):
+            def run():
+                p.restoreState(state, physicsClientId=cid)
+                for forces in efforts:
+                    p.setJointMotorControlArray(body, idx, p.TORQUE_CONTROL, forces=forces,
+                                                physicsClientId=cid)
+                    p.stepSimulation(physicsClientId=cid)
+                    if read_idx:
+                        p.getJointStates(body, read_idx, physicsClientId=cid)
+            return run
+        replay, calls = replaying(None), replaying(hw.read_indices)
 
         def loop():
             p.restoreState(state, physicsClientId=cid)
