@@ -49,3 +49,43 @@ def test_fast_mode_lowers_the_loop_threads_priority_and_real_time_restores_it():
     from my_gurdy_description.gazebo import server
     assert fast == min(19, base + server.FAST_NICE)
     assert back in (base, fast)          # lowering the niceness again may need privileges
+
+
+def _run_paced(batched, steps=2000, step_cost=0.00005):
+    """(wall time, sleeps, steps run before each sleep, batches) of a real-time loop of `steps`
+    steps."""
+    clk = FakeClock()
+    pacer = Pacer(0.001, 1.0, clock=clk, sleep=clk.sleep)
+    done, at_sleep, batches = 0, [], 0
+    while done < steps:
+        batches += 1
+        n = pacer.burst(20) if batched else 1
+        n = min(n, steps - done)
+        clk.t += n * step_cost
+        done += n
+        before = len(clk.slept)
+        pacer.wait(n)
+        if len(clk.slept) > before:
+            at_sleep.append(done)
+    return clk.t, clk.slept, at_sleep, batches
+
+
+def test_a_burst_runs_the_steps_a_wait_after_each_would_and_sleeps_alike():
+    t_each, slept_each, at_each, batches_each = _run_paced(False)
+    t_burst, slept_burst, at_burst, batches = _run_paced(True)
+    assert at_burst == at_each and len(at_each) > 300
+    assert batches_each == 2000 and batches <= len(at_each) + 1      # one batch per sleep
+    assert slept_burst == pytest.approx(slept_each, abs=1e-9)
+    assert t_burst == pytest.approx(t_each, abs=1e-9)
+
+
+def test_a_burst_is_at_least_one_step_and_at_most_the_cap():
+    clk = FakeClock()
+    pacer = Pacer(0.001, 1.0, clock=clk, sleep=clk.sleep)
+    assert pacer.burst(20) == int(pacing.SLACK / 0.001) + 1
+    clk.t += 0.05                        # fell behind by 50 steps
+    assert pacer.burst(20) == 20
+    pacer.wait(20)
+    clk.t = pacer.start + (pacer.steps - 10) * 0.001     # 10 steps ahead of the schedule
+    assert pacer.burst(20) == 1
+    assert Pacer(0.001, 0.0, clock=clk, sleep=clk.sleep).burst(20) == 20   # not paced

@@ -27,11 +27,20 @@ class Pacer:
         self.start = self.clock()
         self.steps = 0
 
-    def wait(self):
-        """Call once per step, after the step."""
+    def burst(self, most):
+        """How many steps to run back to back now: as many as a wait() after each would let run
+        before one of them sleeps, i.e. those due within `slack` of now, and one more (at
+        least 1, at most `most`; `most` when not paced). Then wait(steps)."""
+        if not self.period:
+            return most
+        due = int((self.clock() + self.slack - self.start) / self.period) - self.steps + 1
+        return max(1, min(most, due))
+
+    def wait(self, steps=1):
+        """Call after every `steps` steps."""
         if not self.period:
             return
-        self.steps += 1
+        self.steps += steps
         ahead = self.start + self.steps * self.period - self.clock()
         if ahead > self.slack:
             self.sleep(ahead)

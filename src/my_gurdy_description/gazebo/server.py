@@ -350,20 +350,29 @@ class GazeboServer:
         self._publish_model_states()
         self.api.after_step()
 
+    def _per_step_topics(self):
+        """Does a subscriber want the world's state after every step (Gazebo publishes
+        model_states and link_states at every world update)?"""
+        return (self.states_pub.get_num_connections() > 0
+                or self.api.link_states_pub.get_num_connections() > 0)
+
     def spin(self):
         """Step until shutdown: paced to real_time_factor, or (0) as fast as possible in
-        batches of FAST_BATCH steps per lock hold (services wait at most one batch)."""
+        batches of FAST_BATCH steps per lock hold (services wait at most one batch). Paced,
+        the steps due before the next sleep run as one batch (Pacer.burst: the same schedule as
+        a wait after every step, with the per-batch work of the server done once), one step at
+        a time while a subscriber wants the world's state after every step."""
         pacing = None
         while not rospy.is_shutdown():
             if pacing != (self.time_step, self.real_time_factor):   # set_physics_properties
                 pacing = (self.time_step, self.real_time_factor)
                 pacer = Pacer(*pacing)
-                batch = FAST_BATCH if self.real_time_factor == 0 else 1
             with self.lock:
                 if self.closed:
                     break
                 paused = self.paused
                 if not paused:
+                    batch = pacer.burst(1 if self._per_step_topics() else FAST_BATCH)
                     try:
                         self.step_once(batch)
                     except (AttributeError, rospy.ROSException):
@@ -373,10 +382,10 @@ class GazeboServer:
             if paused:
                 pacer.restart()
                 time.sleep(0.005)
-            elif batch > 1:
+            elif not pacer.period:
                 time.sleep(0)   # let service threads waiting for the lock in
             else:
-                pacer.wait()
+                pacer.wait(batch)
 
     def shutdown(self):
         """rospy's shutdown hook. It may run inside the loop (a signal handler in the main
