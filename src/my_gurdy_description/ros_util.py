@@ -1,6 +1,7 @@
 """Small rospy helpers shared by the simulator's ROS adapters."""
 import logging
 import re
+import time
 import warnings
 
 import rospy
@@ -49,9 +50,34 @@ class _ShutdownRace(logging.Filter):
                     and 'Bad file descriptor' in record.getMessage())
 
 
+# s between two looks of rospy.init_node for its registration with the master (rospy: 0.1)
+REGISTRATION_POLL = 0.002
+
+
+class _QuickRegistrationPoll:
+    """The `time` module as rospy.impl.init.start_node sees it during init_node: its wait for
+    the node's registration with the master (done by a thread of the node's own, within a few
+    ms: nothing is registered yet) sleeps REGISTRATION_POLL at a time instead of 0.1 s, which
+    every node started lost, on the launch's critical path too."""
+
+    def __getattr__(self, name):
+        return getattr(time, name)
+
+    @staticmethod
+    def sleep(seconds):
+        time.sleep(min(seconds, REGISTRATION_POLL))
+
+
 def init_node(name, **kwargs):
-    """rospy.init_node, with rospy's shutdown race kept out of the node's log."""
-    rospy.init_node(name, **kwargs)
+    """rospy.init_node, with rospy's shutdown race kept out of the node's log, back as soon as
+    the node is registered with the master (see _QuickRegistrationPoll)."""
+    from rospy.impl import init as rospy_init
+    saved = rospy_init.time
+    rospy_init.time = _QuickRegistrationPoll()
+    try:
+        rospy.init_node(name, **kwargs)
+    finally:
+        rospy_init.time = saved
     logger = logging.getLogger('rospy.internal')
     if not any(isinstance(f, _ShutdownRace) for f in logger.filters):
         logger.addFilter(_ShutdownRace())
@@ -78,7 +104,6 @@ def wait_for_service(service, timeout=None, poll=0.02):
 
     timeout in s (None: forever); raises rospy.ROSException on timeout, ROSInterruptException
     on shutdown, as rospy's."""
-    import time
     import rosgraph
     resolved = rospy.resolve_name(service)
     master = rosgraph.Master(rospy.get_name())

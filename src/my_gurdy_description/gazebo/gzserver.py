@@ -16,6 +16,7 @@ import sys
 import rospy
 
 from ..errors import GurdyError
+from ..ros_util import init_node
 
 ROS_PLUGINS = ('libgazebo_ros_api_plugin.so', 'libgazebo_ros_paths_plugin.so',
                'libgazebo_ros_force_system.so')
@@ -70,7 +71,7 @@ def main(debug=False, argv=None):
         return 1
     if debug:
         faulthandler.enable()
-    rospy.init_node('gazebo', log_level=rospy.DEBUG if debug else rospy.INFO)
+    init_node('gazebo', log_level=rospy.DEBUG if debug else rospy.INFO)
     apply_args(args)
     return server.serve()
 

@@ -34,7 +34,7 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import check_model_name, check_ros_name, sim_publisher
+from ..ros_util import check_model_name, check_ros_name, init_node, sim_publisher
 from . import conversions as conv
 from .plugins import attach_plugins
 from . import stepping
@@ -440,7 +440,7 @@ class RosLogHandler(logging.Handler):
 
 
 def main():
-    rospy.init_node('gazebo')
+    init_node('gazebo')
     return serve()
 
 
