@@ -12,7 +12,9 @@ xacro command alone. The baseline is COMMIT's tree (`git archive`), built once i
 build/.bench/launch-<commit> (catkin_make of the package and its messages, Python only) and run
 with this checkout's venv and the environment of then (PyPI's own xacro command, no
 SETUPTOOLS_USE_DISTUTILS). Each launch runs on the same private master, new and old in turns,
-after one untimed launch of each; the medians count.
+after one untimed launch of each; the medians count. The default baseline, 077a3ed, is the
+package as it was when the goal for the launch time was set (ready in <= 0.5 of that commit's
+time, measured in the same run); `make bench` compares with it.
 """
 import argparse
 import os
@@ -25,9 +27,11 @@ import time
 
 from ..tools.screenshot import stop_process_group
 
-# The launch path as the package had it before it was made faster (server imports, numba on the
-# critical path, dynamic_reconfigure's per-parameter calls, 0.3 s service polling).
-DEFAULT_BASELINE = 'b7cf2f7'
+# The launch path as the package had it when its launch time was first measured against a goal
+# ("ready in <= 0.5 of the time then", in the same run): server imports, numba on the critical
+# path, dynamic_reconfigure's per-parameter calls, 0.3 s service polling, rospy's 0.1 s
+# registration poll in every node.
+DEFAULT_BASELINE = '077a3ed'
 PARTS = ('description', 'server', 'spawned', 'controllers', 'ready')
 
 
