@@ -9,6 +9,9 @@ pybullet.saveState/restoreState before each timing):
   raw     p.stepSimulation() only (no torques: the legs go limp, the contact load differs a bit)
   replay  p.setJointMotorControlArray(TORQUE_CONTROL) with the efforts the loop applied, then
           p.stepSimulation(): bit-for-bit the loop's trajectory, without any Python control
+  calls   replay plus p.getJointStates() of the joints every step: the pybullet calls any loop
+          that reads and writes the joints every step through pybullet's Python API makes,
+          without any Python of its own (the most such a loop could reach)
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
   guard   the loop's non-finite state guard (sim/guard.py) alone: its per-step test plus its
@@ -22,7 +25,8 @@ neighbour's load hits them alike.
 --scale: N Gurdys in one World, each with the controller manager the server runs (the 7
 controllers of config/gurdy_control.yaml), stepped by one Simulation: aggregate robot-sim-seconds
 per wall second, as a share of raw single-robot stepping timed in turns with it; also raw
-stepping of the N robots alone (the physics' own scaling). Plot in --plot.
+stepping of the N robots alone (the physics' own scaling) and with each robot's joint read and
+torque write per step (the pybullet calls of the loop, no Python of its own). Plot in --plot.
 """
 import argparse
 import logging
@@ -77,27 +81,32 @@ def measure(steps=20000, repeat=3, settle=1.0):
             efforts.append([j.effort for j in joints])   # applied by the previous write()
         hook = rig.sim.add_control(rig.robot, record)
         p.restoreState(state, physicsClientId=cid)
-        hw.read()
+        rig.world.state_set(rig.robot)
         rig.sim.step(steps + 1)
         rig.sim.remove_hook(hook)
         efforts = efforts[1:steps + 1]
 
         raw = _stepping(cid, state, steps)
 
-        def replay():
-            p.restoreState(state, physicsClientId=cid)
-            for forces in efforts:
-                p.setJointMotorControlArray(body, idx, p.TORQUE_CONTROL, forces=forces,
-                                            physicsClientId=cid)
-                p.stepSimulation(physicsClientId=cid)
+        def replaying(read_idx):
+            def run():
+                p.restoreState(state, physicsClientId=cid)
+                for forces in efforts:
+                    p.setJointMotorControlArray(body, idx, p.TORQUE_CONTROL, forces=forces,
+                                                physicsClientId=cid)
+                    p.stepSimulation(physicsClientId=cid)
+                    if read_idx:
+                        p.getJointStates(body, read_idx, physicsClientId=cid)
+            return run
+        replay, calls = replaying(None), replaying(hw.read_indices)
 
         def loop():
             p.restoreState(state, physicsClientId=cid)
-            hw.read()
+            rig.world.state_set(rig.robot)
             rig.sim.step(steps)
 
         cpu = []
-        t_raw, t_replay, t_loop = _turns((raw, replay, loop), repeat, cpu)
+        t_raw, t_replay, t_calls, t_loop = _turns((raw, replay, calls, loop), repeat, cpu)
         guard = rig.sim.guard
         if rig.world.steps % SNAPSHOT_EVERY == 0:
             rig.sim.step(1)                  # a step at which check() only tests
@@ -110,8 +119,9 @@ def measure(steps=20000, repeat=3, settle=1.0):
             for _ in range(steps // SNAPSHOT_EVERY):
                 guard.keep(rig.robot)
         t_guard = sum(_turns((checks, keeps), repeat))
-        return {'raw': steps / t_raw, 'replay': steps / t_replay, 'loop': steps / t_loop,
-                'raw_cpu': steps / cpu[0], 'loop_cpu': steps / cpu[2],
+        return {'raw': steps / t_raw, 'replay': steps / t_replay, 'calls': steps / t_calls,
+                'loop': steps / t_loop, 'raw_cpu': steps / cpu[0], 'calls_cpu': steps / cpu[2],
+                'loop_cpu': steps / cpu[3],
                 'guard_us': t_guard / steps * 1e6, 'guard_share': t_guard / t_loop,
                 'time_step': dt}
     finally:
@@ -173,9 +183,10 @@ def scaled_world(n_robots):
 
 
 def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
-    """[{'robots', 'loop', 'physics', 'raw1'}]: aggregate robot-sim-s per wall s of the loop and of
-    raw stepping of the same robots, and raw single-robot stepping (sim s per wall s), timed in
-    turns per N; `robot_steps` robot-steps per timing."""
+    """[{'robots', 'loop', 'physics', 'calls', 'raw1'}]: aggregate robot-sim-s per wall s of the
+    loop, of raw stepping of the same robots and of that with their pybullet calls, and raw
+    single-robot stepping (sim s per wall s), timed in turns per N; `robot_steps` robot-steps per
+    timing."""
     rig = GurdyRig()
     rows = []
     try:
@@ -191,20 +202,36 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
 
                 raw1 = _stepping(cid1, state1, steps * n)
                 physics = _stepping(cid, state, steps)
+                bodies = [(r.body_id, r.hw.read_indices, r.hw.effort_indices) for r in _robots]
+
+                def calls():
+                    p.restoreState(state, physicsClientId=cid)
+                    for _ in range(steps):
+                        for body, read_idx, effort_idx in bodies:
+                            p.setJointMotorControlArray(body, effort_idx, p.TORQUE_CONTROL,
+                                                        forces=[0.0] * len(effort_idx),
+                                                        physicsClientId=cid)
+                        p.stepSimulation(physicsClientId=cid)
+                        for body, read_idx, effort_idx in bodies:
+                            p.getJointStates(body, read_idx, physicsClientId=cid)
 
                 def loop():
                     p.restoreState(state, physicsClientId=cid)
+                    for robot in _robots:
+                        world.state_set(robot)
                     sim.step(steps)
-                t_raw1, t_phys, t_loop = _turns((raw1, physics, loop), repeat)
+                t_raw1, t_phys, t_calls, t_loop = _turns((raw1, physics, calls, loop), repeat)
             finally:
                 world.close()
             rows.append({'robots': n, 'raw1': steps * n * dt / t_raw1,
-                         'physics': n * steps * dt / t_phys, 'loop': n * steps * dt / t_loop})
+                         'physics': n * steps * dt / t_phys, 'calls': n * steps * dt / t_calls,
+                         'loop': n * steps * dt / t_loop})
             r = rows[-1]
             print('  %2d robots: loop %6.1f robot-sim-s/s (%.2f of raw single-robot %.1f x), '
-                  'raw stepping of them %6.1f (%.2f)'
+                  'raw stepping of them %6.1f (%.2f), with their joint reads and torque writes '
+                  '%6.1f (%.2f)'
                   % (n, r['loop'], r['loop'] / r['raw1'], r['raw1'], r['physics'],
-                     r['physics'] / r['raw1']), flush=True)
+                     r['physics'] / r['raw1'], r['calls'], r['calls'] / r['raw1']), flush=True)
     finally:
         rig.close()
     return rows
@@ -218,6 +245,8 @@ def plot_scale(rows, path):
     n = [r['robots'] for r in rows]
     ax.plot(n, [r['loop'] / r['raw1'] for r in rows], 'o-', label='loop: 7 controllers per robot')
     ax.plot(n, [r['physics'] / r['raw1'] for r in rows], 's--', label='raw stepping of the N robots')
+    ax.plot(n, [r['calls'] / r['raw1'] for r in rows], 'd:',
+            label='... with their joint reads and torque writes')
     ax.axhline(0.7, color='grey', lw=0.8, ls=':', label='goal 0.7')
     ax.set_xscale('log', base=2)
     ax.set_xticks(n)
@@ -250,10 +279,12 @@ def main(argv=None):
             print('plot: %s' % plot_scale(rows, args.plot))
     r = measure(args.steps, args.repeat)
     dt = r['time_step']
-    for key in ('raw', 'replay', 'loop'):
+    for key in ('raw', 'replay', 'calls', 'loop'):
         print('%-7s %8.0f steps/s  %6.1f x real time' % (key, r[key], r[key] * dt))
     print('loop / raw    = %.2f (CPU time of this thread: %.2f)'
           % (r['loop'] / r['raw'], r['loop_cpu'] / r['raw_cpu']))
+    print('calls / raw   = %.2f (CPU: %.2f): the pybullet calls alone'
+          % (r['calls'] / r['raw'], r['calls_cpu'] / r['raw_cpu']))
     print('loop / replay = %.2f' % (r['loop'] / r['replay']))
     print('guard   %.2f us per robot and step = %.1f %% of a loop step'
           % (r['guard_us'], 100 * r['guard_share']))
