@@ -34,8 +34,12 @@ class GazeboApi:
         if not rospy.get_param('~enable_ros_network', True):
             rospy.logwarn('enable_ros_network is false: the /gazebo services are offered anyway '
                           '(nothing could spawn a model without them here)')
+        self.services, self.subscribers, self.link_states_pub = [], [], None
+
+    def advertise(self):
+        """The services and topics above (after the server's own: see GazeboServer)."""
         lk, pr, ph = self.links, self.properties, self.physics
-        locked = server._locked
+        locked = self.server._locked
         self.services = [rospy.Service('~' + name, srv, locked(handler)) for name, srv, handler in (
             ('spawn_sdf_model', gsrv.SpawnModel, self.spawner.spawn_sdf_model),
             ('apply_body_wrench', gsrv.ApplyBodyWrench, lk.apply_body_wrench),
@@ -75,7 +79,7 @@ class GazeboApi:
 
     def after_step(self):
         """After the server's steps (under its lock): /gazebo/link_states, idle force hooks."""
-        if self.link_states_pub.get_num_connections():
+        if self.link_states_pub is not None and self.link_states_pub.get_num_connections():
             self.link_states_pub.publish(self.links.link_states())
         self.links.drop_idle_hooks()
 
@@ -84,4 +88,5 @@ class GazeboApi:
             s.shutdown('simulation closed')
         for s in self.subscribers:
             s.unregister()
-        self.link_states_pub.unregister()
+        if self.link_states_pub is not None:
+            self.link_states_pub.unregister()

@@ -103,9 +103,12 @@ class GazeboServer:
         self._clock_msg = Clock()
         self._clock_wall = 0.0
         self.refresh_pacing()
-        with self.lock:     # a service call waits until the world file's models are in
-            self._advertise()
-            self.api = GazeboApi(self, spec)
+        with self.lock:
+            self.api = GazeboApi(self, spec)    # the world file's models: in before any service
+        # spawn_urdf_model first: spawn_model waits for it (on spawn_gurdy.launch's critical
+        # path) and a call is served at once, while the other services are being advertised
+        self._advertise()
+        self.api.advertise()
         self._publish_clock(force=True)
         self.web = web_view.start(self)
 
