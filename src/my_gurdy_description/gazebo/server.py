@@ -34,7 +34,8 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import check_model_name, check_ros_name, drop_clock_subscription, sim_publisher
+from ..ros_util import (check_model_name, check_ros_name, drop_clock_subscription, init_node,
+                        sim_publisher)
 from . import conversions as conv
 from .plugins import attach_plugins
 from . import stepping
@@ -102,9 +103,12 @@ class GazeboServer:
         self._clock_msg = Clock()
         self._clock_wall = 0.0
         self.refresh_pacing()
-        with self.lock:     # a service call waits until the world file's models are in
-            self._advertise()
-            self.api = GazeboApi(self, spec)
+        with self.lock:
+            self.api = GazeboApi(self, spec)    # the world file's models: in before any service
+        # spawn_urdf_model first: spawn_model waits for it (on spawn_gurdy.launch's critical
+        # path) and a call is served at once, while the other services are being advertised
+        self._advertise()
+        self.api.advertise()
         self._publish_clock(force=True)
         self.web = web_view.start(self)
 
@@ -440,7 +444,7 @@ class RosLogHandler(logging.Handler):
 
 
 def main():
-    rospy.init_node('gazebo')
+    init_node('gazebo')
     return serve()
 
 
