@@ -16,6 +16,13 @@ else
   if [ -d /usr/lib/python3.11/distutils ]; then
     export SETUPTOOLS_USE_DISTUTILS="${SETUPTOOLS_USE_DISTUTILS:-stdlib}"
   fi
+  # roslaunch reads $ROS_ETC_DIR/roscore.xml for every launch: this one has the output of its
+  # rosversion commands captured by make setup (two processes fewer per launch, ~0.15 s)
+  # (in place of the system's, which the workspace's setup.bash names; another one is kept)
+  if [ -f "$_gurdy_root/build/.etc_ros/roscore.xml" ] && \
+     { [ -z "${ROS_ETC_DIR:-}" ] || [ "$(realpath -m "$ROS_ETC_DIR")" = /etc/ros ]; }; then
+    export ROS_ETC_DIR="$_gurdy_root/build/.etc_ros"
+  fi
   # rosbash: roscd, rosls, rosed, ... (Debian ships it as a bash completion file)
   if [ -n "${BASH_VERSION:-}" ] && [ -f /usr/share/bash-completion/completions/rosbash ]; then
     source /usr/share/bash-completion/completions/rosbash

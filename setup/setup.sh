@@ -82,6 +82,10 @@ fi
 # the message modules from source cost every node ~0.25 s of CPU at start.
 "$VENV/bin/python3" -m compileall -q -j 0 "$WS/devel/lib/python3/dist-packages" "$ROOT/src" \
   "$ROOT/test" >/dev/null || true   # a file that does not compile fails its tests instead
+# roslaunch's core parameters (/rosversion, /rosdistro) captured once instead of two rosversion
+# processes per launch: env.sh points ROS_ETC_DIR at build/.etc_ros (tools/etc_ros.py)
+PYTHONPATH="$ROOT/src" "$VENV/bin/python3" -m my_gurdy_description.tools.etc_ros "$BUILD/.etc_ros" \
+  || { echo "[setup] error: writing build/.etc_ros failed" >&2; exit 1; }
 # 4. The web view's page: npm packages pinned by web/package-lock.json (installed in build/.web),
 #    bundled by esbuild into web/dist (view.js, view.css; git-ignored, installed with web/).
 WEB="$BUILD/.web"

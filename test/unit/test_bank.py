@@ -318,3 +318,60 @@ def test_unload_and_delete_free_the_slots():
         sim.step(10)                           # the other robot still runs
     finally:
         world.close()
+
+
+def _fresh_process(code):
+    out = subprocess.run([sys.executable, '-c', textwrap.dedent(code)], capture_output=True,
+                         text=True, timeout=180)
+    assert out.returncode == 0 and out.stdout.strip().endswith('ok'), out.stderr
+
+
+def test_a_delayed_load_waits_for_the_first_controller_to_start():
+    _fresh_process('''
+        import time
+        from my_gurdy_description.control import bank
+        bank.load_compiled_kernels(background=True, delay=600)
+        import yaml
+        from my_gurdy_description.control.manager import ControllerManager
+        from my_gurdy_description.resources import resource
+        from my_gurdy_description.sim.rig import gurdy_urdf_text
+        from my_gurdy_description.sim.simulation import Simulation
+        from my_gurdy_description.sim.world import World
+        world = World()
+        sim = Simulation(world)
+        robot = world.spawn('gurdy', gurdy_urdf_text(), pose=((0, 0, 0.2), (0, 0, 0)))
+        with open(resource('config', 'gurdy_control.yaml')) as f:
+            config = yaml.safe_load(f)['gurdy']
+        manager = ControllerManager(robot.hw, 'gurdy', {'/gurdy/' + k: v
+                                                         for k, v in config.items()}.get)
+        for name in config:
+            manager.load(name)                # loaded, not started: no load yet
+        sim.add_control(robot, manager.update)
+        sim.step(50)
+        assert not bank.KERNELS.compiled and not bank._loading['go'].is_set()
+        manager.switch_now(list(config), [], world.time)   # they start: the load begins
+        assert bank._loading['go'].is_set()
+        assert bank.wait_compiled(120) and bank.KERNELS.compiled
+        sim.step(50)
+        world.close()
+        print('ok')
+    ''')
+
+
+def test_a_delayed_load_starts_after_its_delay_and_is_called_off_at_shutdown():
+    _fresh_process('''
+        import time
+        from my_gurdy_description.control import bank
+        bank.load_compiled_kernels(background=True, delay=0.2)
+        assert bank._loading['done'].wait(120) and bank.KERNELS.compiled
+        print('ok')
+    ''')
+    _fresh_process('''
+        import time
+        from my_gurdy_description.control import bank
+        bank.load_compiled_kernels(background=True, delay=600)
+        t0 = time.monotonic()
+        assert bank.wait_compiled(30) and time.monotonic() - t0 < 5
+        assert not bank.KERNELS.compiled
+        print('ok')
+    ''')

@@ -108,8 +108,9 @@ def _launch(setup, log):
     command = 'exec roslaunch my_gurdy_description spawn_gurdy.launch'
     if setup:
         # the other workspace, this venv's interpreter (pybullet, numba), the environment of
-        # then: PyPI's xacro command, setuptools' distutils shim
-        command = 'unset SETUPTOOLS_USE_DISTUTILS; source %s && export PATH=%s:%s:$PATH && %s' % (
+        # then: PyPI's xacro command, setuptools' distutils shim, the system's roscore.xml
+        command = ('unset SETUPTOOLS_USE_DISTUTILS ROS_ETC_DIR; source %s && export PATH=%s:%s:$PATH '
+                   '&& %s') % (
             shlex.quote(setup), shlex.quote(_baseline_bin(setup)),
             shlex.quote(os.path.dirname(sys.executable)), command)
     return subprocess.Popen(['bash', '-c', command], stdout=log, stderr=subprocess.STDOUT,

@@ -17,9 +17,11 @@ requirements.txt), with the float operations of pid.Pid and angles in the same o
 results are bit-identical to the scalar controllers (test_bank.py checks it on random inputs and
 on whole simulated trajectories) and the Python and the compiled kernels give the same bits.
 The first ControlBank compiles them (or loads numba's cache) before it returns;
-`load_compiled_kernels(background=True)` does it in a thread instead, the Python kernels running
-until it is done: the simulation server starts so, since importing numba and loading its cache
-cost ~0.5 s of CPU. Without numba the kernels run as Python (correct, slower).
+`load_compiled_kernels(background=True, delay=...)` does it in a thread instead, the Python
+kernels running until it is done, and waits until the first controller starts (or the delay has
+passed): the simulation server starts so, since importing numba and loading its cache cost
+~0.5 s of CPU, which the spawn and the controllers' loading would otherwise share two cores with.
+Without numba the kernels run as Python (correct, slower).
 
 Threads: targets and gains are written by rospy callback threads; those writes take `lock`, and
 so does the loop around the kernel, so a group command or a gain change is seen whole or not at
@@ -219,7 +221,8 @@ class _Kernels:
 
 
 KERNELS = _Kernels()
-_loading = {'thread': None, 'done': threading.Event()}
+_loading = {'thread': None, 'done': threading.Event(), 'go': threading.Event(),
+            'delayed': False, 'cancel': False}
 _loading_lock = threading.Lock()
 
 
@@ -243,8 +246,12 @@ def _compile():
     KERNELS.compiled = True
 
 
-def _compile_logged():
+def _compile_logged(delay=None):
     try:
+        if delay is not None:
+            _loading['go'].wait(delay)
+            if _loading['cancel']:
+                return
         _compile()
     except Exception:                         # pragma: no cover - the Python kernels stay
         logging.getLogger(__name__).exception('compiling the control kernels failed; the '
@@ -253,25 +260,36 @@ def _compile_logged():
         _loading['done'].set()
 
 
-def load_compiled_kernels(background=False):
+def load_compiled_kernels(background=False, delay=None):
     """Compile the kernels once per process: now, or (background) in a daemon thread while the
-    Python kernels serve. Later calls do nothing (a foreground call after a background one
-    does not wait: see wait_compiled)."""
+    Python kernels serve, after `delay` s of wall time or as soon as a slot is started
+    (ControlBank.set_active), whichever comes first. Later calls do nothing (a foreground call
+    after a background one does not wait: see wait_compiled)."""
     with _loading_lock:
         if _loading['thread'] is not None:
             return
-        _loading['thread'] = threading.Thread(target=_compile_logged, name='control kernels',
-                                              daemon=True)
+        _loading['thread'] = threading.Thread(target=_compile_logged, args=(delay,),
+                                              name='control kernels', daemon=True)
+        _loading['delayed'] = background and delay is not None
         if background:
             _loading['thread'].start()
             return
     _compile_logged()
 
 
+def compile_soon():
+    """A background load still waiting for its delay starts now."""
+    _loading['go'].set()
+
+
 def wait_compiled(timeout=None):
-    """Until a started compilation has finished (True), or timeout s (False)."""
+    """Until a started compilation has finished (True), or timeout s (False); a background load
+    still waiting for its delay is called off (it never starts)."""
     if _loading['thread'] is None:
         return True
+    if _loading['delayed'] and not _loading['go'].is_set():
+        _loading['cancel'] = True
+        _loading['go'].set()
     return _loading['done'].wait(timeout)
 
 
@@ -386,6 +404,8 @@ class ControlBank:
 
     def set_active(self, k, active):
         self.SI[ACTIVE, k] = 1 if active else 0
+        if active and not KERNELS.compiled:
+            compile_soon()
 
     def set_target(self, k, position, velocity=None):
         with self.lock:

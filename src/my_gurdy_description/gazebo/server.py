@@ -58,6 +58,11 @@ FAST_BATCH = 20             # fast mode: steps per lock hold, between two yields
 # by a server spinning beside them on a two-core machine. Real time: the niceness it started
 # with.
 FAST_NICE = 10
+# s of wall time after the server starts at which numba loads the controller kernels if no
+# controller started before: importing numba and loading its cache take ~0.5 s of CPU, which
+# would slow a launch's spawn and controller loading on two cores (python3 -m
+# my_gurdy_description.bench.launch prints the launch's parts)
+KERNEL_LOAD_DELAY = 3.0
 
 
 def _number_param(name, default):
@@ -85,8 +90,9 @@ class GazeboServer:
             raise GurdyError('time_step must be > 0 and real_time_factor >= 0')
         if rospy.get_param('/use_sim_time', None) is None:
             rospy.set_param('/use_sim_time', True)
-        # numba loads the compiled controller kernels meanwhile (the Python ones serve first)
-        control_bank.load_compiled_kernels(background=True)
+        # numba loads the compiled controller kernels in the background once the first
+        # controller starts, or after KERNEL_LOAD_DELAY (the Python ones serve until then)
+        control_bank.load_compiled_kernels(background=True, delay=KERNEL_LOAD_DELAY)
         self.world = World(time_step=self.time_step, gravity=spec.gravity, ground=False,
                            solver_iterations=spec.ode['sor_pgs_iters'],
                            gui=bool(rospy.get_param('~gui', False)))
