@@ -84,7 +84,7 @@ class ControllerManager:
         self.namespace = '/'.join(p for p in namespace.split('/') if p)
         self.get_params = get_params or (lambda ns: None)
         self.log = log if log is not None else RecordingLog()
-        self.types = dict(ALL_TYPES if types is None else types)
+        self.types = ALL_TYPES if types is None else dict(types)
         self.on_load = None
         self.on_unload = None
         self._controllers = OrderedDict()

@@ -29,7 +29,6 @@ from .controllers import (EffortJointGroupPositionController, EffortJointPositio
                           ForwardCommandController,
                           JointStateController, to_nsec)
 from .manager import ControllerManager
-from .ros_behaviours import ATTACH as BEHAVIOUR_ATTACH
 
 WARN_PERIOD = 5.0        # s (wall) between two warnings about ignored NaN/inf commands
 
@@ -198,11 +197,21 @@ def _attach_joint_state(controller, io, root):
     controller.on_publish = on_publish
 
 
-ATTACH = BEHAVIOUR_ATTACH + (
-          (EffortJointPositionController, _attach_effort_position),
-          (EffortJointGroupPositionController, _attach_group_position),
-          (ForwardCommandController, _attach_forward),
-          (JointStateController, _attach_joint_state))
+JOINT_ATTACH = ((EffortJointPositionController, _attach_effort_position),
+                (EffortJointGroupPositionController, _attach_group_position),
+                (ForwardCommandController, _attach_forward),
+                (JointStateController, _attach_joint_state))
+JOINT_CLASSES = tuple(cls for cls, _attach in JOINT_ATTACH)
+
+
+def attach_table(controller):
+    """The (class, attach) pairs to look `controller` up in: the joint controllers', and the
+    behaviour controllers' (control/ros_behaviours.py, imported with them on first use) for the
+    others."""
+    if isinstance(controller, JOINT_CLASSES):
+        return JOINT_ATTACH
+    from .ros_behaviours import ATTACH
+    return ATTACH + JOINT_ATTACH
 
 
 class RosControllerManager:
@@ -255,7 +264,7 @@ class RosControllerManager:
     def _attach(self, controller):
         io = _Io()
         try:
-            for cls, attach in ATTACH:
+            for cls, attach in attach_table(controller):
                 if isinstance(controller, cls):
                     attach(controller, io, self.root)
                     break
