@@ -90,7 +90,7 @@ class FiniteGuard:
         snapshot = self.world.steps % SNAPSHOT_EVERY == 0
         velocity, finite = p.getBaseVelocity, math.isfinite
         for robot, body, cid in self._bodies:
-            if tested is not None and robot.name in tested:
+            if tested and robot.name in tested:
                 if snapshot:
                     self.keep(robot)
                 continue

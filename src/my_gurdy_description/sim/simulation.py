@@ -71,6 +71,7 @@ class Simulation:
         self._sensors = []
         world.subscribe(self._on_world_event)
         self.guard = FiniteGuard(world)
+        self._tested = set()        # robots found finite by the read after a step (reused)
 
     # ------------------------------------------------------------------------ registration
     def add_robot(self, robot):
@@ -143,6 +144,7 @@ class Simulation:
         t0, k0 = world.time_base
         bank = world.bank
         guard_check = self.guard.check
+        tested = self._tested
         for _ in range(n):
             k = world.steps
             t = t0 + (k - k0) * dt
@@ -172,14 +174,12 @@ class Simulation:
             # does between two step() calls is a world event, which drops these reads) and the
             # guard's test of them (a non-finite value anywhere reaches every joint velocity).
             k += 1
-            tested = None
+            tested.clear()
             for entry in entries:
                 if entry.next_due <= k:
                     finite = entry.hw.read()
                     if finite:
                         entry.fresh = True
-                        if tested is None:
-                            tested = set()
                         tested.add(entry.robot.name)
             guard_check(tested)
             if self._sensors:
