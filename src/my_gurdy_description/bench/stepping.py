@@ -195,14 +195,14 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
         state1 = p.saveState(physicsClientId=cid1)
         for n in counts:
             steps = max(100, robot_steps // n)
-            world, sim, _robots = scaled_world(n)
+            world, sim, robots = scaled_world(n)
             try:
                 cid = world.client
                 state = p.saveState(physicsClientId=cid)
 
                 raw1 = _stepping(cid1, state1, steps * n)
                 physics = _stepping(cid, state, steps)
-                bodies = [(r.body_id, r.hw.read_indices, r.hw.effort_indices) for r in _robots]
+                bodies = [(r.body_id, r.hw.read_indices, r.hw.effort_indices) for r in robots]
 
                 def calls():
                     p.restoreState(state, physicsClientId=cid)
@@ -217,7 +217,7 @@ def scale(counts=(1, 2, 4, 8, 16, 32), robot_steps=8000, repeat=3):
 
                 def loop():
                     p.restoreState(state, physicsClientId=cid)
-                    for robot in _robots:
+                    for robot in robots:
                         world.state_set(robot)
                     sim.step(steps)
                 t_raw1, t_phys, t_calls, t_loop = _turns((raw1, physics, calls, loop), repeat)

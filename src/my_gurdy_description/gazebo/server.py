@@ -427,8 +427,6 @@ def set_priority(extra):
         pass
 
 
-
-
 def set_own_time(stamp):
     """This node's rospy time (log stamps) = the sim time it just published on /clock."""
     if rospy.rostime.is_wallclock():

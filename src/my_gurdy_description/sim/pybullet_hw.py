@@ -115,11 +115,13 @@ class PybulletHW(RobotHW):
             return None
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)
         cols = self.bank_columns
-        total = bank.read_states(self.bank.J, cols.start, states, cols.stop - cols.start)
-        for j, s in zip(self._plain, states[cols.stop - cols.start:]):
-            j.position = s[0]
-            j.velocity = s[1]
-            total += s[0] + s[1]
+        n = cols.stop - cols.start
+        total = bank.read_states(self.bank.J, cols.start, states, n)
+        if self._plain:
+            for j, s in zip(self._plain, states[n:]):
+                j.position = s[0]
+                j.velocity = s[1]
+                total += s[0] + s[1]
         return total - total == 0.0       # inf - inf and NaN - NaN are NaN
 
     def write(self, saturated=False):

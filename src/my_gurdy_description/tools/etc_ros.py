@@ -19,9 +19,7 @@ import xml.etree.ElementTree as ET
 from ..errors import GurdyError
 
 
-def system_etc_ros():
-    """The folder roslaunch would read without ROS_ETC_DIR set by env.sh."""
-    return '/etc/ros'
+SYSTEM_ETC_ROS = '/etc/ros'        # what roslaunch reads without env.sh's ROS_ETC_DIR
 
 
 def _roscore_source(etc):
@@ -35,7 +33,7 @@ def _roscore_source(etc):
 def build(out_dir, etc=None, run=None):
     """Write OUT_DIR (see the module docstring); returns the roscore.xml written. GurdyError when
     a parameter's command fails."""
-    etc = etc or system_etc_ros()
+    etc = etc or SYSTEM_ETC_ROS
     run = run or (lambda argv: subprocess.run(argv, capture_output=True, timeout=60))
     os.makedirs(out_dir, exist_ok=True)
     tree = ET.parse(_roscore_source(etc))
