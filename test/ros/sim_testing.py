@@ -108,14 +108,34 @@ def joint_positions(ns='/gurdy'):
 
 
 def command_publishers(joints, ns='/gurdy'):
+    """Latched command publishers of the joints' position controllers, once every one of those
+    controllers runs (a controller subscribes when loaded, and starting it replaces a command
+    it got before with a hold of the current position, as upstream)."""
     pubs = {j: rospy.Publisher('%s/%s_position_controller/command' % (ns, j), Float64, queue_size=1,
                                latch=True) for j in joints}
+    wait_controllers_running(['%s_position_controller' % j for j in joints], ns)
     deadline = time.time() + WALL_TIMEOUT
     while any(p.get_num_connections() == 0 for p in pubs.values()):
         if time.time() > deadline:
             raise AssertionError('command topics have no subscriber')
         time.sleep(0.05)
     return pubs
+
+
+def wait_controllers_running(names, ns='/gurdy'):
+    """Until every controller in `names` runs in ns's controller manager (AssertionError after
+    WALL_TIMEOUT)."""
+    from controller_manager_msgs.srv import ListControllers
+    listing = service(ns + '/controller_manager/list_controllers', ListControllers)
+    deadline = time.time() + WALL_TIMEOUT
+    while True:
+        running = {c.name for c in listing().controller if c.state == 'running'}
+        missing = sorted(set(names) - running)
+        if not missing:
+            return
+        if time.time() > deadline:
+            raise AssertionError('controllers not running: %s' % ', '.join(missing))
+        time.sleep(0.05)
 
 
 def send_paused(pubs, targets):
