@@ -50,34 +50,9 @@ class _ShutdownRace(logging.Filter):
                     and 'Bad file descriptor' in record.getMessage())
 
 
-# s between two looks of rospy.init_node for its registration with the master (rospy: 0.1)
-REGISTRATION_POLL = 0.002
-
-
-class _QuickRegistrationPoll:
-    """The `time` module as rospy.impl.init.start_node sees it during init_node: its wait for
-    the node's registration with the master (done by a thread of the node's own, within a few
-    ms: nothing is registered yet) sleeps REGISTRATION_POLL at a time instead of 0.1 s, which
-    every node started lost, on the launch's critical path too."""
-
-    def __getattr__(self, name):
-        return getattr(time, name)
-
-    @staticmethod
-    def sleep(seconds):
-        time.sleep(min(seconds, REGISTRATION_POLL))
-
-
 def init_node(name, **kwargs):
-    """rospy.init_node, with rospy's shutdown race kept out of the node's log, back as soon as
-    the node is registered with the master (see _QuickRegistrationPoll)."""
-    from rospy.impl import init as rospy_init
-    saved = rospy_init.time
-    rospy_init.time = _QuickRegistrationPoll()
-    try:
-        rospy.init_node(name, **kwargs)
-    finally:
-        rospy_init.time = saved
+    """rospy.init_node, with rospy's shutdown race kept out of the node's log."""
+    rospy.init_node(name, **kwargs)
     logger = logging.getLogger('rospy.internal')
     if not any(isinstance(f, _ShutdownRace) for f in logger.filters):
         logger.addFilter(_ShutdownRace())
@@ -96,17 +71,6 @@ def sim_publisher(topic, msg_type, latch=False):
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')   # rospy warns about queue_size=None
         return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
-
-
-def drop_clock_subscription():
-    """Unsubscribe this node from /clock (rospy subscribes every node when /use_sim_time is
-    set); its rospy time stays at the last /clock it got. Every subscriber costs the simulation
-    server a socket write per /clock message."""
-    from rospy.impl import simtime
-    sub = getattr(simtime, '_clock_sub', None)
-    if sub is not None:
-        sub.unregister()
-        simtime._clock_sub = None
 
 
 def wait_for_service(service, timeout=None, poll=0.02):

@@ -31,7 +31,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
 
 from ..errors import GurdyError
-from ..ros_util import drop_clock_subscription, init_node, wait_for_service
+from ..ros_util import init_node, wait_for_service
 
 DEFAULT_TIMEOUT = 30.0   # s, as upstream
 POLL = 0.01              # s, --wait-for polling, as upstream
@@ -131,10 +131,6 @@ class Spawner:
         rospy.on_shutdown(self.shutdown)
         if not self.load_and_start(names):
             return 1
-        # From here on it only waits (on the wall clock) and calls services: sim time is of no
-        # use to it, and each /clock subscriber costs the simulation server a socket write per
-        # message (python3 -m my_gurdy_description.bench.speed: server CPU at real time).
-        drop_clock_subscription()
         return self.watch()
 
     def watch(self):

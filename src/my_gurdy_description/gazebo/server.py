@@ -34,7 +34,7 @@ from ..errors import GurdyError
 from ..sim.world import World
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import (check_model_name, check_ros_name, drop_clock_subscription, init_node,
+from ..ros_util import (check_model_name, check_ros_name, init_node,
                         sim_publisher)
 from . import conversions as conv
 from .plugins import attach_plugins
@@ -454,10 +454,6 @@ def main():
 
 def serve():
     """The server in this (initialised) node until shutdown; exit code."""
-    # rospy subscribes every node to /clock when /use_sim_time is set, this one too: it would
-    # get each of its own /clock messages back over TCP (at real time 250 a second, a receive
-    # thread waking each time). The server sets its rospy time itself instead (set_own_time).
-    drop_clock_subscription()
     package_log = logging.getLogger('my_gurdy_description')
     package_log.addHandler(RosLogHandler())
     package_log.setLevel(logging.INFO)
