@@ -16,10 +16,20 @@
        stronger, faster actuator) instead of the course's limits -->
   <xacro:arg name="jump" default="false"/>
 
+  <!-- the robot's numbers: the package's YAML files unless a path to a copy is given
+       (e.g. inertial_params:=/path/to/my_inertial.yaml; each file keeps the package's keys) -->
+  <xacro:arg name="geometry_params" default="$(find my_gurdy_description)/config/gurdy/geometry.yaml"/>
+  <xacro:arg name="joints_params" default="$(find my_gurdy_description)/config/gurdy/joints.yaml"/>
+  <xacro:arg name="inertial_params" default="$(find my_gurdy_description)/config/gurdy/inertial.yaml"/>
+  <xacro:arg name="gazebo_params" default="$(find my_gurdy_description)/config/gurdy/gazebo.yaml"/>
+  <xacro:arg name="visual_params" default="$(find my_gurdy_description)/config/gurdy/visual.yaml"/>
+
   <!-- through $(find): a copy of this file anywhere on disk still finds the macros -->
   <xacro:include filename="$(find my_gurdy_description)/urdf/inc/gurdy.xacro"/>
 
   <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)" yaw_joints="$(arg yaw_joints)"
                camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"
-               jump="$(arg jump)"/>
+               jump="$(arg jump)" geometry_params="$(arg geometry_params)"
+               joints_params="$(arg joints_params)" inertial_params="$(arg inertial_params)"
+               gazebo_params="$(arg gazebo_params)" visual_params="$(arg visual_params)"/>
 </robot>

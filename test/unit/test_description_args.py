@@ -85,3 +85,21 @@ def test_bad_arg_value_is_a_clear_error(value, message):
     with pytest.raises(GurdyError) as err:
         run_xacro(XACRO, {'meshes': value})
     assert '\n' not in str(err.value) and message in str(err.value)
+
+
+def test_a_users_yaml_file_changes_the_robot_through_an_arg(tmp_path):
+    with open(os.path.join(ROOT, 'config', 'gurdy', 'inertial.yaml')) as f:
+        text = f.read()
+    mine = tmp_path / 'my_inertial.yaml'
+    mine.write_text(text.replace('  head_link: 0.01\n', '  head_link: 0.05\n', 1))
+    model = parse_urdf(run_xacro(XACRO, {'inertial_params': str(mine)}), 'mine')
+    base = parse_urdf(run_xacro(XACRO), 'default')
+    assert model.links['head_link'].inertial.mass == 0.05
+    assert base.links['head_link'].inertial.mass == 0.01
+    assert model.links['upperlegM1_link'].inertial == base.links['upperlegM1_link'].inertial
+
+
+def test_a_missing_yaml_file_is_one_line_naming_it():
+    with pytest.raises(GurdyError) as err:
+        run_xacro(XACRO, {'joints_params': '/nonexistent/joints.yaml'})
+    assert '\n' not in str(err.value) and '/nonexistent/joints.yaml' in str(err.value)

@@ -14,8 +14,19 @@
   <xacro:include filename="yaw_joint.xacro"/>
   <xacro:include filename="camera_arm.xacro"/>
 
+  <!-- The robot's numbers come from five YAML files, the package's by default; a user's own
+       copies (the same keys) change the robot without editing the package. -->
+  <xacro:property name="gurdy_config_dir" value="$(find my_gurdy_description)/config/gurdy"/>
   <xacro:macro name="gurdy"
-               params="gazebo:=true meshes:=true yaw_joints:=false camera_arm:=false prismatic_feet:=false jump:=false">
+               params="gazebo:=true meshes:=true yaw_joints:=false camera_arm:=false prismatic_feet:=false jump:=false
+                       geometry_params:=${gurdy_config_dir}/geometry.yaml
+                       joints_params:=${gurdy_config_dir}/joints.yaml
+                       inertial_params:=${gurdy_config_dir}/inertial.yaml
+                       gazebo_params:=${gurdy_config_dir}/gazebo.yaml
+                       visual_params:=${gurdy_config_dir}/visual.yaml">
+    <xacro:gurdy_config geometry_params="${geometry_params}" joints_params="${joints_params}"
+                        inertial_params="${inertial_params}" gazebo_params="${gazebo_params}"
+                        visual_params="${visual_params}"/>
     <xacro:gurdy_bool name="sim" arg="gazebo" value="${gazebo}"/>
     <xacro:gurdy_bool name="mesh" arg="meshes" value="${meshes}"/>
     <xacro:gurdy_bool name="yaw" arg="yaw_joints" value="${yaw_joints}"/>
