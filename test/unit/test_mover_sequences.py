@@ -159,7 +159,7 @@ def test_init_step_beyond_limits_is_an_error():
 
 
 def test_hop_pattern_is_data():
-    # The issue text's variant (lower back to b on the high phase) is one YAML edit away.
+    # Another variant (lower back to b on the high phase) is one YAML edit away.
     data = gait_data()
     data['hop']['phases'][1] = {'upper': 1.0, 'lower': 0.0}
     planner = MovePlanner(gurdy_table(), parse_gait_config(yaml.safe_load(yaml.safe_dump(data))))

@@ -14,7 +14,9 @@ from repo_paths import ROOT
 
 # An issue number in any form a person would write it (with or without '#', plural, possessive),
 # and the process words of the tracker (see test_the_check_catches_what_it_should).
-FORBIDDEN = re.compile(r"\bissues?\s*#?\d+|\bthe lead\b|\blead's\b|\bthe brief\b", re.I)
+FORBIDDEN = re.compile(r"\bissues?\s*#?\d+|\bthe lead\b|\blead's\b|\bthe brief\b|"
+                       r"\bthe (issue|task)('s|s'| text)\b|\bthis session\b|"
+                       r"\b(this|the last|one) run's fixes\b|\bgoal (for .* )?was set\b", re.I)
 BINARY = ('.png', '.gif', '.dae', '.pdf', '.jpg')
 COMMANDS = ['description.generate', 'tools.meshes', 'tools.gait_figure', 'tools.demo',
             'tools.urdf_visualize', 'bench.speed', 'bench.stepping', 'bench.walk',
@@ -42,9 +44,12 @@ def test_no_file_names_an_issue_number():
 def test_the_check_catches_what_it_should():
     word = 'issue'
     for text in ('see %s 4' % word, "%s 6's note" % word.title(), '%ss 5 and 6' % word,
-                 '%s #12' % word, 'ask the %s' % 'lead', 'as the %s says' % 'brief'):
+                 '%s #12' % word, 'ask the %s' % 'lead', 'as the %s says' % 'brief',
+                 'the %s\'s goal' % word, 'the %s text' % word, 'this %s' % 'session',
+                 'before this run\'s %s' % 'fixes', 'when the goal %s' % 'was set'):
         assert FORBIDDEN.search(text), text
-    for text in ('hop_session', 'an issue with the URDF', 'the leading leg', 'brief pause'):
+    for text in ('hop_session', 'an issue with the URDF', 'the leading leg', 'brief pause',
+                 'a hop session', 'the task of the controller'):
         assert not FORBIDDEN.search(text), text
 
 

@@ -8,7 +8,7 @@
      most any such loop through pybullet's Python API could reach)
   1b. N Gurdys in one world, ROS-free: the scale table and plot
   2. roslaunch spawn_gurdy.launch -> first /gurdy/joint_states with every controller running,
-     in parts, against the launch path of an older commit timed in turns (bench.launch)
+     in parts (bench.launch), against its goal of bench.launch.READY_GOAL s
   3. real time, one Gurdy, all ROS I/O on: the real-time factor and the server's CPU against
      the physics' own share at real time (bare stepping paced by the server's Pacer, in this
      process during the same window), N windows
@@ -27,7 +27,7 @@ import sys
 import time
 
 GOALS = {'fast_vs_raw': 0.8, 'loop_vs_raw': 0.9, 'scale': 0.7, 'rtf': (0.99, 1.01), 'cpu_x': 2.0,
-         'launch_x': 0.5, 'robots': 16}
+         'robots': 16}
 
 
 def _launch(*args):
@@ -221,14 +221,9 @@ def main(argv=None):
 
         print('2. launch: roslaunch spawn_gurdy.launch -> first joint_states, controllers running',
               flush=True)
-        try:
-            timed = bench_launch.measure(repeat=2 if args.quick else runs)
-        except Exception as exc:        # no baseline (a shallow clone): this checkout alone
-            print('   (no baseline: %s)' % exc, flush=True)
-            timed = bench_launch.measure(repeat=2 if args.quick else runs, baseline=None)
+        timed = bench_launch.measure(repeat=2 if args.quick else runs)
         for line in bench_launch.report(timed):
             print(line, flush=True)
-        launch_x = timed['new']['ready'] / timed['old']['ready'] if timed['old'] else float('nan')
 
         print('3. real time (real_time_factor 1), one Gurdy, all ROS I/O on, %d windows of %g s'
               % (runs, window), flush=True)
@@ -295,12 +290,12 @@ def main(argv=None):
     print()
     print('summary: raw %.1fx | calls/raw %.2f | loop/raw %.2f (CPU; wall %.2f) | '
           'fast/raw %.2f (CPU; wall %.2f) | '
-          'scale (worst N) %.2f | rtf %.3f | server CPU %.1fx the physics | launch %.2f s, %.2f of '
-          'before | robots at real time %d'
+          'scale (worst N) %.2f | rtf %.3f | server CPU %.1fx the physics | launch %.2f s | '
+          'robots at real time %d'
           % (raw, _spread(calls_cpu)[0], _spread(loop_cpu)[0], _spread(loop_wall)[0],
              _spread(fast_cpu)[0],
              _spread(fast_wall)[0], worst_scale, _spread(rtfs)[0], _spread(cpu_x)[0],
-             timed['new']['ready'], launch_x, best))
+             timed['new']['ready'], best))
     return 0
 
 

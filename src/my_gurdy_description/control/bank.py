@@ -172,7 +172,7 @@ def _compute(S, SI, J, R, due, n_slots, snaps):
 
 def _saturate(J, start, stop):
     """gazebo_ros_control's EffortJointSaturationHandle on columns start..stop-1: the applied
-    effort in J_EFFORT (robot.PybulletHW.write documents the rules)."""
+    effort in J_EFFORT (sim/pybullet_hw.py: PybulletHW.write documents the rules)."""
     for c in range(start, stop):
         hi = J[J_EFFORT_LIMIT, c]
         lo = -hi

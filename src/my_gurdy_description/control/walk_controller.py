@@ -1,6 +1,6 @@
 """The walking controller (ROS-free): cmd_vel walking in the control loop, as diff_drive_controller.
 
-type: my_gurdy_description/WalkController (config/control/walk.yaml). The command (set_command,
+type: my_gurdy_description/WalkController (config/control/walk_controller.yaml). The command (set_command,
 which the ROS side calls for every <ns>/cmd_vel geometry_msgs/Twist: linear.x, linear.y in
 base_link, m/s, angular.z rad/s) is stamped with the sim time of the first control update that
 sees it; older than cmd_vel_timeout s sim, it counts as zero. Non-finite commands are ignored,

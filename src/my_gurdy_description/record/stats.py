@@ -12,9 +12,9 @@ import numpy as np
 
 from my_gurdy_description.sim_math import tilt_from_quaternion
 
-UPRIGHT_DEG = 30.0          # the issue's "upright": tilt < 30 deg
+UPRIGHT_DEG = 30.0          # "upright": tilt < 30 deg
 UPSIDE_DOWN_DEG = 90.0      # body z axis pointing below the horizon
-GOAL_MOVE_TIME = 0.5        # s sim, the issue's goal per move
+GOAL_MOVE_TIME = 0.5        # s sim, the most a move of a hop session should take
 GOAL_UPRIGHT = 0.95         # share of the time
 
 
@@ -48,8 +48,8 @@ class RunStats:
     def all_arrived(self):
         return self.moves_done > 0 and self.moves_arrived == self.moves_done
 
-    def goals(self):
-        """[(goal text, met or not)]: the issue's goals for a hop session."""
+    def checks(self):
+        """[(check text, met or not)]: what a good hop session does."""
         return [
             ('every move arrived', self.all_arrived),
             ('every move <= %.1f s sim' % GOAL_MOVE_TIME,
@@ -78,8 +78,8 @@ class RunStats:
                'sim time %s in %s wall: real-time factor %s'
                % (num(self.sim_duration, '%.2f', ' s'), num(self.wall_duration, '%.2f', ' s'),
                   num(self.real_time_factor, '%.2f'))]
-        out.append('goals: ' + '; '.join('%s: %s' % (text, 'yes' if ok else 'NO')
-                                         for text, ok in self.goals()))
+        out.append('checks: ' + '; '.join('%s: %s' % (text, 'yes' if ok else 'NO')
+                                          for text, ok in self.checks()))
         return out
 
 
