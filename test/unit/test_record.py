@@ -56,9 +56,9 @@ def test_upright_share_end_tilt_distance_and_real_time_factor():
     assert s.real_time_factor == pytest.approx(4.0)
     assert s.sample_rate == pytest.approx(50.0)
     assert (s.move_mean, s.move_max) == (pytest.approx(0.2), pytest.approx(0.3))
-    goals = dict(s.goals())
-    assert goals['every move arrived'] and goals['every move <= 0.5 s sim']
-    assert not goals['upright >= 95 % of the time'] and goals['not upside down at the end']
+    checks = dict(s.checks())
+    assert checks['every move arrived'] and checks['every move <= 0.5 s sim']
+    assert not checks['upright >= 95 % of the time'] and checks['not upside down at the end']
     text = '\n'.join(s.lines())
     assert 'moves: 2 done, 2 arrived, 0 not arrived' in text
     assert 'upright (tilt < 30 deg): 75.0 % of 8 poses sampled at 50 Hz sim' in text
@@ -72,7 +72,7 @@ def test_upside_down_and_moves_not_arrived():
     assert s.upside_down and s.final_tilt_deg == pytest.approx(175.0)
     assert not s.all_arrived and s.move_mean is None
     assert 'UPSIDE DOWN' in '\n'.join(s.lines())
-    assert not any(ok for _, ok in s.goals())
+    assert not any(ok for _, ok in s.checks())
 
 
 def test_only_poses_inside_the_session_count():
