@@ -12,6 +12,8 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import Empty
 
+from my_gurdy_description import sim_math
+
 WALL_TIMEOUT = 60.0
 ARTIFACTS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__)))),
                          'build', 'artifacts')
@@ -217,7 +219,8 @@ def wait_joints_at(targets, tolerance=0.1, sim_timeout=0.5, ns='/gurdy', start=N
 
 
 def tilt_deg(q):
-    return math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * (q.x * q.x + q.y * q.y)))))
+    """The tilt of a geometry_msgs/Quaternion, in degrees."""
+    return math.degrees(sim_math.tilt_from_quaternion((q.x, q.y, q.z, q.w)))
 
 
 def model_state(name='gurdy'):
@@ -279,4 +282,5 @@ def walker_session(ns='/gurdy'):
 
 
 def yaw_of(q):
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+    """The yaw of a geometry_msgs/Quaternion, rad."""
+    return sim_math.rpy_from_quaternion((q.x, q.y, q.z, q.w))[2]

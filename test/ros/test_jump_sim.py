@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The jump controller through ROS (gurdy_jump.launch, 2 jumps, fast mode, stepped from
 /gazebo/reset_simulation): per jump /gurdy/odom's base height rises >= 0.10 m above its crouch
-height at the push-off and above 0.157 m (with straight legs the feet touch the ground at 0.137:
-higher is airborne); /gurdy/jump_phase says each phase and then 'done'; after the jumps the base
+height at the push-off and 0.02 m above the leg map's standing height (the legs straight down,
+the feet touching: higher is airborne); /gurdy/jump_phase says each phase and then 'done'; after the jumps the base
 is upright (tilt < 30 deg), every value finite, and the joints within 0.1 rad of the landing
 targets (tracking)."""
 import math
@@ -16,9 +16,9 @@ from std_msgs.msg import String
 
 import sim_testing as st
 from my_gurdy_description.gait.jump import load_jump_config
+from my_gurdy_description.gait.legs import LegMap
 from my_gurdy_description.bench.ros_bench import SimDriver
 
-STRAIGHT_LEGS_Z = 0.137     # m: base height with the legs straight down, feet on the ground
 GAIN_GOAL = 0.10            # m
 
 
@@ -26,6 +26,7 @@ class JumpSim(unittest.TestCase):
 
     def test_jumps_leave_the_ground_and_land_upright(self):
         rospy.init_node('jump_check')
+        standing = LegMap.from_urdf(rospy.get_param('/robot_description')).standing_height()
         driver = SimDriver(stepped=True, controller='jump_controller')
         phases = st.Recorder('/gurdy/jump_phase', String)
         phases.wait_connected()
@@ -50,7 +51,7 @@ class JumpSim(unittest.TestCase):
             apex = max(z for t, z in zs if t0 <= t < t0 + config.cycle() - push)
             print('jump %d: crouch z %.3f, apex z %.3f, gain %.3f m' % (k + 1, crouch, apex,
                                                                        apex - crouch))
-            self.assertGreater(apex, STRAIGHT_LEGS_Z + 0.02)
+            self.assertGreater(apex, standing + 0.02)
             self.assertGreaterEqual(apex - crouch, GAIN_GOAL)
         tilt = st.tilt_deg(odom.last().pose.pose.orientation)
         self.assertLess(tilt, 30.0)

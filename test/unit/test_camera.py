@@ -12,6 +12,7 @@ import pytest
 from my_gurdy_description.description.generate import run_xacro
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sensors.camera import (CameraModel, cameras, link_frame_pose,
                                                  tf_resolve)
 
@@ -21,7 +22,7 @@ HFOV = 1.3962634
 IDENTITY_Q = (0.0, 0.0, 0.0, 1.0)
 GROUND = (0.3, 0.6, 0.3, 1.0)
 WHITE = (255, 255, 255)          # TinyRenderer's background (nothing drawn)
-STANDING_Z = 0.137               # Gurdy on its feet, all joints 0 (sim/rig.py DEFAULT_SPAWN_Z)
+STANDING_Z = DEFAULT_SPAWN_Z     # Gurdy on its feet, all joints 0
 
 
 def quat_pitch_yaw(pitch, yaw):

@@ -19,6 +19,7 @@ import sys
 from typing import NamedTuple
 
 from .. import sim_math
+from ..angles import shortest_angular_distance
 from ..description.generate import run_xacro
 from ..sim.harness import Harness
 from ..resources import artifacts_dir, resource
@@ -59,7 +60,7 @@ def walk_result(commanded, direction, seconds, start, end, path, tilt):
     (x0, y0, yaw0), (x, y, yaw) = start, end
     heading = math.degrees(math.atan2(y - y0, x - x0) - yaw0)
     err = (heading - direction + 180) % 360 - 180
-    drift = (math.degrees(yaw - yaw0) + 180) % 360 - 180
+    drift = math.degrees(shortest_angular_distance(yaw0, yaw))
     return WalkResult(commanded, direction, math.hypot(x - x0, y - y0) / seconds, heading % 360,
                       err, drift, tilt, path)
 
@@ -120,7 +121,7 @@ def turn(walker, rate, seconds):
 
     def sample():
         _, _, yaw, t = walker.pose()
-        total[0] += math.remainder(yaw - total[1], 2 * math.pi)
+        total[0] += shortest_angular_distance(total[1], yaw)
         total[1] = yaw
         tilt[0] = max(tilt[0], t)
     walker.send(0.0, 0.0, rate, seconds, sample)

@@ -104,6 +104,11 @@ class LegMap:
         """{joint name: role} of every leg joint."""
         return {j.name: role for leg in self for role in ROLES for j in [leg.joint(role)] if j}
 
+    def standing_height(self):
+        """base_link's height above flat ground with every joint at 0: the legs hanging straight
+        down, the lowest foot touching."""
+        return max(leg.upper + leg.lower + leg.foot_radius - leg.hip_z for leg in self)
+
     def check_order(self, order, where):
         """`order` (leg names) as a tuple; GurdyError unless it names every leg once."""
         order = tuple(str(v) for v in order)

@@ -30,10 +30,14 @@ def merge(into, data):
     return into
 
 
+# spawn_gurdy.launch's default z (m): 4 mm above Gurdy's standing height, so the harness starts
+# where a launched robot does
+SPAWN_Z = 0.14
+
 class Harness:
     """World + Simulation + one robot + its ControllerManager (see the module docstring)."""
 
-    def __init__(self, urdf_xml, namespace=None, name='gurdy', pose=((0.0, 0.0, 0.14), (0, 0, 0)),
+    def __init__(self, urdf_xml, namespace=None, name='gurdy', pose=((0.0, 0.0, SPAWN_Z), (0, 0, 0)),
                  joint_positions=None, world=None, params=None):
         self.world = world or World()
         self.sim = Simulation(self.world)

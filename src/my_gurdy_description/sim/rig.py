@@ -18,10 +18,11 @@ import sys
 import xml.etree.ElementTree as ET
 
 from .. import sim_math
-from ..angles import angle_error
+from ..angles import angle_error, normalize_angle
 from ..control.controllers import EffortJointPositionController
 from ..gait.config import load_gait_config, load_poses
 from ..gait.joints import JointTable
+from ..gait.legs import LegMap
 from ..gait.mover import Move, MovePlanner
 from ..gait.runner import run_move
 from ..resources import resource
@@ -31,9 +32,9 @@ from .world import World
 
 GURDY_URDF = resource('urdf', 'gurdy.urdf')
 COURSE_PID = {'p': 3.0, 'i': 1.0, 'd': 0.0}
-# Spawn height that lands Gurdy on its feet with every joint at 0: the legs hang straight down
-# (upper leg 0.06 + lower leg 0.06 + foot radius 0.008 below the hips at z - 0.008), plus 1 mm.
-DEFAULT_SPAWN_Z = 0.137
+# Spawn height that lands Gurdy on its feet with every joint at 0: the leg map's standing height
+# (the legs hanging straight down, the feet touching), plus 1 mm.
+SPAWN_CLEARANCE = 0.001
 # N m: joint (servo) friction that keeps the course's hop upright (see README); only applied
 # when asked (with_joint_friction), the URDF's own <dynamics> otherwise.
 SERVO_FRICTION = 0.05
@@ -44,6 +45,14 @@ def gurdy_urdf_text():
     """The package's urdf/gurdy.urdf."""
     with open(GURDY_URDF, encoding='utf-8') as f:
         return f.read()
+
+
+def spawn_z(urdf_xml):
+    """Spawn height of base_link that lands this robot on its feet with every joint at 0."""
+    return LegMap.from_urdf(urdf_xml).standing_height() + SPAWN_CLEARANCE
+
+
+DEFAULT_SPAWN_Z = spawn_z(gurdy_urdf_text())
 
 
 def with_joint_friction(urdf_xml, friction=SERVO_FRICTION):
@@ -170,7 +179,7 @@ def standing_drift(seconds=60.0, settle=2.0, **kw):
         yaw = sim_math.rpy_from_quaternion(q1)[2] - sim_math.rpy_from_quaternion(q0)[2]
         return (1000 * math.hypot(p1[0] - p0[0], p1[1] - p0[1]), 1000 * (p1[2] - p0[2]),
                 math.degrees(rig.tilt()),
-                math.degrees(math.atan2(math.sin(yaw), math.cos(yaw))))
+                math.degrees(normalize_angle(yaw)))
     finally:
         rig.close()
 
