@@ -14,7 +14,7 @@
   <arg name="namespace" default="gurdy" doc="robot namespace for controllers and sensors"/>
   <arg name="x" default="0.0" doc="spawn position x (m)"/>
   <arg name="y" default="0.0" doc="spawn position y (m)"/>
-  <arg name="z" default="0.14" doc="spawn height (m): Gurdy lands on its three feet (feet touch at 0.137)"/>
+  <arg name="z" default="0.14" doc="spawn height (m): Gurdy drops 4 mm onto its three feet"/>
   <arg name="yaw" default="0.0" doc="spawn heading (rad)"/>
   <arg name="control_config" default="$(find my_gurdy_description)/config/gurdy_control.yaml" doc="controller configuration"/>
   <arg name="meshes" default="true" doc="xacro model: false = the course's basic geometric model (no dae files)"/>

@@ -122,6 +122,6 @@ def test_the_launch_files_spawn_height_is_the_harness_and_just_above_standing():
     standing = LegMap.from_urdf(gurdy_urdf_text()).standing_height()
     for launch in ('spawn_gurdy', 'gurdy_hop', 'gurdy_walk', 'gurdy_jump'):
         root = ET.parse(resource('launch', launch + '.launch')).getroot()
-        z = [float(a.get('default')) for a in root.iter('arg') if a.get('name') == 'z']
+        z = [float(a.get('default')) for a in root.findall('arg') if a.get('name') == 'z']
         assert z == [SPAWN_Z], launch
     assert 0.0 < SPAWN_Z - standing < 0.01
