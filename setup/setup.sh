@@ -32,12 +32,22 @@ fi
 # 2. The venv from Debian's python (rospy lives there), with the pinned requirements.
 VENV="$BUILD/.venv"
 [[ -x "$VENV/bin/python" ]] || { say "creating venv"; /usr/bin/python3 -m venv --system-site-packages "$VENV"; }
+# pip runs beside catkin_make and npm below (none of them needs the others' output); waited for
+# before anything imports the requirements.
 req_sum=$(sha256sum "$ROOT/requirements.txt" | cut -d' ' -f1)
+pip_pid=""
 if [[ "$(cat "$STAMPS/requirements" 2>/dev/null)" != "$req_sum" ]]; then
   say "installing requirements.txt into the venv"
-  "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/requirements.txt"
-  echo "$req_sum" >"$STAMPS/requirements"
+  "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/requirements.txt" \
+    >"$BUILD/.pip.log" 2>&1 &
+  pip_pid=$!
 fi
+wait_pip() {
+  [[ -n "$pip_pid" ]] || return 0
+  wait "$pip_pid" || { tail -20 "$BUILD/.pip.log"; echo "[setup] error: pip install failed (see build/.pip.log)" >&2; exit 1; }
+  pip_pid=""
+  echo "$req_sum" >"$STAMPS/requirements"
+}
 
 # xacro as ROS 1 users know it ($(find) of ROS 1 packages, one-line errors): the venv's `xacro`
 # command runs description/xacro_cli.py over the pinned PyPI xacro (written on every run, as pip
@@ -77,15 +87,6 @@ if [[ "$(cat "$STAMPS/catkin" 2>/dev/null)" != "$src_sum" || ! -f "$WS/devel/set
     || { tail -30 "$BUILD/.catkin_make.log"; echo "[setup] error: catkin_make failed (see build/.catkin_make.log)" >&2; exit 1; }
   echo "$src_sum" >"$STAMPS/catkin"
 fi
-# Byte-code caches of the generated messages and of the package (unchanged files are skipped):
-# with PYTHONDONTWRITEBYTECODE set, Python reads caches but never writes them, and compiling
-# the message modules from source cost every node ~0.25 s of CPU at start.
-"$VENV/bin/python3" -m compileall -q -j 0 "$WS/devel/lib/python3/dist-packages" "$ROOT/src" \
-  "$ROOT/test" >/dev/null || true   # a file that does not compile fails its tests instead
-# roslaunch's core parameters (/rosversion, /rosdistro) captured once instead of two rosversion
-# processes per launch: env.sh points ROS_ETC_DIR at build/.etc_ros (tools/etc_ros.py)
-PYTHONPATH="$ROOT/src" "$VENV/bin/python3" -m my_gurdy_description.tools.etc_ros "$BUILD/.etc_ros" \
-  || { echo "[setup] error: writing build/.etc_ros failed" >&2; exit 1; }
 # 4. The web view's page: npm packages pinned by web/package-lock.json (installed in build/.web),
 #    bundled by esbuild into web/dist (view.js, view.css; git-ignored, installed with web/).
 WEB="$BUILD/.web"
@@ -109,4 +110,14 @@ if [[ "$(cat "$STAMPS/web_bundle" 2>/dev/null)" != "$bundle_sum" || ! -f "$ROOT/
     || { echo "[setup] error: bundling the web view failed" >&2; exit 1; }
   echo "$bundle_sum" >"$STAMPS/web_bundle"
 fi
+wait_pip
+# Byte-code caches of the generated messages and of the package (unchanged files are skipped):
+# with PYTHONDONTWRITEBYTECODE set, Python reads caches but never writes them, and compiling
+# the message modules from source cost every node ~0.25 s of CPU at start.
+"$VENV/bin/python3" -m compileall -q -j 0 "$WS/devel/lib/python3/dist-packages" "$ROOT/src" \
+  "$ROOT/test" >/dev/null || true   # a file that does not compile fails its tests instead
+# roslaunch's core parameters (/rosversion, /rosdistro) captured once instead of two rosversion
+# processes per launch: env.sh points ROS_ETC_DIR at build/.etc_ros (tools/etc_ros.py)
+PYTHONPATH="$ROOT/src" "$VENV/bin/python3" -m my_gurdy_description.tools.etc_ros "$BUILD/.etc_ros" \
+  || { echo "[setup] error: writing build/.etc_ros failed" >&2; exit 1; }
 say "ready: source $ROOT/env.sh"
