@@ -98,6 +98,20 @@ def test_the_xacro_command_on_path_is_this_one(tmp_path):
     assert ok.returncode == 0 and 'head_upperlegM1_yaw_joint' in ok.stdout
 
 
+def test_the_xacro_package_runs_this_xacro(tmp_path):
+    # `$(find xacro)/xacro FILE` (roslaunch finds the package's installed script) and
+    # `rosrun xacro xacro FILE` give what `xacro FILE` gives, one-line errors included
+    from roslaunch.substitution_args import resolve_args
+    found = resolve_args('$(find xacro)/xacro')
+    assert os.access(found, os.X_OK), found
+    plain = xacro(TOP, 'meshes:=false', cwd=str(tmp_path))
+    for command in ([found], ['rosrun', 'xacro', 'xacro']):
+        out = xacro(TOP, 'meshes:=false', command=command, cwd=str(tmp_path))
+        assert out.returncode == 0 and body(out.stdout) == body(plain.stdout), out.stderr
+    assert_one_line_error(xacro('nope.xacro', command=[found], cwd=str(tmp_path)),
+                          'No such file or directory')
+
+
 def test_one_line_joins_message_and_location():
     assert one_line('error: boom\nwhen instantiating macro: leg (a.xacro)\nin file: a.xacro\n'
                     'included from: top.xacro\n') == \
