@@ -104,7 +104,7 @@ def test_the_gurdy_camera_from_the_description(gurdy_camera):
     assert cam.camera_info_topic == '/gurdy/camera/camera_info'
     assert cam.frame_id() == 'camera_link_optical'
     assert cam.frame_id(tf_prefix='robot1') == 'camera_link_optical'
-    assert cam.steps_per_update(0.001) == 100
+    assert cam.sensor_period == pytest.approx(0.1)
 
 
 def test_names_and_frames_follow_upstream_resolution():
@@ -123,9 +123,12 @@ def test_names_and_frames_follow_upstream_resolution():
 
 def test_publish_rate_and_schedule():
     assert CameraModel(update_rate=30.0, plugin_update_rate=10.0).publish_rate == 10.0
-    assert CameraModel(update_rate=0.0, plugin_update_rate=0.0).steps_per_update(0.001) == 1
-    with pytest.raises(GurdyError):
-        CameraModel(update_rate=300.0).steps_per_update(0.001)   # 1 kHz is not divisible by 300
+    assert CameraModel(update_rate=0.0, plugin_update_rate=0.0).sensor_period == 0.0
+    assert CameraModel(update_rate=300.0).sensor_period == pytest.approx(1 / 300.0)  # any rate
+    # the plugin's <updateRate> throttles published frames by elapsed sim time (OnNewFrame)
+    cam = CameraModel(update_rate=30.0, plugin_update_rate=10.0)
+    assert cam.plugin_due(0.1, None) and not cam.plugin_due(0.167, 0.1)
+    assert cam.plugin_due(0.2, 0.1) and CameraModel(update_rate=30.0).plugin_due(0.034, 0.0)
 
 
 @pytest.mark.parametrize('kwargs, message', [

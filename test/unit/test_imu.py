@@ -16,10 +16,11 @@ YAW90 = sim_math.quaternion_from_rpy(0, 0, math.pi / 2)
 
 
 def test_rate_to_steps():
-    assert Imu('b', 0.001, update_rate=10.0).steps_per_update == 100
-    assert Imu('b', 0.001, update_rate=0).steps_per_update == 1
-    with pytest.raises(GurdyError, match='not a multiple of the physics step'):
-        Imu('b', 0.001, update_rate=3.0)
+    assert Imu('b', 0.001, update_rate=10.0).update_period == pytest.approx(0.1)
+    assert Imu('b', 0.001, update_rate=0).update_period == 0.0
+    assert Imu('b', 0.001, update_rate=3.0).update_period == pytest.approx(1 / 3.0)  # any rate
+    with pytest.raises(GurdyError, match='rate must be >= 0'):
+        Imu('b', 0.001, update_rate=-3.0)
     with pytest.raises(GurdyError, match='bodyName is required'):
         Imu('', 0.001)
 

@@ -50,13 +50,10 @@ def test_course_imu_plugin(course):
         (0.0, 0.0, 0.0), False)
 
 
-def test_course_warnings_one_per_kind(course):
-    assert course.warnings == [
-        '<plugin filename="libgazebo_ros_imu.so">: <gaussianNoise> given more than once '
-        '(the first is used, as sdformat)',
-        'libgazebo_ros_imu.so: <rpyOffsets> is ignored (upstream reads <rpyOffset>)',
-        'libgazebo_ros_imu.so: <alwaysOn> is ignored (upstream too)',
-    ]
+def test_course_tags_need_no_warning(course):
+    # its IMU's <gaussianNoise> twice with one value, <rpyOffsets> (read as <rpyOffset>) and
+    # <alwaysOn> (model plugins are always on) are all taken as Gazebo users mean them
+    assert course.warnings == []
 
 
 def test_control_defaults_and_namespace_override():
@@ -136,7 +133,7 @@ def test_unknown_things_are_warned_not_dropped():
         '<gazebo reference="joint"><stopCfm> is recorded but not applied',
         '<gazebo reference="nothing">: no link or joint of that name (ignored)',
         '<gazebo><static> is not supported (ignored)',
-        'plugin libfancy.so is not supported (ignored)',
+        'plugin libfancy.so is not run here (ignored); Gazebo would load it and run its own code',
     ]
 
 

@@ -5,7 +5,6 @@ import pytest
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors.imu import Imu
 from my_gurdy_description.sim.simulation import Simulation
-from my_gurdy_description.timing import steps_per_period, steps_per_rate
 from my_gurdy_description.sim.world import World
 
 from repo_paths import COURSE_FIXTURE
@@ -19,19 +18,6 @@ def sim():
     world = World()
     yield Simulation(world)
     world.close()
-
-
-def test_rate_checks():
-    assert steps_per_period(0.001, 0.001, 'x') == 1
-    assert steps_per_period(0.01, 0.001, 'x') == 10
-    assert steps_per_period(None, 0.001, 'x') == 1
-    assert steps_per_rate(50.0, 0.001, 'x') == 20
-    with pytest.raises(GurdyError, match=r'^x period 0.0015 s is not a multiple of the physics'):
-        steps_per_period(0.0015, 0.001, 'x')
-    with pytest.raises(GurdyError, match='not a multiple'):
-        steps_per_rate(300.0, 0.001, 'x')
-    with pytest.raises(GurdyError, match='must be > 0'):
-        steps_per_period(-1, 0.001, 'x')
 
 
 def test_control_cadence_order_and_time(sim):
@@ -69,10 +55,14 @@ def test_control_period_from_the_urdf(sim):
                         '</controlPeriod></plugin>')
     robot = sim.world.spawn('g', xml)
     assert sim.add_control(robot, lambda t, p: None).period == 0.002
-    bad = xml.replace('0.002</controlPeriod>', '0.0025</controlPeriod>').replace('"gurdy"', '"h"')
-    other = sim.world.spawn('h', bad)
-    with pytest.raises(GurdyError, match="model 'h' control period 0.0025 s is not a multiple"):
-        sim.add_control(other, lambda t, p: None)
+    # any period: gazebo_ros_control updates once `sim_period >= control_period_`, every 3 steps
+    odd = xml.replace('0.002</controlPeriod>', '0.0025</controlPeriod>').replace('"gurdy"', '"h"')
+    other = sim.world.spawn('h', odd)
+    calls = []
+    hook = sim.add_control(other, lambda t, p: calls.append((round(t, 6), p)))
+    sim.step(7)
+    assert hook.period == pytest.approx(0.003)
+    assert [c[0] for c in calls] == [0.0, 0.003, 0.006]
 
 
 def test_sensor_cadence_and_stamp(sim):

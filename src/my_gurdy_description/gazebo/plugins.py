@@ -10,11 +10,10 @@
   (in <sensor type="camera">)  and sensor_msgs/CameraInfo .../<cameraInfoTopicName> at the
                                sensor's rate, rendered (CPU) only while someone subscribes
 
+and the contact, force, ft_sensor and joint state publisher plugins of gazebo/more_plugins.py.
 Every plugin object has reset(time) (reset_simulation), joints_set(time, names)
 (set_model_configuration) and shutdown() (delete_model).
 """
-import random
-
 import rospy
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Imu as ImuMsg
@@ -25,14 +24,8 @@ from ..errors import GurdyError
 from ..ros_util import check_ros_name, sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
 from ..sensors.imu import Imu
-from ..timing import steps_near_rate
-
-
-def ns_join(namespace, name):
-    """A plugin's topic: absolute names stay, relative ones go under the robot namespace."""
-    if name.startswith('/'):
-        return name
-    return '/' + '/'.join(part for part in (namespace.strip('/'), name) if part)
+from ..timing import period_of_rate
+from .more_plugins import attach_more, noise_rng, ns_join
 
 
 class _Plugin:
@@ -80,10 +73,13 @@ class ImuPlugin(_Plugin):
     def __init__(self, server, robot, spec):
         world = server.world
         self.sim = server.sim
-        self.imu = Imu.from_plugin(spec, world.time_step, gravity=world.gravity)
-        ns = spec.robot_namespace or robot.namespace
+        self.imu = Imu.from_plugin(spec, world.time_step, gravity=world.gravity,
+                                   seed=noise_rng(robot.name, spec.name).getrandbits(32))
+        ns = spec.robot_namespace      # resolved by its parser (sim/gazebo_plugins.py)
         service = check_ros_name(ns_join(ns, spec.service_name), 'IMU service')
-        self.pub = sim_publisher(ns_join(ns, spec.topic_name), ImuMsg)
+        # gazebo_ros_imu_sensor.cpp: topic_name = robot_namespace + topicName (string joined)
+        topic = spec.topic_name.lstrip('/') if spec.rep145 else spec.topic_name
+        self.pub = sim_publisher(ns_join(ns, topic), ImuMsg)
         self.srv = rospy.Service(service, Empty, lambda _req: EmptyResponse())
         self.msg = ImuMsg()
         self.hook = server.sim.add_sensor(robot, self.imu, self.publish)
@@ -121,11 +117,11 @@ class P3dPlugin(_Plugin):
             raise GurdyError('p3d %s: frameName %s: only the world frame is supported'
                              % (spec.name, spec.frame_name))
         robot.link_state(spec.body_name)   # GurdyError for an unknown body, at spawn
-        ns = spec.robot_namespace or robot.namespace
-        self.pub = sim_publisher(ns_join(ns, spec.topic_name or 'odom'), Odometry)
+        self.pub = sim_publisher(ns_join(spec.robot_namespace, spec.topic_name or 'odom'),
+                                 Odometry)
         self.offset_q = sim_math.quaternion_from_rpy(*spec.rpy_offset)
         self.multiply = sim_math.quaternion_multiply
-        self.gauss = random.Random(0).gauss
+        self.gauss = noise_rng(robot.name, spec.name).gauss
         self.msg = Odometry()
         self.msg.header.frame_id = spec.frame_name or 'world'
         self.msg.child_frame_id = spec.body_name
@@ -134,9 +130,10 @@ class P3dPlugin(_Plugin):
             cov[7 * i] = spec.gaussian_noise ** 2
         self.msg.pose.covariance = cov
         self.msg.twist.covariance = list(cov)
-        time_step = server.world.time_step
-        period = steps_near_rate(spec.update_rate, time_step) * time_step
-        self.hook = server.sim.add_control(robot, self.update, period)
+        # gazebo_ros_p3d.cpp UpdateChild: `cur_time - last_time_ >= 1 / update_rate_` (any rate)
+        self.hook = server.sim.add_control(robot, self.update,
+                                           period_of_rate(spec.update_rate, 'p3d ' + spec.name),
+                                           what='p3d %s' % spec.name)
 
     def update(self, time, period):
         if self.pub.get_num_connections() == 0:
@@ -166,7 +163,7 @@ class CameraPlugin(_Plugin):
 
     def __init__(self, server, robot, spec):
         self.sim, self.world, self.robot = server.sim, server.world, robot
-        self.camera = spec.with_namespace(spec.robot_namespace or robot.namespace)
+        self.camera = spec       # its own <robotNamespace> or the spawn's, else global
         if spec.link not in robot.link_index:
             raise GurdyError("camera %s: no link '%s'" % (spec.name, spec.link))
         self.link = spec.link
@@ -174,8 +171,9 @@ class CameraPlugin(_Plugin):
         self.info_pub = sim_publisher(self.camera.camera_info_topic, CameraInfo)
         self.frame_id = self.camera.frame_id()
         self.info = self._camera_info()
-        period = self.camera.steps_per_update(self.world.time_step) * self.world.time_step
-        self.hook = server.sim.add_control(robot, self.update, period)
+        self.last = None           # sim time of the last frame published
+        self.hook = server.sim.add_control(robot, self.update, self.camera.sensor_period,
+                                           schedule=True, what='camera %s' % spec.name)
 
     def _camera_info(self):
         k = self.camera.intrinsics()
@@ -186,6 +184,9 @@ class CameraPlugin(_Plugin):
 
     def update(self, time, period):
         stamp = None
+        if not self.camera.plugin_due(time, self.last):
+            return
+        self.last = time
         if self.image_pub.get_num_connections():
             pixels = self.camera.render_link(self.world.client, self.robot.body_id,
                                              self.robot.link_index[self.link])
@@ -217,6 +218,7 @@ def attach_plugins(server, robot):
             plugins.append(P3dPlugin(server, robot, spec))
         for spec in robot.gazebo.cameras:
             plugins.append(CameraPlugin(server, robot, spec))
+        plugins += attach_more(server, robot)
     except Exception:
         for plugin in plugins:
             plugin.shutdown()

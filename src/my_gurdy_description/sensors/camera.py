@@ -29,8 +29,10 @@ Upstream, read from gazebo_ros_camera_utils.cpp (noetic) and sdformat's camera.s
 
 Rendering: `render(client_id, pos, quat)` draws the pybullet world (every body's visual shapes)
 with ER_TINY_RENDERER (CPU, works headless) from the link pose, with OpenGL view and projection
-matrices built here from hfov, aspect, near and far. Call it from a per-step sensor hook when
-`steps_per_update(time_step)` steps have passed (upstream publishes only while subscribed).
+matrices built here from hfov, aspect, near and far. The sensor updates at Gazebo's sensor due times
+of its <update_rate> (`sensor_period`, timing.SensorSchedule); the plugin publishes an update
+when `plugin_due(time, last)` (its own <updateRate> throttle, gazebo_ros_camera.cpp OnNewFrame)
+and only while subscribed.
 """
 import logging
 import math
@@ -41,7 +43,7 @@ import numpy as np
 import pybullet as p
 
 from ..errors import GurdyError
-from ..timing import steps_per_rate
+from ..timing import period_of_rate
 
 LOG = logging.getLogger(__name__)
 CAMERA_PLUGIN = 'libgazebo_ros_camera.so'
@@ -255,10 +257,18 @@ class CameraModel:
         rates = [r for r in (self.update_rate, self.plugin_update_rate) if r > 0]
         return min(rates) if rates else 0.0
 
-    def steps_per_update(self, time_step):
-        """Physics steps between images (GurdyError unless the physics rate is divisible by the
-        publish rate, as the simulator requires of every sensor)."""
-        return steps_per_rate(self.publish_rate, time_step, 'camera %s' % self.name)
+    @property
+    def sensor_period(self):
+        """The sensor's period (s; 0 = every physics step), any rate (timing.SensorSchedule)."""
+        return period_of_rate(self.update_rate, 'camera %s' % self.name)
+
+    def plugin_due(self, time, last):
+        """gazebo_ros_camera.cpp OnNewFrame: a new frame at sim time `time` is published when
+        `time - last >= update_period_` (1 / <updateRate>, 0 = every frame), `last` the time of
+        the last one published (None: none yet)."""
+        if last is None or not self.plugin_update_rate > 0:
+            return True
+        return time - last >= 1.0 / self.plugin_update_rate - 1e-9   # Gazebo time: whole ns
 
     # -------------------------------------------------------------------------- intrinsics
     def intrinsics(self):

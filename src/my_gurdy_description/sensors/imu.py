@@ -25,7 +25,7 @@ from typing import NamedTuple, Tuple
 
 from .. import sim_math
 from ..errors import GurdyError
-from ..timing import steps_per_rate
+from ..timing import period_of_rate
 
 Vec3 = Tuple[float, float, float]
 
@@ -49,8 +49,9 @@ def _diag(value):
 class Imu:
     """GazeboRosIMU (or, with rep145, a REP 145 IMU) on one body of a robot.
 
-    update_rate Hz -> every `steps_per_update` physics steps (the physics rate must be divisible
-    by it; 0 = every step). `start(time, state)` sets the finite-difference origin (upstream: at
+    update_rate Hz -> `update_period` s (0 = every step); any rate is taken: libgazebo_ros_imu.so
+    throttles by elapsed time (`sensor_schedule` False), the REP 145 sensor plugin updates with
+    its <sensor> (Sensor.cc due times, `sensor_schedule` True); see timing.py. `start(time, state)` sets the finite-difference origin (upstream: at
     plugin load); `update(time, state)` returns an ImuReading; state = (orientation xyzw,
     world angular velocity, world linear velocity) of the body, as Robot.imu_body_state gives.
     """
@@ -65,7 +66,8 @@ class Imu:
         self.frame_name = frame_name or body_name
         self.time_step = time_step
         self.update_rate = float(update_rate)
-        self.steps_per_update = steps_per_rate(self.update_rate, time_step, 'IMU update')
+        self.update_period = period_of_rate(self.update_rate, 'IMU %s update' % body_name)
+        self.sensor_schedule = bool(rep145)
         self.gaussian_noise = float(gaussian_noise)
         self.offset_q = sim_math.quaternion_from_rpy(*rpy_offset)
         self.gravity = tuple(gravity)

@@ -5,9 +5,17 @@
 * `libgazebo_ros_imu.so` (model plugin) -> `ImuPlugin`; `libgazebo_ros_imu_sensor.so` inside
   `<sensor type="imu">` -> `ImuPlugin(rep145=True)`;
 * `libgazebo_ros_p3d.so` -> `P3dPlugin`; `libgazebo_ros_camera.so` inside `<sensor type="camera">`
-  is read by `sensors.camera.CameraModel.from_sensor` (this module only warns about its tags).
+  is read by `sensors.camera.CameraModel.from_sensor` (this module only warns about its tags);
+* `libgazebo_ros_bumper.so` inside `<sensor type="contact">` -> `BumperPlugin`;
+* `libgazebo_ros_force.so` -> `ForcePlugin`, `libgazebo_ros_ft_sensor.so` -> `FtSensorPlugin`,
+  `libgazebo_ros_joint_state_publisher.so` -> `JointStatePublisherPlugin`.
 
-Each parser takes a `description.urdf_records.Plugin` and a `Warnings` list.
+Namespaces (each plugin's Load in gazebo_plugins/src, noetic): a plugin's <robotNamespace>, else
+its own default: '' (the global namespace) for the IMU, p3d, camera, bumper, force and ft
+plugins, the model name for gazebo_ros_control, libgazebo_ros_imu_sensor.so and the joint state
+publisher (`robot_namespace` holds the resolved one; spawn_model's -robot_namespace replaces
+them all, gazebo_tags.py). Each parser takes a `description.urdf_records.Plugin` and a
+`Warnings` list.
 """
 import math
 from dataclasses import dataclass, field
@@ -20,6 +28,10 @@ CONTROL_PLUGIN = 'libgazebo_ros_control.so'
 IMU_PLUGIN = 'libgazebo_ros_imu.so'
 IMU_SENSOR_PLUGIN = 'libgazebo_ros_imu_sensor.so'
 P3D_PLUGIN = 'libgazebo_ros_p3d.so'
+BUMPER_PLUGIN = 'libgazebo_ros_bumper.so'
+FORCE_PLUGIN = 'libgazebo_ros_force.so'
+FT_PLUGIN = 'libgazebo_ros_ft_sensor.so'
+JSP_PLUGIN = 'libgazebo_ros_joint_state_publisher.so'
 DEFAULT_ROBOT_SIM_TYPE = 'gazebo_ros_control/DefaultRobotHWSim'
 CAMERA_TAGS = ('robotNamespace', 'cameraName', 'imageTopicName', 'cameraInfoTopicName',
                'frameName', 'updateRate', 'hackBaseline', 'distortionK1', 'distortionK2',
@@ -56,6 +68,51 @@ class ImuPlugin:
     def __post_init__(self):
         if not self.frame_name:
             self.frame_name = self.body_name
+
+
+@dataclass
+class BumperPlugin:
+    """<sensor type="contact"> with libgazebo_ros_bumper.so: gazebo_msgs/ContactsState of the
+    sensor's <contact><collision> on <ns>/<bumperTopicName> at the sensor's <update_rate>."""
+    name: str
+    link: str                                  # the <gazebo reference> link
+    collision: str                             # <contact><collision> as written
+    robot_namespace: str = ''
+    topic_name: str = 'bumper_states'
+    frame_name: str = 'world'
+    update_rate: float = 0.0                   # the <sensor>'s <update_rate>; 0 = every step
+
+
+@dataclass
+class ForcePlugin:
+    """libgazebo_ros_force.so: the geometry_msgs/Wrench last received on <ns>/<topicName> is
+    applied to <bodyName> at its centre of mass every step, in the world frame."""
+    name: str
+    body_name: str
+    topic_name: str
+    robot_namespace: str = ''
+
+
+@dataclass
+class FtSensorPlugin:
+    """libgazebo_ros_ft_sensor.so: geometry_msgs/WrenchStamped of the wrench joint <jointName>
+    transmits to its child link, on <ns>/<topicName> at <updateRate>."""
+    name: str
+    joint_name: str
+    topic_name: str
+    robot_namespace: str = ''
+    update_rate: float = 0.0
+    gaussian_noise: float = 0.0
+
+
+@dataclass
+class JointStatePublisherPlugin:
+    """libgazebo_ros_joint_state_publisher.so: sensor_msgs/JointState (names, positions) of
+    <jointName> (comma separated) on <ns>/joint_states at <updateRate> (default 100 Hz)."""
+    name: str
+    joint_names: Tuple[str, ...]
+    robot_namespace: str
+    update_rate: float = 100.0
 
 
 @dataclass
@@ -118,7 +175,7 @@ NESTED = object()   # the value of a tag that has child elements
 def children(leaves, warnings, where):
     """tag -> text of an element's children, from its (path, text) leaves; a tag with child
     elements maps to NESTED; a repeated tag keeps the first (as sdformat's Get<>()), with a
-    warning."""
+    warning only when the repeats differ (the same value twice changes nothing)."""
     values = {}
     for path, text in leaves:
         tag, _, rest = path.partition('/')
@@ -126,8 +183,9 @@ def children(leaves, warnings, where):
             values.setdefault(tag, NESTED)
             continue
         if tag in values:
-            warnings.add('%s: <%s> given more than once (the first is used, as sdformat)'
-                         % (where, tag))
+            if values[tag] is NESTED or values[tag].strip() != (text or '').strip():
+                warnings.add('%s: <%s> given more than once with different values (the first '
+                             'is used, as sdformat)' % (where, tag))
             continue
         values[tag] = text
     return values
@@ -137,20 +195,45 @@ def plugin_values(plugin, warnings):
     return children(plugin.params, warnings, '<plugin filename="%s">' % plugin.filename)
 
 
+# Tags taken without a warning though they change nothing: <alwaysOn> (a <sensor> tag robot
+# files copy into model plugins, which are always on, here and in Gazebo).
+SILENT_TAGS = ('alwaysOn',)
+
+
 def warn_unknown(values, known, warnings, filename):
-    """Warn about every tag of `values` not in `known`."""
+    """Warn about every tag of `values` not in `known` (one line each: upstream ignores them
+    too)."""
     for tag in values:
-        if tag not in known:
-            if tag == 'alwaysOn':
-                warnings.add('%s: <alwaysOn> is ignored (upstream too)' % filename)
-            elif tag == 'rpyOffsets' and filename == IMU_PLUGIN:
-                warnings.add('%s: <rpyOffsets> is ignored (upstream reads <rpyOffset>)'
-                             % filename)
-            elif tag == 'xyzOffsets' and filename == IMU_PLUGIN:
-                warnings.add('%s: <xyzOffsets> is ignored (upstream reads <xyzOffset>)'
-                             % filename)
-            else:
-                warnings.add('%s: <%s> is not supported (ignored)' % (filename, tag))
+        if tag not in known and tag not in SILENT_TAGS:
+            warnings.add('%s: <%s> is not read by this plugin (Gazebo ignores it too)'
+                         % (filename, tag))
+
+
+def first_of(v, *tags):
+    """The first given of `tags` (spellings of one value) in v, else None."""
+    for tag in tags:
+        if tag in v:
+            return tag
+    return None
+
+
+def rate_value(v, tag, filename, default=0.0):
+    """A rate tag (Hz, >= 0; any value is taken, timing.py)."""
+    if tag not in v:
+        return default
+    rate = number(v[tag], '%s <%s>' % (filename, tag))
+    if rate < 0:
+        raise GurdyError('%s <%s> must be >= 0, got %r' % (filename, tag, v[tag]))
+    return rate
+
+
+def noise_value(v, tag, filename):
+    if tag not in v:
+        return 0.0
+    sigma = number(v[tag], '%s <%s>' % (filename, tag))
+    if sigma < 0:
+        raise GurdyError('%s <%s> must be >= 0, got %r' % (filename, tag, v[tag]))
+    return sigma
 
 
 # -------------------------------------------------------------------------------------- plugins
@@ -161,9 +244,10 @@ def parse_control(plugin, model_name, warnings):
                      'eStopTopic'), warnings, f)
     period = None
     if 'controlPeriod' in v:
+        # gazebo_ros_control_plugin.cpp: any period, `sim_period >= control_period_` each step
         period = number(v['controlPeriod'], f + ' <controlPeriod>')
-        if period <= 0:
-            raise GurdyError('%s <controlPeriod> must be > 0, got %r' % (f, v['controlPeriod']))
+        if period < 0:
+            raise GurdyError('%s <controlPeriod> must be >= 0, got %r' % (f, v['controlPeriod']))
     sim_type = v.get('robotSimType') or DEFAULT_ROBOT_SIM_TYPE
     if sim_type != DEFAULT_ROBOT_SIM_TYPE:
         warnings.add('%s: <robotSimType> %s is not available (%s is used)'
@@ -177,39 +261,40 @@ def parse_control(plugin, model_name, warnings):
                          control_period=period, robot_sim_type=sim_type, extra=extra)
 
 
-def parse_imu(plugin, warnings, body_name=None):
-    """libgazebo_ros_imu.so, or (body_name = the sensor's link) libgazebo_ros_imu_sensor.so."""
+def parse_imu(plugin, warnings, body_name=None, model_name=''):
+    """libgazebo_ros_imu.so, or (body_name = the sensor's link) libgazebo_ros_imu_sensor.so.
+    <xyzOffsets> / <rpyOffsets> are read as <xyzOffset> / <rpyOffset> (the spelling the course
+    and many robot files use; the first given counts)."""
     filename = plugin.filename
     v = plugin_values(plugin, warnings)
     rep145 = filename == IMU_SENSOR_PLUGIN
     known = ('robotNamespace', 'topicName', 'serviceName', 'bodyName', 'frameName',
-             'gaussianNoise', 'xyzOffset', 'rpyOffset', 'updateRate')
+             'gaussianNoise', 'xyzOffset', 'rpyOffset', 'xyzOffsets', 'rpyOffsets', 'updateRate')
     if rep145:
         known = ('robotNamespace', 'topicName', 'frameName', 'gaussianNoise', 'xyzOffset',
-                 'rpyOffset', 'updateRateHZ', 'initialOrientationAsReference')
+                 'rpyOffset', 'xyzOffsets', 'rpyOffsets', 'updateRateHZ',
+                 'initialOrientationAsReference')
     warn_unknown(v, known, warnings, filename)
     body = body_name if rep145 else v.get('bodyName')
     if not body:
         raise GurdyError('%s plugin %r: <bodyName> is required' % (filename, plugin.name))
-    rate_tag = 'updateRateHZ' if rep145 else 'updateRate'
-    rate = number(v[rate_tag], filename + ' <%s>' % rate_tag) if rate_tag in v else 0.0
-    if rate < 0:
-        raise GurdyError('%s <%s> must be >= 0, got %r' % (filename, rate_tag, v[rate_tag]))
+    # gazebo_ros_imu_sensor.cpp: <updateRateHZ> defaults to 1 Hz; gazebo_ros_imu.cpp: 0
+    rate = rate_value(v, 'updateRateHZ', filename, 1.0) if rep145 else \
+        rate_value(v, 'updateRate', filename)
     if rep145 and 'initialOrientationAsReference' in v:
         warnings.add('%s: <initialOrientationAsReference> is ignored (orientation is in the '
                      'world frame)' % filename)
+    xyz, rpy = first_of(v, 'xyzOffset', 'xyzOffsets'), first_of(v, 'rpyOffset', 'rpyOffsets')
+    # namespace: gazebo_ros_imu.cpp '' (global), gazebo_ros_imu_sensor.cpp the model name
+    ns = v.get('robotNamespace', model_name if rep145 else '')
     return ImuPlugin(
-        name=plugin.name, body_name=body, rep145=rep145,
-        robot_namespace=v.get('robotNamespace', ''),
-        topic_name=v.get('topicName', '/default_imu' if not rep145 else 'imu'),
+        name=plugin.name, body_name=body, rep145=rep145, robot_namespace=ns,
+        topic_name=v.get('topicName', '/default_imu' if not rep145 else 'imu_data'),
         service_name=v.get('serviceName', '/default_imu'),
         frame_name=v.get('frameName', ''),
-        gaussian_noise=number(v['gaussianNoise'], filename + ' <gaussianNoise>')
-        if 'gaussianNoise' in v else 0.0,
-        xyz_offset=vec3(v['xyzOffset'], filename + ' <xyzOffset>') if 'xyzOffset' in v
-        else (0.0, 0.0, 0.0),
-        rpy_offset=vec3(v['rpyOffset'], filename + ' <rpyOffset>') if 'rpyOffset' in v
-        else (0.0, 0.0, 0.0),
+        gaussian_noise=noise_value(v, 'gaussianNoise', filename),
+        xyz_offset=vec3(v[xyz], '%s <%s>' % (filename, xyz)) if xyz else (0.0, 0.0, 0.0),
+        rpy_offset=vec3(v[rpy], '%s <%s>' % (filename, rpy)) if rpy else (0.0, 0.0, 0.0),
         update_rate=rate)
 
 
@@ -217,18 +302,15 @@ def parse_p3d(plugin, warnings):
     f = P3D_PLUGIN
     v = plugin_values(plugin, warnings)
     warn_unknown(v, ('robotNamespace', 'bodyName', 'topicName', 'frameName', 'updateRate',
-                     'gaussianNoise', 'xyzOffsets', 'rpyOffsets', 'alwaysOn'), warnings, f)
-    if 'alwaysOn' in v:
-        warnings.add('%s: <alwaysOn> is ignored (upstream too)' % f)
+                     'gaussianNoise', 'xyzOffsets', 'rpyOffsets'), warnings, f)
     if not v.get('bodyName'):
         raise GurdyError('%s plugin %r: <bodyName> is required' % (f, plugin.name))
     return P3dPlugin(
         name=plugin.name, body_name=v['bodyName'],
         robot_namespace=v.get('robotNamespace', ''), topic_name=v.get('topicName', ''),
         frame_name=v.get('frameName', 'world'),
-        update_rate=number(v['updateRate'], f + ' <updateRate>') if 'updateRate' in v else 0.0,
-        gaussian_noise=number(v['gaussianNoise'], f + ' <gaussianNoise>')
-        if 'gaussianNoise' in v else 0.0,
+        update_rate=rate_value(v, 'updateRate', f),
+        gaussian_noise=noise_value(v, 'gaussianNoise', f),
         xyz_offset=vec3(v['xyzOffsets'], f + ' <xyzOffsets>') if 'xyzOffsets' in v
         else (0.0, 0.0, 0.0),
         rpy_offset=vec3(v['rpyOffsets'], f + ' <rpyOffsets>') if 'rpyOffsets' in v
@@ -238,3 +320,96 @@ def parse_p3d(plugin, warnings):
 def check_camera_plugin(plugin, warnings):
     """Warn about the camera plugin's tags this stand-in does not read."""
     warn_unknown(plugin_values(plugin, warnings), CAMERA_TAGS, warnings, CAMERA_PLUGIN)
+
+
+def parse_bumper(sensor, link, warnings):
+    """<sensor type="contact"> (its <update_rate>, <contact><collision>) with
+    libgazebo_ros_bumper.so (gazebo_ros_bumper.cpp: robotNamespace '', bumperTopicName
+    bumper_states, frameName world)."""
+    f = BUMPER_PLUGIN
+    plugin = sensor.plugins[0]
+    v = plugin_values(plugin, warnings)
+    warn_unknown(v, ('robotNamespace', 'bumperTopicName', 'frameName', 'updateRate'), warnings, f)
+    if 'updateRate' in v:
+        warnings.add('%s: <updateRate> is not read by this plugin (the <sensor>\'s '
+                     '<update_rate> sets the rate, as in Gazebo)' % f)
+    collision = sensor.get('contact/collision')
+    if not collision:
+        raise GurdyError('contact sensor %s: <contact><collision> is required' % sensor.name)
+    if (v.get('frameName') or 'world') not in ('world', '/world'):
+        warnings.add('%s: <frameName> %s: positions and normals are given in the world frame '
+                     '(gazebo_ros_bumper.cpp too; only the header frame_id is set)'
+                     % (f, v['frameName']))
+    rate = sensor.get('update_rate')
+    return BumperPlugin(name=sensor.name, link=link, collision=collision.strip(),
+                        robot_namespace=v.get('robotNamespace', ''),
+                        topic_name=v.get('bumperTopicName') or 'bumper_states',
+                        frame_name=v.get('frameName') or 'world',
+                        update_rate=rate_value({'update_rate': rate}, 'update_rate',
+                                               'contact sensor ' + sensor.name)
+                        if rate is not None else 0.0)
+
+
+def parse_force(plugin, warnings):
+    """libgazebo_ros_force.cpp (noetic): <bodyName>, <topicName> required, robotNamespace ''."""
+    f = FORCE_PLUGIN
+    v = plugin_values(plugin, warnings)
+    warn_unknown(v, ('robotNamespace', 'bodyName', 'topicName'), warnings, f)
+    for tag in ('bodyName', 'topicName'):
+        if not v.get(tag):
+            raise GurdyError('%s plugin %r: <%s> is required' % (f, plugin.name, tag))
+    return ForcePlugin(plugin.name, v['bodyName'], v['topicName'], v.get('robotNamespace', ''))
+
+
+def parse_ft_sensor(plugin, warnings):
+    """gazebo_ros_ft_sensor.cpp (noetic): <jointName>, <topicName> required, <updateRate> 0 =
+    every step, <gaussianNoise>, robotNamespace ''."""
+    f = FT_PLUGIN
+    v = plugin_values(plugin, warnings)
+    warn_unknown(v, ('robotNamespace', 'jointName', 'topicName', 'updateRate', 'gaussianNoise'),
+                 warnings, f)
+    for tag in ('jointName', 'topicName'):
+        if not v.get(tag):
+            raise GurdyError('%s plugin %r: <%s> is required' % (f, plugin.name, tag))
+    return FtSensorPlugin(plugin.name, v['jointName'], v['topicName'],
+                          v.get('robotNamespace', ''), rate_value(v, 'updateRate', f),
+                          noise_value(v, 'gaussianNoise', f))
+
+
+def parse_joint_state_publisher(plugin, model_name, warnings):
+    """gazebo_ros_joint_state_publisher.cpp: <jointName> comma separated, <updateRate> default
+    100 Hz, robotNamespace default (and when empty) the model name."""
+    f = JSP_PLUGIN
+    v = plugin_values(plugin, warnings)
+    warn_unknown(v, ('robotNamespace', 'jointName', 'updateRate'), warnings, f)
+    names = tuple(n for n in (v.get('jointName') or '').replace(' ', '').split(',') if n)
+    if not names:
+        raise GurdyError('%s plugin %r: <jointName> is required' % (f, plugin.name))
+    return JointStatePublisherPlugin(plugin.name, names,
+                                     v.get('robotNamespace') or model_name,
+                                     rate_value(v, 'updateRate', f, 100.0))
+
+
+# What Gazebo would have done with the plugins robot files often carry that are not run here:
+# the warning names the plugin and this.
+NOT_RUN = {
+    'libgazebo_ros_diff_drive.so': 'drive two wheel joints from geometry_msgs/Twist on cmd_vel',
+    'libgazebo_ros_skid_steer_drive.so': 'drive four wheel joints from cmd_vel',
+    'libgazebo_ros_planar_move.so': 'move the model in its plane from cmd_vel',
+    'libgazebo_ros_laser.so': 'publish sensor_msgs/LaserScan from a ray sensor',
+    'libgazebo_ros_gpu_laser.so': 'publish sensor_msgs/LaserScan from a gpu_ray sensor',
+    'libgazebo_ros_openni_kinect.so': 'publish depth images and point clouds',
+    'libgazebo_ros_depth_camera.so': 'publish depth images and point clouds',
+    'libgazebo_ros_multicamera.so': 'publish the images of several cameras',
+    'libgazebo_ros_gps.so': 'publish sensor_msgs/NavSatFix',
+    'libgazebo_ros_range.so': 'publish sensor_msgs/Range from a ray sensor',
+    'libgazebo_ros_f3d.so': 'publish the external wrench on a body',
+    'libgazebo_ros_mimic_joint.so': 'make a joint follow another',
+    'libgazebo_ros_template.so': 'nothing (a template)',
+}
+
+
+def not_run_warning(filename):
+    """One line naming an unsupported plugin and what Gazebo would have done with it."""
+    what = NOT_RUN.get(filename, 'load it and run its own code')
+    return 'plugin %s is not run here (ignored); Gazebo would %s' % (filename, what)

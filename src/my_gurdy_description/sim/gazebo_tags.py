@@ -4,9 +4,10 @@ one URDF reader); this module interprets its `<gazebo>` records:
 
 * `<gazebo reference="link">` surface and link tags -> `LinkTags` (mu1, mu2, kp, kd, minDepth,
   maxVel, fdir1, selfCollide, material, ...); `<gazebo reference="joint">` -> `joint_tags`.
-* model-level plugins -> sim/gazebo_plugins.py (ros_control, IMU, p3d); sensors in
-  `<gazebo reference>`: `<sensor type="camera">` -> `sensors.camera.CameraModel`, `<sensor
-  type="imu">` with libgazebo_ros_imu_sensor.so -> an IMU plugin.
+* model-level plugins -> sim/gazebo_plugins.py (ros_control, IMU, p3d, force, ft_sensor, joint
+  state publisher); sensors in `<gazebo reference>`: `<sensor type="camera">` ->
+  `sensors.camera.CameraModel`, `<sensor type="imu">` with libgazebo_ros_imu_sensor.so -> an IMU
+  plugin, `<sensor type="contact">` with libgazebo_ros_bumper.so -> a bumper plugin.
 
 Everything else is kept in `other_plugins` / `extra` and reported in `warnings` (one message per
 kind of tag), never silently dropped.
@@ -15,10 +16,13 @@ from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
 from ..sensors.camera import CameraModel
-from .gazebo_plugins import (CAMERA_PLUGIN, CONTROL_PLUGIN, IMU_PLUGIN, IMU_SENSOR_PLUGIN,
-                             NESTED, P3D_PLUGIN, ControlPlugin, ImuPlugin, P3dPlugin, Warnings,
-                             boolean, check_camera_plugin, children, number, parse_control,
-                             parse_imu, parse_p3d, vec3)
+from .gazebo_plugins import (BUMPER_PLUGIN, CAMERA_PLUGIN, CONTROL_PLUGIN, FORCE_PLUGIN,
+                             FT_PLUGIN, IMU_PLUGIN, IMU_SENSOR_PLUGIN, JSP_PLUGIN, NESTED,
+                             P3D_PLUGIN, BumperPlugin, ControlPlugin, ForcePlugin,
+                             FtSensorPlugin, ImuPlugin, JointStatePublisherPlugin, P3dPlugin,
+                             Warnings, boolean, check_camera_plugin, children, not_run_warning,
+                             number, parse_bumper, parse_control, parse_force, parse_ft_sensor,
+                             parse_imu, parse_joint_state_publisher, parse_p3d, vec3)
 
 
 @dataclass
@@ -47,6 +51,10 @@ class GazeboTags:
     imus: List[ImuPlugin] = field(default_factory=list)
     p3ds: List[P3dPlugin] = field(default_factory=list)
     cameras: List[CameraModel] = field(default_factory=list)
+    bumpers: List[BumperPlugin] = field(default_factory=list)
+    forces: List[ForcePlugin] = field(default_factory=list)
+    ft_sensors: List[FtSensorPlugin] = field(default_factory=list)
+    joint_state_publishers: List[JointStatePublisherPlugin] = field(default_factory=list)
     other_plugins: List[Tuple[str, str, Dict[str, str]]] = field(default_factory=list)
     model_tags: Dict[str, str] = field(default_factory=dict)
     warnings: List[str] = field(default_factory=list)
@@ -105,21 +113,27 @@ def _parse_link(tags, values, warnings, ref):
             warnings.add('<gazebo reference><%s> is not supported (ignored)' % tag)
 
 
-def _parse_sensor(sensor, link, tags, warnings):
+def _parse_sensor(sensor, link, tags, warnings, model_name):
     filename = sensor.plugins[0].filename if sensor.plugins else ''
     if sensor.type == 'camera' and filename in ('', CAMERA_PLUGIN):
         if sensor.plugins:
             check_camera_plugin(sensor.plugins[0], warnings)
         tags.cameras.append(CameraModel.from_sensor(sensor, link))
     elif sensor.type == 'imu' and filename == IMU_SENSOR_PLUGIN:
-        tags.imus.append(parse_imu(sensor.plugins[0], warnings, body_name=link))
+        tags.imus.append(parse_imu(sensor.plugins[0], warnings, body_name=link,
+                                   model_name=model_name))
+    elif sensor.type == 'contact' and filename == BUMPER_PLUGIN:
+        tags.bumpers.append(parse_bumper(sensor, link, warnings))
+    elif filename:
+        tags.other_plugins.append((sensor.name, filename, {}))
+        warnings.add('<sensor type="%s">: %s' % (sensor.type, not_run_warning(filename)))
     else:
         tags.other_plugins.append((sensor.name, filename or 'sensor:' + sensor.type, {}))
         warnings.add('<sensor type="%s"> (%s) is not supported (ignored)'
                      % (sensor.type, filename or 'no plugin'))
 
 
-def _parse_reference(g, model, tags, warnings):
+def _parse_reference(g, model, tags, warnings, model_name):
     ref = g.reference
     values = children(g.properties, warnings, '<gazebo reference="%s">' % ref)
     if g.plugins:
@@ -127,7 +141,7 @@ def _parse_reference(g, model, tags, warnings):
     if ref in model.links:
         _parse_link(tags.links.setdefault(ref, LinkTags()), values, warnings, ref)
         for sensor in g.sensors:
-            _parse_sensor(sensor, ref, tags, warnings)
+            _parse_sensor(sensor, ref, tags, warnings, model_name)
     elif ref in model.joints:
         tags.joint_tags.setdefault(ref, {}).update(
             {k: v for k, v in values.items() if v is not NESTED})
@@ -155,13 +169,20 @@ def _parse_model_level(g, model_name, tags, warnings):
             tags.imus.append(parse_imu(plugin, warnings))
         elif plugin.filename == P3D_PLUGIN:
             tags.p3ds.append(parse_p3d(plugin, warnings))
+        elif plugin.filename == FORCE_PLUGIN:
+            tags.forces.append(parse_force(plugin, warnings))
+        elif plugin.filename == FT_PLUGIN:
+            tags.ft_sensors.append(parse_ft_sensor(plugin, warnings))
+        elif plugin.filename == JSP_PLUGIN:
+            tags.joint_state_publishers.append(
+                parse_joint_state_publisher(plugin, model_name, warnings))
         else:
             values = {}
             for path, text in plugin.params:
                 tag, _, rest = path.partition('/')
                 values[tag] = '' if rest else text
             tags.other_plugins.append((plugin.name, plugin.filename, values))
-            warnings.add('plugin %s is not supported (ignored)' % plugin.filename)
+            warnings.add(not_run_warning(plugin.filename))
 
 
 def _apply_namespace(tags, namespace):
@@ -169,7 +190,8 @@ def _apply_namespace(tags, namespace):
     <robotNamespace> with it (walkChildAddRobotNamespace)."""
     if tags.control is not None:
         tags.control.robot_namespace = namespace
-    for record in tags.imus + tags.p3ds:
+    for record in (tags.imus + tags.p3ds + tags.bumpers + tags.forces + tags.ft_sensors
+                   + tags.joint_state_publishers):
         record.robot_namespace = namespace
     tags.cameras = [c.with_namespace(namespace) for c in tags.cameras]
 
@@ -184,7 +206,7 @@ def parse_gazebo_tags(model, model_name, robot_namespace=None) -> GazeboTags:
     warnings = Warnings()
     for g in model.gazebo:
         if g.reference is not None:
-            _parse_reference(g, model, tags, warnings)
+            _parse_reference(g, model, tags, warnings, model_name)
         else:
             _parse_model_level(g, model_name, tags, warnings)
     if robot_namespace:

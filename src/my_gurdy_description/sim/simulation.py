@@ -18,27 +18,51 @@ give, with one pybullet call per robot and step fewer. State set behind the Worl
 direct pybullet call) needs world.state_set(robot) to be seen by the next control update.
 
 `time` given to a control hook is the sim time of the state it reads (steps * dt before the
-step); `period` is the hook's period. Periods must be whole multiples of the physics step
-(GurdyError otherwise); a control hook with period None uses the robot's gazebo_ros_control
-<controlPeriod>, else the physics step. Hooks run in the order they were added. The simulation
+step); `period` is the hook's period. Any period is taken (timing.py): a control hook runs every
+ceil(period / dt) steps, as gazebo_ros_control's `sim_period >= control_period_` test, and gets
+that elapsed time as its period; a hook given a `timing.SensorSchedule` (a Gazebo sensor's
+<update_rate>) runs at the first step at or after each of its due times. A period shorter than
+the step runs every step, with one warning line. A control hook with period None uses the
+robot's gazebo_ros_control <controlPeriod>, else the physics step. Hooks run in the order they
+were added. The simulation
 server (gazebo/server.py) paces this loop against the wall clock; here it runs as fast as it can.
 """
+import logging
+
 from ..errors import GurdyError
-from ..timing import steps_in, steps_per_period
+from ..timing import SensorSchedule, check_period, faster_than_step, steps_after, steps_in
 from .guard import FiniteGuard
+
+LOG = logging.getLogger(__name__)
 
 
 class Hook:
-    """A due-by-steps callback: runs when steps >= next_step, then next_step += every."""
-    __slots__ = ('robot', 'fn', 'every', 'period', 'next_step', 'sensor')
+    """A due-by-steps callback: runs when steps >= next_step, then next_step += every (or, with
+    a schedule, next_step = schedule.after(step))."""
+    __slots__ = ('robot', 'fn', 'every', 'period', 'next_step', 'sensor', 'schedule', 'wanted')
 
-    def __init__(self, robot, fn, every, time_step, start_step, sensor=None):
+    def __init__(self, robot, fn, period, time_step, sensor=None, schedule=False):
         self.robot = robot
         self.fn = fn
-        self.every = every
-        self.period = every * time_step
-        self.next_step = start_step
         self.sensor = sensor
+        self.wanted = period            # the requested period (s), kept across set_time_step
+        self.schedule = SensorSchedule(period, time_step) if schedule else None
+        self.every = steps_after(period, time_step)
+        self.period = self.every * time_step if self.schedule is None else period or time_step
+
+    def start(self, step, now):
+        """Due first at `step` (now=True) or one period after it."""
+        if self.schedule is not None:
+            self.next_step = step if now else self.schedule.first(step)
+        else:
+            self.next_step = step if now else step + self.every
+
+    def advance(self, step):
+        """The hook ran at `step`: when is it due next."""
+        if self.schedule is None:
+            self.next_step += self.every
+        else:
+            self.next_step = self.schedule.after(step)
 
 
 NEVER = float('inf')
@@ -91,24 +115,36 @@ class Simulation:
         self._entry_list = list(self._entries.values())
         self._sensors = [h for h in self._sensors if h.robot.name != name]
 
-    def add_control(self, robot, fn, period=None):
-        """Call fn(time, period) every `period` s (see the module docstring); returns the hook."""
+    def _hook(self, robot, fn, period, what, sensor=None, schedule=False):
+        dt = self.world.time_step
+        period = check_period(period, "model '%s' %s" % (robot.name, what))
+        warning = faster_than_step(period, dt, "model '%s' %s" % (robot.name, what))
+        if warning:
+            LOG.warning(warning)
+        return Hook(robot, fn, period, dt, sensor, schedule)
+
+    def add_control(self, robot, fn, period=None, schedule=False, what='control'):
+        """Call fn(time, period) every `period` s (see the module docstring; schedule=True: at
+        a Gazebo sensor's due times, the first one period from now); returns the hook."""
         entry = self.add_robot(robot)
         if period is None and robot.gazebo.control is not None:
             period = robot.gazebo.control.control_period
-        every = steps_per_period(period, self.world.time_step, "model '%s' control" % robot.name)
-        hook = Hook(robot, fn, every, self.world.time_step, self.world.steps)
+        hook = self._hook(robot, fn, period, what, schedule=schedule)
+        hook.start(self.world.steps, now=not schedule)
         entry.controls.append(hook)
         entry.schedule()
         return hook
 
     def add_sensor(self, robot, sensor, fn=None):
-        """Update `sensor` (with `steps_per_update`, `body_name`, `start(time, state)` and
+        """Update `sensor` (with `update_period` (s), `sensor_schedule` (True: Sensor.cc's due
+        times, False: a plugin's elapsed-time throttle), `body_name`, `start(time, state)` and
         `update(time, state)` -> reading, e.g. sensors.imu.Imu) from robot.imu_body_state after
-        every due step; fn(time, reading) gets each reading. Returns the hook."""
+        every due step, the first one period from now; fn(time, reading) gets each reading.
+        Returns the hook."""
         self.add_robot(robot)
-        hook = Hook(robot, fn, sensor.steps_per_update, self.world.time_step,
-                    self.world.steps + sensor.steps_per_update, sensor)
+        hook = self._hook(robot, fn, sensor.update_period, 'sensor %s' % sensor.body_name,
+                          sensor, sensor.sensor_schedule)
+        hook.start(self.world.steps, now=False)
         sensor.start(self.world.time, robot.imu_body_state(sensor.body_name))
         self._sensors.append(hook)
         return hook
@@ -130,10 +166,10 @@ class Simulation:
         elif event == 'reset_simulation':
             for entry in self._entry_list:
                 for hook in entry.controls:
-                    hook.next_step = 0
+                    hook.start(0, now=hook.schedule is None)
                 entry.schedule()
             for hook in self._sensors:
-                hook.next_step = hook.every
+                hook.start(0, now=False)
                 hook.sensor.start(0.0, hook.robot.imu_body_state(hook.sensor.body_name))
 
     # ---------------------------------------------------------------------------- stepping
@@ -159,7 +195,10 @@ class Simulation:
                                 entry.hw.read()
                                 read = True
                             hook.fn(t, hook.period)
-                            hook.next_step += hook.every
+                            if hook.schedule is None:
+                                hook.next_step += hook.every
+                            else:
+                                hook.next_step = hook.schedule.after(k)
                         if next_due is None or hook.next_step < next_due:
                             next_due = hook.next_step
                     entry.next_due = NEVER if next_due is None else next_due
@@ -185,7 +224,7 @@ class Simulation:
             if self._sensors:
                 for hook in self._sensors:
                     if k >= hook.next_step:
-                        hook.next_step += hook.every
+                        hook.advance(k)
                         ts = t0 + (k - k0) * dt
                         reading = hook.sensor.update(
                             ts, hook.robot.imu_body_state(hook.sensor.body_name))
@@ -194,15 +233,18 @@ class Simulation:
 
     def set_time_step(self, time_step):
         """A new physics step (World.set_time_step): a hook that ran every step still does (as
-        gazebo_ros_control with the default control period), the others keep their period in
-        sim time (rounded to whole new steps, at least one); each hook is due at once."""
+        gazebo_ros_control with the default control period), the others keep their requested
+        period in sim time under the new step's rule; each hook is due at once."""
         self.world.set_time_step(time_step)
         hooks = [h for e in self._entry_list for h in e.controls] + self._sensors
         for hook in hooks:
-            if hook.every > 1:
-                hook.every = max(1, int(round(hook.period / time_step)))
-            hook.period = hook.every * time_step
-            hook.next_step = self.world.steps + (1 if hook.sensor is not None else 0)
+            fresh = Hook(hook.robot, hook.fn, hook.wanted, time_step, hook.sensor,
+                         hook.schedule is not None)
+            hook.every, hook.period, hook.schedule = fresh.every, fresh.period, fresh.schedule
+            step = self.world.steps + (1 if hook.sensor is not None else 0)
+            hook.next_step = step
+            if hook.schedule is not None:
+                hook.schedule.due = step
         for entry in self._entry_list:
             entry.schedule()
 

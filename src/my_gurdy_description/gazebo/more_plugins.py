@@ -1,0 +1,277 @@
+"""The contact, force, force-torque and joint-state plugins of a spawned model, as ROS interfaces
+(gazebo/plugins.py attaches them; their tags are read by sim/gazebo_plugins.py).
+
+  libgazebo_ros_bumper.so   -> BumperPlugin: gazebo_msgs/ContactsState of the <sensor
+  (in <sensor type="contact">) type="contact">'s <contact><collision> on <ns>/<bumperTopicName>
+                               at the sensor's <update_rate> (Gazebo's sensor due times),
+                               header frame_id <frameName> (tf_prefix-resolved), stamped with
+                               the sim time; values as sensors/contact.py computes them
+  libgazebo_ros_force.so    -> ForcePlugin: the last geometry_msgs/Wrench on <ns>/<topicName>
+                               added at <bodyName>'s centre of mass every step (world frame,
+                               gazebo_ros_force.cpp UpdateChild: AddForce / AddTorque)
+  libgazebo_ros_ft_sensor.so -> FtSensorPlugin: geometry_msgs/WrenchStamped on <ns>/<topicName>
+                               at <updateRate> of what joint <jointName> transmits to its child
+                               (pybullet's joint force-torque sensor: the reaction wrench in the
+                               joint frame, which a URDF joint shares with its child link),
+                               frame_id the child link, <gaussianNoise> added
+  libgazebo_ros_joint_state_publisher.so -> JointStatePublisherPlugin: sensor_msgs/JointState
+                               (names, positions) of <jointName> on <ns>/joint_states at
+                               <updateRate> (its own `last += period` schedule: Sensor.cc's rule)
+
+Noise (here and in gazebo/plugins.py): every noisy plugin draws from its own random.Random
+seeded with crc32("<seed>/<model>/<plugin name>"), <seed> the ROS parameter /gazebo/noise_seed
+(an integer, default 0): the same parameter gives the same noise, run after run.
+"""
+import random
+import zlib
+
+import pybullet as p
+import rospy
+from gazebo_msgs.msg import ContactState, ContactsState
+from geometry_msgs.msg import Vector3, Wrench, WrenchStamped
+from sensor_msgs.msg import JointState
+
+from ..control.ros_manager import sim_stamp
+from ..errors import GurdyError
+from ..ros_util import sim_publisher
+from ..sensors import contact
+from ..sensors.camera import tf_resolve
+from ..timing import period_of_rate
+from .forces import _centre_of_mass, rigid_cluster
+
+
+def noise_rng(model, plugin_name):
+    """The plugin's random stream (see the module docstring)."""
+    seed = rospy.get_param('/gazebo/noise_seed', 0)
+    return random.Random(zlib.crc32(('%s/%s/%s' % (seed, model, plugin_name)).encode()))
+
+
+def ns_join(namespace, name):
+    """A plugin's topic: absolute names stay, relative ones go under the robot namespace."""
+    if name.startswith('/'):
+        return name
+    return '/' + '/'.join(part for part in (namespace.strip('/'), name) if part)
+
+
+class _Plugin:
+    hook = None
+    pub = None
+    sub = None
+
+    def __init__(self, server, robot):
+        self.sim, self.world, self.robot = server.sim, server.world, robot
+
+    def reset(self, time):
+        pass
+
+    def joints_set(self, time, names):
+        pass
+
+    def shutdown(self):
+        if self.hook is not None:
+            self.sim.remove_hook(self.hook)
+        for endpoint in (self.pub, self.sub):
+            if endpoint is not None:
+                endpoint.unregister()
+
+
+def _vec(v):
+    return Vector3(*v)
+
+
+def _wrench(force, torque):
+    return Wrench(force=Vector3(*force), torque=Vector3(*torque))
+
+
+class CollisionNames:
+    """pybullet (body, link index) -> Gazebo's scoped collision name, for every model of the
+    world (sensors/contact.py's rules; a link's first collision names its contacts)."""
+
+    def __init__(self, world):
+        self.world = world
+        self._by_body = {}
+
+    def _model_names(self, model):
+        if hasattr(model, 'collision_names'):          # the ground plane: link::collision
+            return {i: '%s::%s::%s' % (model.name, link, model.collision_names(link)[0])
+                    for link, i in model.link_index.items()}
+        table = contact.sdf_collisions(model.parsed.model, model.gazebo.joint_tags)
+        out = {}
+        for link, index in model.link_index.items():
+            record = table.get(link)
+            if record is not None and record.names:
+                out[index] = '%s::%s::%s' % (model.name, record.link, record.names[0])
+        return out
+
+    def name(self, body, link_index):
+        known = self._by_body.get(body)
+        if known is None or self.world.models.get(known[0].name) is not known[0]:
+            model = next((m for m in self.world.models.values() if m.body_id == body), None)
+            if model is None:
+                return 'body%d::link%d' % (body, link_index)
+            known = self._by_body[body] = (model, self._model_names(model))
+        return known[1].get(link_index, '%s::link%d' % (known[0].name, link_index))
+
+
+class BumperPlugin(_Plugin):
+    """gazebo_ros_bumper: see the module docstring."""
+
+    def __init__(self, server, robot, spec):
+        super().__init__(server, robot)
+        table = contact.sdf_collisions(robot.parsed.model, robot.gazebo.joint_tags)
+        sdf_name = contact.sensor_collision(spec.collision, spec.link, table)
+        if sdf_name is None:
+            raise GurdyError("contact sensor %s: link '%s' has no collision '%s' (it has %s)"
+                             % (spec.name, spec.link, spec.collision,
+                                ', '.join(table[spec.link].names) if spec.link in table
+                                and table[spec.link].names else 'none'))
+        urdf_link = next(l for l, r in table.items() if sdf_name in r.names)
+        self.sdf_link = table[urdf_link].link
+        self.scoped = '%s::%s::%s' % (robot.name, self.sdf_link, sdf_name)
+        self.index = robot.link_index[urdf_link]
+        self.cluster = rigid_cluster(robot, self.sdf_link)
+        self.names = CollisionNames(self.world)
+        prefix = rospy.get_param(ns_join(spec.robot_namespace, 'tf_prefix'), '')
+        self.frame_id = tf_resolve(prefix, spec.frame_name)
+        self.pub = sim_publisher(ns_join(spec.robot_namespace, spec.topic_name), ContactsState)
+        self.hook = self.sim.add_control(robot, self.update,
+                                         period_of_rate(spec.update_rate, 'contact sensor'),
+                                         schedule=True, what='contact sensor %s' % spec.name)
+
+    def states(self):
+        """The ContactState records of the sensor's collision now (sensors/contact.py)."""
+        robot = self.robot
+        cid, body = robot.client, robot.body_id
+        points = p.getContactPoints(bodyA=body, linkIndexA=self.index, physicsClientId=cid)
+        pairs = [(self.names.name(c[2], c[4]), contact.point_from_pybullet(c)) for c in points]
+        if not pairs:
+            return []
+        _, q, _, _ = robot.link_state(self.sdf_link)
+        com = _centre_of_mass(robot, self.cluster)
+        return [contact.contact_state(self.scoped, other, pts, q, com)
+                for other, pts in contact.group(pairs)]
+
+    def update(self, time, period):
+        if self.pub.get_num_connections() == 0:       # gazebo_ros_bumper.cpp OnContact
+            return
+        msg = ContactsState()
+        msg.header.stamp = sim_stamp(time)
+        msg.header.frame_id = self.frame_id
+        for s in self.states():
+            msg.states.append(ContactState(
+                info=s.info, collision1_name=s.collision1_name,
+                collision2_name=s.collision2_name,
+                wrenches=[_wrench(f, t) for f, t in s.wrenches],
+                total_wrench=_wrench(*s.total_wrench),
+                contact_positions=[_vec(v) for v in s.contact_positions],
+                contact_normals=[_vec(v) for v in s.contact_normals], depths=list(s.depths)))
+        self.pub.publish(msg)
+
+
+class ForcePlugin(_Plugin):
+    """gazebo_ros_force: see the module docstring."""
+
+    def __init__(self, server, robot, spec):
+        super().__init__(server, robot)
+        if spec.body_name not in robot.link_index:
+            raise GurdyError("%s: model '%s' has no link '%s'"
+                             % (spec.name, robot.name, spec.body_name))
+        self.index = robot.link_index[spec.body_name]
+        self.cluster = rigid_cluster(robot, spec.body_name)
+        self.wrench = None
+        self.sub = rospy.Subscriber(ns_join(spec.robot_namespace, spec.topic_name), Wrench,
+                                    self._on_wrench, queue_size=1)
+        self.hook = self.sim.add_control(robot, self.update, 0.0, what='force ' + spec.name)
+
+    def _on_wrench(self, msg):
+        self.wrench = ((msg.force.x, msg.force.y, msg.force.z),
+                       (msg.torque.x, msg.torque.y, msg.torque.z))
+
+    def update(self, time, period):
+        wrench = self.wrench
+        if wrench is None:
+            return
+        robot = self.robot
+        cid, body = robot.client, robot.body_id
+        force, torque = wrench
+        if any(force):
+            p.applyExternalForce(body, self.index, force, _centre_of_mass(robot, self.cluster),
+                                 p.WORLD_FRAME, physicsClientId=cid)
+        if any(torque):
+            p.applyExternalTorque(body, self.index, torque, p.WORLD_FRAME, physicsClientId=cid)
+
+
+class FtSensorPlugin(_Plugin):
+    """gazebo_ros_ft_sensor: see the module docstring."""
+
+    def __init__(self, server, robot, spec):
+        super().__init__(server, robot)
+        if spec.joint_name not in robot.joint_index:
+            raise GurdyError("%s: model '%s' has no joint '%s'"
+                             % (spec.name, robot.name, spec.joint_name))
+        self.spec = spec
+        self.joint = robot.joint_index[spec.joint_name]
+        p.enableJointForceTorqueSensor(robot.body_id, self.joint, True,
+                                       physicsClientId=robot.client)
+        self.gauss = noise_rng(robot.name, spec.name).gauss
+        self.msg = WrenchStamped()
+        self.msg.header.frame_id = robot.parsed.joint_children.get(spec.joint_name, '')
+        self.pub = sim_publisher(ns_join(spec.robot_namespace, spec.topic_name), WrenchStamped)
+        self.hook = self.sim.add_control(robot, self.update,
+                                         period_of_rate(spec.update_rate, 'ft_sensor'),
+                                         what='ft_sensor ' + spec.name)
+
+    def wrench(self):
+        """(force, torque) the joint transmits to its child now, noise added."""
+        r = p.getJointState(self.robot.body_id, self.joint, physicsClientId=self.robot.client)[2]
+        sigma = self.spec.gaussian_noise
+        values = [v + self.gauss(0.0, sigma) if sigma else v for v in r]
+        return tuple(values[:3]), tuple(values[3:])
+
+    def update(self, time, period):
+        force, torque = self.wrench()
+        m = self.msg
+        m.header.stamp = sim_stamp(time)
+        m.wrench = _wrench(force, torque)
+        self.pub.publish(m)
+
+
+class JointStatePublisherPlugin(_Plugin):
+    """gazebo_ros_joint_state_publisher: see the module docstring."""
+
+    def __init__(self, server, robot, spec):
+        super().__init__(server, robot)
+        missing = [j for j in spec.joint_names if j not in robot.joint_index]
+        if missing:
+            raise GurdyError("%s: model '%s' has no joint %s"
+                             % (spec.name, robot.name, ', '.join(missing)))
+        self.names = list(spec.joint_names)
+        self.indices = [robot.joint_index[j] for j in self.names]
+        self.pub = sim_publisher(ns_join(spec.robot_namespace, 'joint_states'), JointState)
+        self.hook = self.sim.add_control(robot, self.update,
+                                         period_of_rate(spec.update_rate, 'joint_state_publisher'),
+                                         schedule=True, what='joint_state_publisher ' + spec.name)
+
+    def update(self, time, period):
+        robot = self.robot
+        states = p.getJointStates(robot.body_id, self.indices, physicsClientId=robot.client)
+        msg = JointState(name=self.names, position=[s[0] for s in states])
+        msg.header.stamp = sim_stamp(time)
+        self.pub.publish(msg)
+
+
+def attach_more(server, robot):
+    """The plugin objects of these kinds for a spawned robot (gazebo/plugins.py calls this)."""
+    g = robot.gazebo
+    made = []
+    try:
+        for kind, specs in ((BumperPlugin, g.bumpers), (ForcePlugin, g.forces),
+                            (FtSensorPlugin, g.ft_sensors),
+                            (JointStatePublisherPlugin, g.joint_state_publishers)):
+            for spec in specs:
+                made.append(kind(server, robot, spec))
+    except Exception:
+        for plugin in made:
+            plugin.shutdown()
+        raise
+    return made
