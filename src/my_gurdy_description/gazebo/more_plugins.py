@@ -34,8 +34,8 @@ from sensor_msgs.msg import JointState
 from ..control.ros_manager import sim_stamp
 from ..errors import GurdyError
 from ..ros_util import sim_publisher
-from ..sensors import contact
 from ..sensors.camera import tf_resolve
+from ..sim.readings import ContactSensor, enable_joint_wrench, joint_wrench
 from ..timing import period_of_rate
 from .forces import _centre_of_mass, rigid_cluster
 
@@ -83,54 +83,12 @@ def _wrench(force, torque):
     return Wrench(force=Vector3(*force), torque=Vector3(*torque))
 
 
-class CollisionNames:
-    """pybullet (body, link index) -> Gazebo's scoped collision name, for every model of the
-    world (sensors/contact.py's rules; a link's first collision names its contacts)."""
-
-    def __init__(self, world):
-        self.world = world
-        self._by_body = {}
-
-    def _model_names(self, model):
-        if hasattr(model, 'collision_names'):          # the ground plane: link::collision
-            return {i: '%s::%s::%s' % (model.name, link, model.collision_names(link)[0])
-                    for link, i in model.link_index.items()}
-        table = contact.sdf_collisions(model.parsed.model, model.gazebo.joint_tags)
-        out = {}
-        for link, index in model.link_index.items():
-            record = table.get(link)
-            if record is not None and record.names:
-                out[index] = '%s::%s::%s' % (model.name, record.link, record.names[0])
-        return out
-
-    def name(self, body, link_index):
-        known = self._by_body.get(body)
-        if known is None or self.world.models.get(known[0].name) is not known[0]:
-            model = next((m for m in self.world.models.values() if m.body_id == body), None)
-            if model is None:
-                return 'body%d::link%d' % (body, link_index)
-            known = self._by_body[body] = (model, self._model_names(model))
-        return known[1].get(link_index, '%s::link%d' % (known[0].name, link_index))
-
-
 class BumperPlugin(_Plugin):
     """gazebo_ros_bumper: see the module docstring."""
 
     def __init__(self, server, robot, spec):
         super().__init__(server, robot)
-        table = contact.sdf_collisions(robot.parsed.model, robot.gazebo.joint_tags)
-        sdf_name = contact.sensor_collision(spec.collision, spec.link, table)
-        if sdf_name is None:
-            raise GurdyError("contact sensor %s: link '%s' has no collision '%s' (it has %s)"
-                             % (spec.name, spec.link, spec.collision,
-                                ', '.join(table[spec.link].names) if spec.link in table
-                                and table[spec.link].names else 'none'))
-        urdf_link = next(l for l, r in table.items() if sdf_name in r.names)
-        self.sdf_link = table[urdf_link].link
-        self.scoped = '%s::%s::%s' % (robot.name, self.sdf_link, sdf_name)
-        self.index = robot.link_index[urdf_link]
-        self.cluster = rigid_cluster(robot, self.sdf_link)
-        self.names = CollisionNames(self.world)
+        self.sensor = ContactSensor(self.world, robot, spec.name, spec.link, spec.collision)
         prefix = rospy.get_param(ns_join(spec.robot_namespace, 'tf_prefix'), '')
         self.frame_id = tf_resolve(prefix, spec.frame_name)
         self.pub = sim_publisher(ns_join(spec.robot_namespace, spec.topic_name), ContactsState)
@@ -138,26 +96,13 @@ class BumperPlugin(_Plugin):
                                          period_of_rate(spec.update_rate, 'contact sensor'),
                                          schedule=True, what='contact sensor %s' % spec.name)
 
-    def states(self):
-        """The ContactState records of the sensor's collision now (sensors/contact.py)."""
-        robot = self.robot
-        cid, body = robot.client, robot.body_id
-        points = p.getContactPoints(bodyA=body, linkIndexA=self.index, physicsClientId=cid)
-        pairs = [(self.names.name(c[2], c[4]), contact.point_from_pybullet(c)) for c in points]
-        if not pairs:
-            return []
-        _, q, _, _ = robot.link_state(self.sdf_link)
-        com = _centre_of_mass(robot, self.cluster)
-        return [contact.contact_state(self.scoped, other, pts, q, com)
-                for other, pts in contact.group(pairs)]
-
     def update(self, time, period):
         if self.pub.get_num_connections() == 0:       # gazebo_ros_bumper.cpp OnContact
             return
         msg = ContactsState()
         msg.header.stamp = sim_stamp(time)
         msg.header.frame_id = self.frame_id
-        for s in self.states():
+        for s in self.sensor.states():
             msg.states.append(ContactState(
                 info=s.info, collision1_name=s.collision1_name,
                 collision2_name=s.collision2_name,
@@ -211,8 +156,7 @@ class FtSensorPlugin(_Plugin):
                              % (spec.name, robot.name, spec.joint_name))
         self.spec = spec
         self.joint = robot.joint_index[spec.joint_name]
-        p.enableJointForceTorqueSensor(robot.body_id, self.joint, True,
-                                       physicsClientId=robot.client)
+        enable_joint_wrench(robot, self.joint)
         self.gauss = noise_rng(robot.name, spec.name).gauss
         self.msg = WrenchStamped()
         self.msg.header.frame_id = robot.parsed.joint_children.get(spec.joint_name, '')
@@ -221,9 +165,12 @@ class FtSensorPlugin(_Plugin):
                                          period_of_rate(spec.update_rate, 'ft_sensor'),
                                          what='ft_sensor ' + spec.name)
 
+    def reset(self, time):
+        enable_joint_wrench(self.robot, self.joint)     # reset_simulation rebuilt the body
+
     def wrench(self):
         """(force, torque) the joint transmits to its child now, noise added."""
-        r = p.getJointState(self.robot.body_id, self.joint, physicsClientId=self.robot.client)[2]
+        r = joint_wrench(self.robot, self.joint)
         sigma = self.spec.gaussian_noise
         values = [v + self.gauss(0.0, sigma) if sigma else v for v in r]
         return tuple(values[:3]), tuple(values[3:])
