@@ -12,6 +12,7 @@ import rospy
 import rostest
 from gazebo_msgs import msg as gmsg, srv as gsrv
 from gazebo_msgs.msg import ContactsState
+from geometry_msgs.msg import Vector3, Wrench, WrenchStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Imu, JointState
 from std_msgs.msg import Float64
@@ -27,10 +28,12 @@ G = 9.8
 TOPICS = {'/crawler/camera/image_raw': Image, '/crawler/camera/camera_info': CameraInfo,
           '/imu': Imu, '/crawler/odom': Odometry, '/crawler/joint_states': JointState}
 TOPICS.update({'/%s_foot/bumper' % leg: ContactsState for leg in LEGS})
+TOPICS.update({'/fl_knee/wrench': WrenchStamped, '/crawler/hips/joint_states': JointState})
 # requested rate (Hz) -> what Gazebo gives at a 1 ms step: sensors (camera, contact) at their
 # rate on average, plugins throttled by elapsed time every ceil(period / step) steps
 RATES = {'/crawler/camera/image_raw': 30.0, '/imu': 1000.0 / 4, '/crawler/odom': 1000.0 / 34,
-         '/crawler/joint_states': 50.0, '/fl_foot/bumper': 60.0}
+         '/crawler/joint_states': 50.0, '/fl_foot/bumper': 60.0, '/fl_knee/wrench': 100.0,
+         '/crawler/hips/joint_states': 40.0}
 WINDOW = 1000                                       # physics steps stepped for the rates
 
 
@@ -51,6 +54,8 @@ class UserRobot(unittest.TestCase):
         published = dict(rosgraph.Master('/test').getPublishedTopics(''))
         for topic, msg_type in TOPICS.items():
             self.assertEqual(published.get(topic), msg_type._type, topic)
+        subscribed = dict(rosgraph.Master('/test').getSystemState()[1])
+        self.assertIn('/gazebo', subscribed.get('/lift', []))      # the force plugin's topic
         self.assertNotIn('/crawler/crawler/camera/image_raw', published)
         rospy.wait_for_service('/imu_service', st.WALL_TIMEOUT)      # <serviceName>, global
 
@@ -92,6 +97,15 @@ class UserRobot(unittest.TestCase):
             total += state.total_wrench.force.z
         rospy.loginfo('feet carry %.2f N of %.2f N', total, MASS * G)
         self.assertLess(abs(total - MASS * G), 0.05 * MASS * G, total)   # feet carry it all
+        # the knee's force-torque sensor: the joint holds the shin down against the ground
+        # (standing still: joint force + contact force = the shin's and foot's weight)
+        ft = got['/fl_knee/wrench'][-1]
+        self.assertEqual(ft.header.frame_id, 'fl_shin')
+        ground = got['/fl_foot/bumper'][-1].states[0].total_wrench.force.z
+        self.assertLess(abs(ft.wrench.force.z + ground - 0.12 * G), 0.05 * ground,
+                        (ft.wrench.force.z, ground))
+        hips = got['/crawler/hips/joint_states'][-1]
+        self.assertEqual(list(hips.name), [j for j in JOINTS if 'hip' in j])
         image = got['/crawler/camera/image_raw'][-1]
         self.assertEqual((image.width, image.height, image.encoding), (80, 60, 'rgb8'))
 
@@ -130,6 +144,27 @@ class UserRobot(unittest.TestCase):
             rospy.loginfo('reset %d: fastest joint %.3f rad/s after 0.5 s, base z %.3f m', k,
                           fastest, pose.position.z)
         st.gazebo('unpause_physics')()
+
+    def test_4_a_force_from_a_topic_lifts_it(self):
+        lift = rospy.Publisher('/lift', Wrench, queue_size=1, latch=True)
+        odom = st.Recorder(NS + '/odom', Odometry)
+        odom.wait_connected()
+        stepper = st.Stepper(NS)
+        try:
+            stepper.advance(40)
+            before = odom.last().pose.pose.position.z
+            lift.publish(Wrench(force=Vector3(0.0, 0.0, 3 * MASS * G)))  # 2 g net, upwards
+            time.sleep(0.3)
+            stepper.advance(200)                    # 0.2 s: 0.5 * 2 g * 0.04 = 0.39 m
+            time.sleep(0.2)
+            risen = odom.last().pose.pose.position.z - before
+            lift.publish(Wrench())
+            time.sleep(0.3)
+        finally:
+            odom.unregister()
+            stepper.close()
+        rospy.loginfo('lifted %.3f m in 0.2 s', risen)
+        self.assertGreater(risen, 0.2)
 
 
 if __name__ == '__main__':
