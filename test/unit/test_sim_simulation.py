@@ -163,3 +163,20 @@ def test_joints_read_after_the_step_are_read_once_a_step(sim, monkeypatch):
         monkeypatch.setattr(pybullet, name, counted)
     sim.step(7)          # no guard snapshot due in these steps (every 50)
     assert calls == {'getJointStates': 7, 'getBaseVelocity': 0}
+
+
+def test_any_rate_at_gazebos_steps(sim, caplog):
+    robot = sim.world.spawn('g', GURDY)
+    start = sim.world.steps
+    sensor_steps, fast_steps = [], []
+    sim.add_control(robot, lambda t, p: sensor_steps.append(sim.world.steps - start),
+                    period=1 / 30.0, schedule=True)
+    with caplog.at_level('WARNING'):
+        sim.add_control(robot, lambda t, p: fast_steps.append(sim.world.steps), period=0.0002)
+    sim.step(1000)
+    # a Gazebo sensor at 30 Hz: the first step at or after each due time k / 30 s
+    assert sensor_steps == [34, 67, 100, 134, 167, 200, 234, 267, 300] + sensor_steps[9:]
+    assert len(sensor_steps) == 29 and sensor_steps[-1] == 967
+    assert len(fast_steps) == 1000                      # 5 kHz: every step, one warning line
+    (warning,) = [r.getMessage() for r in caplog.records if 'faster than' in r.getMessage()]
+    assert warning.startswith("model 'g' control: update period 0.0002 s (5000 Hz) is faster")

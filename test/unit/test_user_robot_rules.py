@@ -208,3 +208,11 @@ def test_contact_state_wrench_sums_in_the_link_frame():
     assert f == pytest.approx((0.0, -1.0, 4.0))           # world x -> link -y after a 90 deg yaw
     assert t == pytest.approx((0.0, 0.0, 0.0), abs=1e-12)  # the two torques cancel
     assert s.depths == (0.001, 0.002) and s.collision2_name == 'ground_plane::link::collision'
+
+
+def test_topic_names_composed_as_upstream():
+    from my_gurdy_description.gazebo.more_plugins import ns_join
+    assert ns_join('', 'imu') == '/imu'                        # NodeHandle("") + relative
+    assert ns_join('crawler', 'odom') == '/crawler/odom'
+    assert ns_join('/gurdy/', 'footM1/contacts') == '/gurdy/footM1/contacts'
+    assert ns_join('gurdy', '/default_imu') == '/default_imu'  # an absolute name stays
