@@ -186,8 +186,9 @@ def _parse_model_level(g, model_name, tags, warnings):
 
 
 def _apply_namespace(tags, namespace):
-    """spawn_model -robot_namespace: gazebo_ros_api_plugin replaces every plugin's
-    <robotNamespace> with it (walkChildAddRobotNamespace)."""
+    """spawn_model -robot_namespace: every plugin's namespace becomes it (one robot file spawned
+    several times). gazebo_ros_api_plugin.cpp's walkChildAddRobotNamespace adds it only to the
+    plugins without a <robotNamespace>; here it replaces theirs too (the README says so)."""
     if tags.control is not None:
         tags.control.robot_namespace = namespace
     for record in (tags.imus + tags.p3ds + tags.bumpers + tags.forces + tags.ft_sensors
