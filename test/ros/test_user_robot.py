@@ -37,6 +37,18 @@ RATES = {'/crawler/camera/image_raw': 30.0, '/imu': 1000.0 / 4, '/crawler/odom':
 WINDOW = 1000                                       # physics steps stepped for the rates
 
 
+def arrived(recorder, stamp):
+    """Until the recorder holds a message stamped at or after `stamp` (sim s)."""
+    deadline = time.time() + st.WALL_TIMEOUT
+    while True:
+        last = recorder.last()
+        if last is not None and last.header.stamp.to_sec() >= stamp:
+            return
+        if time.time() > deadline:
+            raise AssertionError('%s: nothing stamped %.3f s or later' % (recorder.sub.name, stamp))
+        time.sleep(0.01)
+
+
 def world():
     return st.gazebo('get_world_properties', gsrv.GetWorldProperties)()
 
@@ -70,7 +82,10 @@ class UserRobot(unittest.TestCase):
             for r in recorders.values():
                 r.clear()
             end = stepper.step(WINDOW).sim_time.to_sec()
-            time.sleep(0.5)                                  # the last messages arrive
+            # every topic's last message of the window has arrived (a connection delivers in
+            # order, so all the earlier ones have too)
+            for topic, r in recorders.items():
+                arrived(r, end - 1.5 / RATES.get(topic, 30.0))
             got = {t: r.wait(1) for t, r in recorders.items()}
         finally:
             for r in recorders.values():
@@ -133,6 +148,9 @@ class UserRobot(unittest.TestCase):
             st.gazebo('unpause_physics')()
             st.wait_sim(0.7)
             st.gazebo('pause_physics')()
+            paused = world().sim_time.to_sec()
+            arrived(states, paused - 0.03)
+            arrived(odom, paused - 0.05)
             later = [m for m in states.msgs if m.header.stamp.to_sec() >= start + 0.5]
             self.assertTrue(later, 'reset %d: no joint_states after 0.5 s' % k)
             fastest = max(abs(v) for m in later for v in m.velocity)
