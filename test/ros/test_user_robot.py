@@ -148,7 +148,7 @@ class UserRobot(unittest.TestCase):
             st.gazebo('unpause_physics')()
             st.wait_sim(0.7)
             st.gazebo('pause_physics')()
-            paused = world().sim_time.to_sec()
+            paused = world().sim_time
             arrived(states, paused - 0.03)
             arrived(odom, paused - 0.05)
             later = [m for m in states.msgs if m.header.stamp.to_sec() >= start + 0.5]
