@@ -47,6 +47,15 @@ def test_faster_than_the_step_is_every_step_with_one_warning_line():
     assert '\n' not in warning and faster_than_step(0.001, 0.001, 'x') is None
 
 
+def test_control_period_zero_is_every_step_and_negative_is_refused():
+    ctl = '<gazebo><plugin name="c" filename="libgazebo_ros_control.so"><controlPeriod>%s' \
+          '</controlPeriod></plugin></gazebo>'
+    assert tags_of(ctl % '0').control.control_period == 0.0
+    assert tags_of(ctl % '0.0004').control.control_period == 0.0004       # taken, warned at run
+    with pytest.raises(GurdyError, match='<controlPeriod> must be >= 0'):
+        tags_of(ctl % '-0.001')
+
+
 def test_plugin_throttle_is_elapsed_time():
     # gazebo_ros_control / p3d / imu: `now - last >= period` -> every ceil(period / dt) steps
     assert steps_after(1 / 30.0, 0.001) == 34
