@@ -123,6 +123,12 @@ class UserRobot(unittest.TestCase):
         self.assertEqual(list(hips.name), [j for j in JOINTS if 'hip' in j])
         image = got['/crawler/camera/image_raw'][-1]
         self.assertEqual((image.width, image.height, image.encoding), (80, 60, 'rgb8'))
+        # frames as upstream: the camera's tf::resolve(robotNamespace, frameName), the IMU's
+        # frameName (default bodyName), p3d's frameName and bodyName
+        self.assertEqual(image.header.frame_id, 'crawler/camera_link')
+        self.assertEqual(got['/imu'][-1].header.frame_id, 'base_link')
+        odom = got['/crawler/odom'][-1]
+        self.assertEqual((odom.header.frame_id, odom.child_frame_id), ('world', 'base_link'))
 
     def test_3_gym_style_resets_leave_it_standing_and_calm(self):
         states = st.Recorder(NS + '/joint_states', JointState)
