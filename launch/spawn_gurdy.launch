@@ -11,7 +11,7 @@
   <arg name="world_name" default="worlds/empty.world" doc="world file (passed to empty_world.launch)"/>
   <arg name="model" default="$(find my_gurdy_description)/urdf/gurdy.urdf.xacro" doc="robot description (.xacro or .urdf)"/>
   <arg name="robot_name" default="gurdy" doc="model name in the simulation"/>
-  <arg name="namespace" default="gurdy" doc="robot namespace for controllers and sensors"/>
+  <arg name="namespace" default="gurdy" doc="robot namespace for controllers and sensors (the xacro model's namespace arg; a URDF file keeps its own plugins' namespaces, as in Gazebo)"/>
   <arg name="x" default="0.0" doc="spawn position x (m)"/>
   <arg name="y" default="0.0" doc="spawn position y (m)"/>
   <arg name="z" default="0.14" doc="spawn height (m): Gurdy drops 4 mm onto its three feet"/>
@@ -42,6 +42,7 @@
     <arg name="yaw_joints" value="$(arg yaw_joints)"/>
     <arg name="camera_arm" value="$(arg camera_arm)"/>
     <arg name="prismatic_feet" value="$(arg prismatic_feet)"/>
+    <arg name="namespace" value="$(arg namespace)"/>
     <arg name="xacro_args" value="$(arg xacro_args)"/>
   </include>
 

@@ -16,6 +16,9 @@
        stronger, faster actuator) instead of the course's limits -->
   <xacro:arg name="jump" default="false"/>
 
+  <!-- the ROS namespace of the robot's plugins (controllers, IMU, odometry, camera): another one
+       for each Gurdy spawned beside the first, e.g. namespace:=gurdy2 -->
+  <xacro:arg name="namespace" default="gurdy"/>
   <!-- the robot's numbers: the package's YAML files unless a path to a copy is given
        (e.g. inertial_params:=/path/to/my_inertial.yaml; each file keeps the package's keys) -->
   <xacro:arg name="geometry_params" default="$(find my_gurdy_description)/config/gurdy/geometry.yaml"/>
@@ -29,7 +32,7 @@
 
   <xacro:gurdy gazebo="$(arg gazebo)" meshes="$(arg meshes)" yaw_joints="$(arg yaw_joints)"
                camera_arm="$(arg camera_arm)" prismatic_feet="$(arg prismatic_feet)"
-               jump="$(arg jump)" geometry_params="$(arg geometry_params)"
+               jump="$(arg jump)" namespace="$(arg namespace)" geometry_params="$(arg geometry_params)"
                joints_params="$(arg joints_params)" inertial_params="$(arg inertial_params)"
                gazebo_params="$(arg gazebo_params)" visual_params="$(arg visual_params)"/>
 </robot>

@@ -2,7 +2,6 @@
 ros_control:
   plugin_name: gazebo_ros_control
   filename: libgazebo_ros_control.so
-  robot_namespace: /gurdy
 transmission:
   type: transmission_interface/SimpleTransmission
   hardware_interface: hardware_interface/EffortJointInterface
@@ -31,7 +30,6 @@ material:
 imu:
   plugin_name: gazebo_ros_imu_controller
   filename: libgazebo_ros_imu.so
-  robot_namespace: /gurdy
   topic_name: imu/data
   service_name: imu/service
   body_name: base_link
@@ -45,7 +43,6 @@ imu:
 p3d:
   plugin_name: gazebo_ros_p3d
   filename: libgazebo_ros_p3d.so
-  robot_namespace: /gurdy
   body_name: base_link
   topic_name: odom
   frame_name: world
@@ -73,7 +70,6 @@ camera:
   far: 100.0
   plugin_name: camera_controller
   filename: libgazebo_ros_camera.so
-  robot_namespace: /gurdy
   always_on: true
   plugin_update_rate: 0.0     # 0: publish at every sensor update (update_rate)
   camera_name: camera

@@ -14,14 +14,30 @@ from control_msgs.msg import JointControllerState
 from sensor_msgs.msg import JointState
 
 import sim_testing as st
+from my_gurdy_description.description.namespaces import with_robot_namespace
 
 PKG = rospkg.RosPack().get_path('my_gurdy_description')
 CONFIG = rosparam.load_file(os.path.join(PKG, 'config', 'gurdy_control.yaml'))[0][0]['gurdy']
 
 
+def description_param(args):
+    """The parameter with Gurdy's description in the -robot_namespace of `args` (its plugins all
+    name /gurdy, which a spawn's namespace does not replace, as in Gazebo), else
+    robot_description."""
+    args = list(args)
+    if '-robot_namespace' not in args:
+        return 'robot_description'
+    ns = args[args.index('-robot_namespace') + 1]
+    if not ns.startswith('/') or not ns[1:].isalnum():
+        return 'robot_description'              # a bad name: the spawn is refused anyway
+    param = ns + '_description'
+    rospy.set_param(param, with_robot_namespace(rospy.get_param('/robot_description'), ns))
+    return param
+
+
 def spawn_model(*args):
     return subprocess.run(st.rosrun('my_gurdy_description', 'spawn_model') +
-                          ['-urdf', '-param', 'robot_description'] + list(args),
+                          ['-urdf', '-param', description_param(args)] + list(args),
                           capture_output=True, text=True, timeout=120)
 
 
@@ -124,14 +140,13 @@ class SpawnOptions(unittest.TestCase):
         self.assertEqual(out.returncode, 0, out.stderr)
         st.wait_sim(0.2)                                  # -unpause: time runs again
         self.assertGreater(st.sim_now(), t0)
-        base = st.rosrun('my_gurdy_description', 'spawn_model') + [
-            '-urdf', '-param', 'robot_description', '-z', '0.2']
-        waiting = subprocess.Popen(base + ['-model', 'g4', '-robot_namespace', '/g4', '-y', '0.5',
-                                           '-wait', 'g5'])
+        base = st.rosrun('my_gurdy_description', 'spawn_model') + ['-urdf', '-z', '0.2']
+        g4 = ['-model', 'g4', '-robot_namespace', '/g4', '-y', '0.5', '-wait', 'g5']
+        waiting = subprocess.Popen(base + ['-param', description_param(g4)] + g4)
         time.sleep(3.0)
         self.assertNotIn('g4', models())                  # -wait: not before g5 exists
-        bonded = subprocess.Popen(base + ['-model', 'g5', '-robot_namespace', '/g5', '-y', '-0.5',
-                                          '-b'])
+        g5 = ['-model', 'g5', '-robot_namespace', '/g5', '-y', '-0.5', '-b']
+        bonded = subprocess.Popen(base + ['-param', description_param(g5)] + g5)
         self.assertEqual(waiting.wait(60), 0)
         self.assertIn('g4', models())
         self.assertIn('g5', models())

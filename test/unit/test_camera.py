@@ -116,8 +116,6 @@ def test_names_and_frames_follow_upstream_resolution():
     assert (bare.image_topic, bare.camera_info_topic, bare.frame_id()) == (
         '/cam1/image_raw', '/cam1/camera_info', 'cam_link')
     assert CameraModel(robot_namespace='/r', image_topic_name='/abs/img').image_topic == '/abs/img'
-    moved = cam.with_namespace('/robot2')
-    assert moved.image_topic == '/robot2/camera/image_raw' and cam.robot_namespace == '/gurdy'
     assert tf_resolve('', 'a') == 'a' and tf_resolve('/p/', '/a') == 'a'
     assert tf_resolve('p', 'a') == 'p/a'
 

@@ -2,6 +2,7 @@
 
 import pytest
 
+from my_gurdy_description.description.namespaces import with_robot_namespace
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.gazebo_tags import parse_gazebo_tags
@@ -144,12 +145,25 @@ def test_bad_values_are_errors():
         tags_of(robot('<gazebo reference="a"><selfCollide>maybe</selfCollide></gazebo>'))
 
 
-def test_robot_namespace_overrides_every_plugin_camera_included():
+def test_robot_namespace_goes_to_the_plugins_without_one_camera_included():
+    # gazebo_ros_api_plugin.cpp walkChildAddRobotNamespace: a plugin's own namespace is kept
     xml = robot('<gazebo><plugin name="c" filename="libgazebo_ros_control.so"><robotNamespace>/a'
                 '</robotNamespace></plugin></gazebo>',
                 '<gazebo reference="b"><sensor type="camera" name="cam"><plugin name="cp" '
-                'filename="libgazebo_ros_camera.so"><robotNamespace>/a</robotNamespace>'
-                '<cameraName>camera</cameraName></plugin></sensor></gazebo>')
+                'filename="libgazebo_ros_camera.so"><cameraName>camera</cameraName></plugin>'
+                '</sensor></gazebo>')
     tags = tags_of(xml, namespace='/other')
-    assert tags.control.robot_namespace == '/other'
+    assert tags.control.robot_namespace == '/a'
     assert tags.cameras[0].image_topic == '/other/camera/image_raw'
+    assert tags_of(xml).cameras[0].image_topic == '/camera/image_raw'
+
+
+def test_a_description_rewritten_into_another_namespace():
+    xml = robot('<gazebo><plugin name="c" filename="libgazebo_ros_control.so"><robotNamespace>/a'
+                '</robotNamespace></plugin></gazebo>',
+                '<gazebo reference="b"><sensor type="camera" name="cam"><plugin name="cp" '
+                'filename="libgazebo_ros_camera.so"><cameraName>camera</cameraName></plugin>'
+                '</sensor></gazebo>')
+    tags = tags_of(with_robot_namespace(xml, '/r2'))
+    assert tags.control.robot_namespace == '/r2'
+    assert tags.cameras[0].image_topic == '/r2/camera/image_raw'

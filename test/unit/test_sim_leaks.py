@@ -4,6 +4,7 @@ per URDF text (it keeps memory per file name it loaded)."""
 import gc
 import weakref
 
+from my_gurdy_description.description.namespaces import with_robot_namespace
 from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.urdf_loader import parse_urdf, written
@@ -21,7 +22,7 @@ def test_a_deleted_model_is_freed_without_the_cyclic_gc():
     try:
         sim = Simulation(world)
         sim.add_robot(world.spawn('keep', GURDY))
-        robot = world.spawn('g2', GURDY, namespace='/g2', pose=POSE)
+        robot = world.spawn('g2', with_robot_namespace(GURDY, '/g2'), pose=POSE)
         sim.add_robot(robot)
         sim.step(60)
         gone = weakref.ref(robot)

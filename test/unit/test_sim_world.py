@@ -5,6 +5,7 @@ import pybullet as p
 import pytest
 
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.description.namespaces import with_robot_namespace
 from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.world import World
 from my_gurdy_description import sim_math
@@ -132,9 +133,11 @@ def test_reset_world_keeps_time(world):
 
 def test_several_robots_with_their_namespaces(world):
     a = world.spawn('a', GURDY, pose=((0, 0, 0.2), (0, 0, 0)))
-    b = world.spawn('b', GURDY, namespace='/second', pose=((1, 0, 0.2), (0, 0, 0)))
-    assert list(world.models) == ['ground_plane', 'a', 'b']
-    assert a.namespace == '/gurdy' and b.namespace == '/second'
+    b = world.spawn('b', with_robot_namespace(GURDY, '/second'), pose=((1, 0, 0.2), (0, 0, 0)))
+    # as Gazebo: the spawn's namespace goes only to plugins without one (Gurdy's all have one)
+    c = world.spawn('c', GURDY, namespace='/third', pose=((2, 0, 0.2), (0, 0, 0)))
+    assert list(world.models) == ['ground_plane', 'a', 'b', 'c']
+    assert (a.namespace, b.namespace, c.namespace) == ('/gurdy', '/second', '/gurdy')
     assert b.gazebo.imus[0].robot_namespace == '/second'
     for _ in range(100):
         world.step()

@@ -104,12 +104,14 @@ def test_each_plugin_default_namespace_as_upstream():
         'jsp': 'gurdy', 'camera': '', 'bumper': ''}
 
 
-def test_spawn_namespace_replaces_every_plugin_namespace():
+def test_spawn_namespace_goes_to_every_plugin_without_its_own():
     own = PLUGINS.replace('<topicName>imu</topicName></plugin></gazebo>',
                           '<topicName>imu</topicName><robotNamespace>mine</robotNamespace>'
                           '</plugin></gazebo>', 1)
     assert tags_of(own, 'gurdy').imus[0].robot_namespace == 'mine'     # its own first
-    assert set(namespaces(tags_of(own, 'gurdy', '/robot1')).values()) == {'/robot1'}
+    spawned = namespaces(tags_of(own, 'gurdy', '/robot1'))
+    assert set(spawned.values()) == {'/robot1', 'mine'}
+    assert list(spawned.values()).count('mine') == 1                 # kept, as upstream
 
 
 def test_camera_topic_under_its_own_namespace_not_the_controller_one():

@@ -6,7 +6,7 @@
     <xacro:property name="c" value="${gurdy_sim.ros_control}"/>
     <gazebo>
       <plugin name="${c.plugin_name}" filename="${c.filename}">
-        <robotNamespace>${c.robot_namespace}</robotNamespace>
+        <robotNamespace>${gurdy_namespace}</robotNamespace>
       </plugin>
     </gazebo>
   </xacro:macro>

@@ -19,11 +19,14 @@
   <xacro:property name="gurdy_config_dir" value="$(find my_gurdy_description)/config/gurdy"/>
   <xacro:macro name="gurdy"
                params="gazebo:=true meshes:=true yaw_joints:=false camera_arm:=false prismatic_feet:=false jump:=false
+                       namespace:=gurdy
                        geometry_params:=${gurdy_config_dir}/geometry.yaml
                        joints_params:=${gurdy_config_dir}/joints.yaml
                        inertial_params:=${gurdy_config_dir}/inertial.yaml
                        gazebo_params:=${gurdy_config_dir}/gazebo.yaml
                        visual_params:=${gurdy_config_dir}/visual.yaml">
+    <!-- the ROS namespace of every plugin (controllers, IMU, odometry, camera) -->
+    <xacro:property name="gurdy_namespace" value="/${namespace}" scope="global"/>
     <xacro:gurdy_config geometry_params="${geometry_params}" joints_params="${joints_params}"
                         inertial_params="${inertial_params}" gazebo_params="${gazebo_params}"
                         visual_params="${visual_params}"/>

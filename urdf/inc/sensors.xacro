@@ -10,7 +10,7 @@
     <xacro:property name="imu" value="${gurdy_sim.imu}"/>
     <gazebo>
       <plugin name="${imu.plugin_name}" filename="${imu.filename}">
-        <robotNamespace>${imu.robot_namespace}</robotNamespace>
+        <robotNamespace>${gurdy_namespace}</robotNamespace>
         <topicName>${imu.topic_name}</topicName>
         <serviceName>${imu.service_name}</serviceName>
         <bodyName>${imu.body_name}</bodyName>
@@ -28,7 +28,7 @@
     <gazebo>
       <plugin name="${p3d.plugin_name}" filename="${p3d.filename}">
         <updateRate>${p3d.update_rate}</updateRate>
-        <robotNamespace>${p3d.robot_namespace}</robotNamespace>
+        <robotNamespace>${gurdy_namespace}</robotNamespace>
         <bodyName>${p3d.body_name}</bodyName>
         <topicName>${p3d.topic_name}</topicName>
         <frameName>${p3d.frame_name}</frameName>
@@ -54,7 +54,7 @@
           </clip>
         </camera>
         <plugin name="${cam.plugin_name}" filename="${cam.filename}">
-          <robotNamespace>${cam.robot_namespace}</robotNamespace>
+          <robotNamespace>${gurdy_namespace}</robotNamespace>
           <alwaysOn>${str(cam.always_on).lower()}</alwaysOn>
           <updateRate>${cam.plugin_update_rate}</updateRate>
           <cameraName>${cam.camera_name}</cameraName>

@@ -227,10 +227,12 @@ def _world_facts(session):
 # ------------------------------------------------------------------------------- spawn/delete
 def part_spawn(session, cycles, judge_memory=True):
     import rospy
+    from ..description.namespaces import with_robot_namespace
     from gazebo_msgs import msg as gmsg, srv as gsrv
     spawn = session.service('/gazebo/spawn_urdf_model', gsrv.SpawnModel)
     delete = session.service('/gazebo/delete_model', gsrv.DeleteModel)
-    xml = rospy.get_param('/robot_description')
+    # the robot's description with its plugins in the second robot's namespace
+    xml = with_robot_namespace(rospy.get_param('/robot_description'), '/' + SOAK_MODEL)
     pose = gmsg.ModelState().pose
     pose.position.x, pose.position.z, pose.orientation.w = 2.0, 0.14, 1.0
     pid = session.server_pid()

@@ -115,6 +115,7 @@ def robots_at_real_time(max_robots, seconds):
     from geometry_msgs.msg import Pose
     from controller_manager_msgs.srv import LoadController, SwitchController
     import rosparam
+    from ..description.namespaces import with_robot_namespace
     from ..resources import resource
     urdf = open(resource('urdf', 'gurdy.urdf')).read()
     config = rosparam.load_file(resource('config', 'gurdy_control.yaml'))[0][0]['gurdy']
@@ -134,7 +135,7 @@ def robots_at_real_time(max_robots, seconds):
                 pose = Pose()
                 pose.position.x, pose.position.y, pose.position.z = (n % 6) * 0.4, (n // 6) * 0.4, 0.18
                 pose.orientation.w = 1.0
-                r = spawn(ns, urdf, '/' + ns, pose, '')
+                r = spawn(ns, with_robot_namespace(urdf, '/' + ns), '/' + ns, pose, '')
                 if not r.success:
                     raise RuntimeError(r.status_message)
                 cm = '/%s/controller_manager/' % ns

@@ -219,10 +219,6 @@ class CameraModel:
                 for tag in DISTORTION_TAGS)
         return cls(**values)
 
-    def with_namespace(self, namespace):
-        """A copy under another robotNamespace (spawn_model -robot_namespace replaces it)."""
-        return replace(self, robot_namespace=namespace)
-
     # --------------------------------------------------------------------------- ROS names
     @property
     def encoding(self):

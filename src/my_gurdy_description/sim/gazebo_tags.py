@@ -12,6 +12,7 @@ one URDF reader); this module interprets its `<gazebo>` records:
 Everything else is kept in `other_plugins` / `extra` and reported in `warnings` (one message per
 kind of tag), never silently dropped.
 """
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
@@ -185,32 +186,34 @@ def _parse_model_level(g, model_name, tags, warnings):
             warnings.add(not_run_warning(plugin.filename))
 
 
-def _apply_namespace(tags, namespace):
-    """spawn_model -robot_namespace: every plugin's namespace becomes it (one robot file spawned
-    several times). gazebo_ros_api_plugin.cpp's walkChildAddRobotNamespace adds it only to the
-    plugins without a <robotNamespace>; here it replaces theirs too (the README says so)."""
-    if tags.control is not None:
-        tags.control.robot_namespace = namespace
-    for record in (tags.imus + tags.p3ds + tags.bumpers + tags.forces + tags.ft_sensors
-                   + tags.joint_state_publishers):
-        record.robot_namespace = namespace
-    tags.cameras = [c.with_namespace(namespace) for c in tags.cameras]
+def _add_robot_namespace(elements, namespace):
+    """spawn_model -robot_namespace as gazebo_ros_api_plugin.cpp's walkChildAddRobotNamespace
+    does it: every <plugin> (model level and inside sensors) that has no <robotNamespace> of its
+    own gets one with the spawn's namespace; a plugin's own is kept."""
+    def add(plugin):
+        if any(path == 'robotNamespace' for path, _ in plugin.params):
+            return plugin
+        return dataclasses.replace(plugin, params=plugin.params + (('robotNamespace', namespace),))
+    return [dataclasses.replace(
+        g, plugins=tuple(add(p) for p in g.plugins),
+        sensors=tuple(dataclasses.replace(s, plugins=tuple(add(p) for p in s.plugins))
+                      for s in g.sensors)) for g in elements]
 
 
 def parse_gazebo_tags(model, model_name, robot_namespace=None) -> GazeboTags:
     """Interpret every `<gazebo>` record of a description Model.
 
-    `robot_namespace` (spawn_model's -robot_namespace; None or '' = keep the URDF's) overrides
-    every plugin's `<robotNamespace>`, as Gazebo does.
+    `robot_namespace` (spawn_model's -robot_namespace; None or '' = none) is given to every
+    plugin without a `<robotNamespace>` of its own, as Gazebo does (_add_robot_namespace).
     """
     tags = GazeboTags()
     warnings = Warnings()
-    for g in model.gazebo:
+    elements = _add_robot_namespace(model.gazebo, robot_namespace) if robot_namespace \
+        else model.gazebo
+    for g in elements:
         if g.reference is not None:
             _parse_reference(g, model, tags, warnings, model_name)
         else:
             _parse_model_level(g, model_name, tags, warnings)
-    if robot_namespace:
-        _apply_namespace(tags, robot_namespace)
     tags.warnings = warnings.list()
     return tags

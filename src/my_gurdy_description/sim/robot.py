@@ -112,12 +112,12 @@ class Robot:
         self.name = name
         self.parsed = parsed
         self.gazebo = parsed.gazebo
-        if namespace:
-            self.namespace = namespace
-        elif parsed.gazebo.control is not None:
+        # the controller manager's namespace: gazebo_ros_control's (its own <robotNamespace>,
+        # else the spawn's, else the model name), or the spawn's for a robot without one
+        if parsed.gazebo.control is not None:
             self.namespace = parsed.gazebo.control.robot_namespace
         else:
-            self.namespace = name
+            self.namespace = namespace or name
         self.spawn_pose = check_pose(spawn_pose, world.params)
         self.warnings = list(parsed.warnings)
         self.body_id = None

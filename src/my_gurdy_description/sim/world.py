@@ -147,8 +147,8 @@ class World:
     def spawn(self, name, urdf_xml, namespace=None, pose=None, joint_positions=None,
               static=False) -> Robot:
         """Load a URDF as model `name` at pose (xyz, rpy or quaternion xyzw) with initial joint
-        positions; `namespace` overrides every plugin's robotNamespace (spawn_model
-        -robot_namespace); static: the root link is fixed in the world (SDF <static>).
+        positions; `namespace` (spawn_model -robot_namespace) is given to every plugin
+        without a robotNamespace of its own; static: the root link is fixed in the world (SDF <static>).
         GurdyError on a duplicate name or a bad URDF."""
         if not name:
             raise GurdyError('model name is empty')
