@@ -41,6 +41,10 @@ joints:
   # (the servo friction the course's URDF leaves out; 0 = the faithful model): it keeps the
   # course's hop upright with every move <= 0.5 s
   default_friction_share: 0.05
+  # s sim: how often the effective inertia behind an implicit damper/spring (a joint with
+  # <implicitSpringDamper>) is recomputed from the mass matrix (and after every state change);
+  # Gurdy's leg inertias change by 2x over their range, by < 1 % in 10 ms of a fast move
+  inertia_refresh: 0.01
 
 sdf_contact:
   # SDF models (spawn_sdf_model, world files) whose collisions give no <kp>/<kd>: Gazebo's ODE

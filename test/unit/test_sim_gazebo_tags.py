@@ -156,3 +156,23 @@ def test_robot_namespace_overrides_every_plugin_camera_included():
     tags = tags_of(xml, namespace='/other')
     assert tags.control.robot_namespace == '/other'
     assert tags.cameras[0].image_topic == '/other/camera/image_raw'
+
+
+def test_joint_dynamics_tags_are_applied_as_sdformat_reads_them():
+    tags = tags_of(robot('<gazebo reference="j"><implicitSpringDamper>yes</implicitSpringDamper>'
+                         '<springStiffness>2.5</springStiffness><springReference>0.3'
+                         '</springReference><provideFeedback>true</provideFeedback></gazebo>',
+                         '<gazebo reference="a"><implicitSpringDamper>true'
+                         '</implicitSpringDamper></gazebo>'))
+    j = tags.joint('j')
+    assert (j.implicit_spring_damper, j.spring_stiffness, j.spring_reference) == (True, 2.5, 0.3)
+    assert tags.joint('other').implicit_spring_damper is None
+    assert tags.warnings == [
+        '<gazebo reference="joint"><provideFeedback> is recorded but not applied',
+        '<gazebo reference><implicitSpringDamper> is recorded but not applied: a joint tag '
+        '(sdformat applies it in <gazebo reference="joint"> only)']
+    old = tags_of(robot('<gazebo reference="j"><cfmDamping>1</cfmDamping></gazebo>'))
+    assert old.joint('j').implicit_spring_damper is True
+    assert 'deprecated' in old.warnings[0]
+    with pytest.raises(GurdyError, match='springStiffness'):
+        tags_of(robot('<gazebo reference="j"><springStiffness>-1</springStiffness></gazebo>'))

@@ -140,8 +140,8 @@ class PropertyServices:
     def _apply_joint(model, joint, values):
         index, cid = model.joint_index[joint], model.client
         kwargs = {}
-        if 'damping' in values:
-            kwargs['jointDamping'] = values['damping']
+        if 'damping' in values:     # implicit or explicit, as the joint has it (joint_dynamics)
+            model.set_joint_damping(joint, values['damping'])
         if 'loStop' in values or 'hiStop' in values:
             data = model.joints.get(joint)
             kwargs['jointLowerLimit'] = values.get('loStop', data.lower if data else -math.inf)

@@ -3,7 +3,9 @@
 one URDF reader); this module interprets its `<gazebo>` records:
 
 * `<gazebo reference="link">` surface and link tags -> `LinkTags` (mu1, mu2, kp, kd, minDepth,
-  maxVel, fdir1, selfCollide, material, ...); `<gazebo reference="joint">` -> `joint_tags`.
+  maxVel, fdir1, selfCollide, material, ...); `<gazebo reference="joint">` -> `JointTags`
+  (implicitSpringDamper / cfmDamping, springStiffness, springReference: applied by
+  sim/joint_dynamics.py) and, every tag as written, `joint_tags`.
 * model-level plugins -> sim/gazebo_plugins.py (ros_control, IMU, p3d); sensors in
   `<gazebo reference>`: `<sensor type="camera">` -> `sensors.camera.CameraModel`, `<sensor
   type="imu">` with libgazebo_ros_imu_sensor.so -> an IMU plugin.
@@ -14,6 +16,7 @@ kind of tag), never silently dropped.
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
+from ..errors import GurdyError
 from ..sensors.camera import CameraModel
 from .gazebo_plugins import (CAMERA_PLUGIN, CONTROL_PLUGIN, IMU_PLUGIN, IMU_SENSOR_PLUGIN,
                              NESTED, P3D_PLUGIN, ControlPlugin, ImuPlugin, P3dPlugin, Warnings,
@@ -39,10 +42,22 @@ class LinkTags:
 
 
 @dataclass
+class JointTags:
+    """Gazebo tags of one joint that the physics applies (sim/joint_dynamics.py). sdformat's
+    parser_urdf.cc turns them into the SDF joint's <physics><ode><implicit_spring_damper> (from
+    <implicitSpringDamper>, or the deprecated <cfmDamping>) and <axis><dynamics>
+    <spring_stiffness> / <spring_reference>. None = not given (false, 0, 0)."""
+    implicit_spring_damper: Optional[bool] = None
+    spring_stiffness: Optional[float] = None
+    spring_reference: Optional[float] = None
+
+
+@dataclass
 class GazeboTags:
     """All `<gazebo>` content of one URDF, plus the warnings about what is not supported."""
     links: Dict[str, LinkTags] = field(default_factory=dict)
     joint_tags: Dict[str, Dict[str, str]] = field(default_factory=dict)
+    joints: Dict[str, JointTags] = field(default_factory=dict)
     control: Optional[ControlPlugin] = None
     imus: List[ImuPlugin] = field(default_factory=list)
     p3ds: List[P3dPlugin] = field(default_factory=list)
@@ -55,10 +70,15 @@ class GazeboTags:
         """The tags of link `name` (an empty record when it has none)."""
         return self.links.get(name) or LinkTags()
 
+    def joint(self, name) -> JointTags:
+        """The applied tags of joint `name` (an empty record when it has none)."""
+        return self.joints.get(name) or JointTags()
+
 
 # ------------------------------------------------------------------------------ link / joint tags
 _LINK_FLOATS = {'mu1': 'mu1', 'mu2': 'mu2', 'kp': 'kp', 'kd': 'kd', 'minDepth': 'min_depth',
                 'maxVel': 'max_vel'}
+_JOINT_ONLY = 'a joint tag (sdformat applies it in <gazebo reference="joint"> only)'
 # Recorded but with no pybullet equivalent: the reason goes into the warning.
 _LINK_IGNORED = {
     'minDepth': 'no pybullet equivalent (contact correction starts at zero depth)',
@@ -69,10 +89,9 @@ _LINK_IGNORED = {
     'dampingFactor': 'not applied',
     'kinematic': 'not applied',
     'provideFeedback': 'not applied',
-    'implicitSpringDamper': 'not applied',
+    'implicitSpringDamper': _JOINT_ONLY, 'cfmDamping': _JOINT_ONLY,
+    'springStiffness': _JOINT_ONLY, 'springReference': _JOINT_ONLY,
     'stopCfm': 'not applied', 'stopErp': 'not applied', 'fudgeFactor': 'not applied',
-    'cfmDamping': 'not applied', 'springStiffness': 'not applied',
-    'springReference': 'not applied',
 }
 
 
@@ -105,6 +124,26 @@ def _parse_link(tags, values, warnings, ref):
             warnings.add('<gazebo reference><%s> is not supported (ignored)' % tag)
 
 
+def _parse_joint(tags, values, warnings, ref):
+    for tag, value in values.items():
+        where = '<gazebo reference="%s"><%s>' % (ref, tag)
+        if tag in ('implicitSpringDamper', 'cfmDamping') and value is not NESTED:
+            # sdformat (parser_urdf.cc): cfmDamping is the deprecated name of
+            # implicitSpringDamper; "true", "yes" or "1" is true, any other text false
+            tags.implicit_spring_damper = value.strip().lower() in ('true', 'yes', '1')
+            if tag == 'cfmDamping':
+                warnings.add('<gazebo reference="joint"><cfmDamping> is deprecated: use '
+                             '<implicitSpringDamper> (applied the same)')
+        elif tag == 'springStiffness' and value is not NESTED:
+            tags.spring_stiffness = number(value, where)
+            if tags.spring_stiffness < 0:
+                raise GurdyError('%s: must be >= 0, got %g' % (where, tags.spring_stiffness))
+        elif tag == 'springReference' and value is not NESTED:
+            tags.spring_reference = number(value, where)
+        else:
+            warnings.add('<gazebo reference="joint"><%s> is recorded but not applied' % tag)
+
+
 def _parse_sensor(sensor, link, tags, warnings):
     filename = sensor.plugins[0].filename if sensor.plugins else ''
     if sensor.type == 'camera' and filename in ('', CAMERA_PLUGIN):
@@ -131,8 +170,7 @@ def _parse_reference(g, model, tags, warnings):
     elif ref in model.joints:
         tags.joint_tags.setdefault(ref, {}).update(
             {k: v for k, v in values.items() if v is not NESTED})
-        for tag in values:
-            warnings.add('<gazebo reference="joint"><%s> is recorded but not applied' % tag)
+        _parse_joint(tags.joints.setdefault(ref, JointTags()), values, warnings, ref)
     else:
         warnings.add('<gazebo reference="%s">: no link or joint of that name (ignored)' % ref)
 

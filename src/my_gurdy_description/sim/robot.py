@@ -7,8 +7,7 @@ the world frame, as Gazebo reports it. pybullet's base frame is the root link's 
 base_link gets from the loader, the two coincide and no conversion runs).
 
 Actuation: sim/pybullet_hw.py (gazebo_ros_control's DefaultRobotHWSim limits).
-Every non-fixed joint's default pybullet velocity motor is replaced by one with target 0 and max
-force = the URDF <dynamics friction> (0 when absent): Coulomb joint friction, as ODE does it.
+Joint damping, springs and Coulomb friction as ODE applies them: sim/joint_dynamics.py.
 """
 import logging
 import math
@@ -17,6 +16,7 @@ import pybullet as p
 
 from .. import sim_math
 from ..errors import GurdyError
+from .joint_dynamics import JointDynamics
 from .pybullet_hw import PybulletHW
 from .urdf_loader import check_total_mass, written
 
@@ -104,6 +104,8 @@ class Robot:
     warnings, static (the root link fixed in the world, as an SDF <static> model).
     """
 
+    dynamics = None          # JointDynamics, made by the first load
+
     def __init__(self, world, name, parsed, spawn_pose, spawn_joints, namespace=None,
                  static=False):
         self.world = world
@@ -177,21 +179,17 @@ class Robot:
             self.hw.bind()
 
     def _configure_joints(self):
-        cid, body = self.client, self.body_id
-        idx = [self.joint_index[j] for j in self.moving_joints]
-        share = float(self.world.params['joints']['default_friction_share'])
-        limits = {j.name: j.effort_limit for j in self.parsed.joints}
-        friction = [self.parsed.joint_dynamics[j][1] if j in self.parsed.joint_dynamics
-                    else share * limits.get(j, 0.0) if math.isfinite(limits.get(j, 0.0)) else 0.0
-                    for j in self.moving_joints]
-        if idx:
-            p.setJointMotorControlArray(body, idx, p.VELOCITY_CONTROL,
-                                        targetVelocities=[0.0] * len(idx), forces=friction,
-                                        physicsClientId=cid)
-        for j in self.moving_joints:
-            damping = self.parsed.joint_dynamics.get(j, (0.0, 0.0))[0]
-            p.changeDynamics(body, self.joint_index[j], jointDamping=damping,
-                             physicsClientId=cid)
+        """Joint damping, springs and friction (sim/joint_dynamics.py), after every load."""
+        if getattr(self, 'dynamics', None) is None:
+            self.dynamics = JointDynamics(self)
+        self.dynamics.configure()
+
+    def set_joint_damping(self, joint, damping):
+        """A joint's viscous damping from now on (gazebo set_joint_properties), implicit where
+        the joint has <implicitSpringDamper>, explicit otherwise (as ODE)."""
+        if joint not in self.joint_index:
+            raise GurdyError("model '%s' has no joint '%s'" % (self.name, joint))
+        self.dynamics.set_damping(joint, damping)
 
     def _configure_surfaces(self, params):
         """Per link: friction (ODE's min() under pybullet's product), kp/kd, restitution; no
@@ -394,3 +392,5 @@ class Robot:
                               0.0, physicsClientId=self.client)
         self.hw.reset()
         self.hw.read()
+        if self.dynamics is not None:
+            self.dynamics.stale()

@@ -59,6 +59,7 @@ class World:
         self.steps = 0
         self.time_base = (0.0, 0)        # (time, steps) at the last time-step change
         self._listeners = []
+        self._dynamics = []              # JointDynamics run before each step (joint_dynamics.py)
         self._setup()
         if ground:
             self.add_ground()
@@ -104,6 +105,8 @@ class World:
         self._listeners.append(fn)
 
     def _emit(self, event, robot=None):
+        if event in ('spawn', 'delete', 'reset_simulation'):
+            self.dynamics_changed()
         for fn in list(self._listeners):
             fn(event, robot)
 
@@ -166,11 +169,20 @@ class World:
 
     def state_set(self, robot):
         """Robot's setters call this after changing its state."""
+        if robot.dynamics is not None:
+            robot.dynamics.stale()
         self._emit('set_state', robot)
 
     def state_restored(self, robot):
         """The guard calls this after putting a non-finite robot back (sim/guard.py)."""
+        if robot.dynamics is not None:
+            robot.dynamics.stale()
         self._emit('restore', robot)
+
+    def dynamics_changed(self):
+        """Re-list the models whose joint dynamics run before each step."""
+        self._dynamics = [m.dynamics for m in self.models.values()
+                          if m.dynamics is not None and m.dynamics.active]
 
     def model(self, name) -> Robot:
         try:
@@ -188,7 +200,12 @@ class World:
 
     # -------------------------------------------------------------------------------- time
     def step(self):
-        """One physics step."""
+        """One physics step (after the joint springs and implicit dampers of the models that
+        have them: sim/joint_dynamics.py)."""
+        if self._dynamics:
+            steps = self.steps
+            for dynamics in self._dynamics:
+                dynamics.before_step(steps)
         p.stepSimulation(physicsClientId=self.client)
         self.steps += 1
 
