@@ -203,3 +203,114 @@ def test_the_guard_restores_a_controlled_model_from_its_joint_read(world):
     assert sim.guard.restores == 1 and finite(robot)
     sim.step(5)
     assert all(math.isfinite(v) for velocities in seen for v in velocities)
+
+
+# ------------------------------------------------------------ unphysical while finite, restores
+BOX = ('<robot name="box"><link name="box"><inertial><mass value="1"/><inertia ixx="0.01" '
+       'iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial><collision><geometry>'
+       '<box size="0.2 0.2 0.2"/></geometry></collision></link></robot>')
+
+
+def test_explicit_damping_beyond_its_bound_is_caught_at_the_step_with_its_cause(caplog):
+    from test_sim_joint_dynamics import user_gurdy
+    from my_gurdy_description.sim.rig import GurdyRig
+    rig = GurdyRig(urdf_xml=user_gurdy(False))       # damping 0.2, no <implicitSpringDamper>
+    try:
+        robot, cid = rig.robot, rig.world.client
+        idx = list(robot.joint_index.values())
+        rig.command({j: -1.55 if j.startswith('head_') else -2.45 for j in rig.controllers})
+        fastest = 0.0
+        with caplog.at_level(logging.ERROR):
+            for _ in range(400):
+                rig.sim.step(1)
+                fastest = max([fastest] + [abs(s[1]) for s in p.getJointStates(
+                    robot.body_id, idx, physicsClientId=cid)])
+        assert rig.sim.guard.restores >= 1 and fastest <= 100.0     # never seen beyond it
+        line = next(r.getMessage() for r in caplog.records if 'unphysical' in r.getMessage())
+        assert line.startswith("model 'gurdy': unphysical joint speed at t = ")
+        assert "explicit damping 0.2 is beyond its stable bound at this step" in line
+        assert '<implicitSpringDamper>true</implicitSpringDamper>' in line
+    finally:
+        rig.close()
+
+
+def test_a_base_too_fast_or_too_far_is_restored(world, caplog):
+    sim = Simulation(world)
+    box = world.spawn('box', BOX, pose=((0, 0, 0.1), (0, 0, 0)))
+    other = world.spawn('other', BOX, pose=((0, 1.0, 0.1), (0, 0, 0)))
+    sim.add_robot(box)
+    sim.step(SNAPSHOT_EVERY + 1)
+    kept = box.base_pose()[0]
+    with caplog.at_level(logging.ERROR):
+        p.applyExternalForce(box.body_id, -1, (3e4, 0, 0), (0, 0, 0.1), p.WORLD_FRAME,
+                             physicsClientId=world.client)           # 30 m/s in one step
+        sim.step(1)
+        assert sim.guard.restores == 1 and box.base_pose()[0] == pytest.approx(kept, abs=1e-6)
+        # moved 11 m behind the World's back (no service): travel, found at the next snapshot
+        p.resetBasePositionAndOrientation(other.body_id, (11.0, 1.0, 0.1), (0, 0, 0, 1),
+                                          physicsClientId=world.client)
+        sim.step(SNAPSHOT_EVERY)
+    assert sim.guard.restores == 2 and other.base_pose()[0][0] < 1.0
+    text = caplog.text
+    assert "model 'box': unphysical base speed at t = 0.052 s (box (29.99 m/s > 20 m/s)); " \
+        "restored to its state at t = 0.050 s" in text
+    assert "model 'other': unphysical travel at t = 0.100 s (box (11 m in 0.1 s > 10 m in " \
+        "0.1 s))" in text
+
+
+def test_a_state_a_service_sets_is_kept_even_beyond_the_bounds(world):
+    sim = Simulation(world)
+    box = world.spawn('box', BOX, pose=((0, 0, 0.1), (0, 0, 0)))
+    sim.add_robot(box)
+    sim.step(10)
+    box.set_base_state((0.0, 0.0, 30.0), (0, 0, 0), (40.0, 0.0, 0.0), (0, 0, 0))
+    sim.step(3 * SNAPSHOT_EVERY)
+    box.set_base_pose((50.0, 0.0, 0.1), (0, 0, 0))       # a teleport is no travel
+    sim.step(3 * SNAPSHOT_EVERY)
+    assert sim.guard.restores == 0 and box.base_pose()[0][0] > 49.0
+
+
+def test_a_restore_leaves_the_other_models_as_they_would_have_been():
+    """A box driven to NaN (as /gazebo/apply_body_wrench with an overflowing reference point
+    does): restored; two robots beside it run exactly as in a world without the fault."""
+    def run(fault):
+        world = World()
+        try:
+            sim = Simulation(world)
+            robots = [spawn(world, 'a'), spawn(world, 'b', x=1.0)]
+            box = world.spawn('box', BOX, pose=((0, 1.0, 0.1), (0, 0, 0)))
+            for model in robots + [box]:
+                sim.add_robot(model)
+            sim.step(120)
+            if fault:
+                p.applyExternalForce(box.body_id, -1, (1e308, 1e308, 1e308), (1e300, 0, 0),
+                                     p.WORLD_FRAME, physicsClientId=world.client)
+            track = []
+            for _ in range(400):
+                sim.step(1)
+                track.append([r.base_pose()[0] for r in robots] + [box.base_pose()[0]])
+            return track, sim.guard.restores
+        finally:
+            world.close()
+    clean, none = run(False)
+    faulty, restores = run(True)
+    assert none == 0 and restores == 1
+    assert [t[:2] for t in faulty] == [t[:2] for t in clean]      # bit for bit
+    assert faulty[-1][2] == pytest.approx(clean[-1][2], abs=1e-3)  # the box back, at rest
+    assert min(t[0][2] for t in faulty) > 0.05                     # and nobody fell through
+
+
+def test_a_reset_starts_the_report_throttle_afresh(world, caplog):
+    sim = Simulation(world)
+    robot = spawn(world)
+    sim.add_robot(robot)
+    with caplog.at_level(logging.ERROR):
+        sim.step(1500)
+        blow_up(robot)
+        sim.step(1)                       # reported at t = 1.501 s
+        world.reset_simulation()          # time back to 0
+        sim.step(200)
+        blow_up(robot)
+        sim.step(1)                       # t = 0.201 s: reported too
+    lines = [r.getMessage() for r in caplog.records if 'non-finite' in r.getMessage()]
+    assert len(lines) == 2 and 't = 0.201 s' in lines[1]

@@ -199,17 +199,19 @@ def _saturate(J, start, stop):
 
 def read_states(J, start, states, n):
     """Positions and velocities of pybullet.getJointStates' first n entries into columns
-    start..start+n-1; returns their sum (finite when every value is). Plain Python: numba's
-    typing of the nested tuples cost more (4.8 against 3.6 us for six joints)."""
+    start..start+n-1; returns the sum of the squared velocities, NaN when any value is not
+    finite (the stepping loop's guard tests it: sim/guard.py). Plain Python: numba's typing of
+    the nested tuples cost more (4.8 against 3.6 us for six joints)."""
     pos, vel = J[J_POS], J[J_VEL]
-    total = 0.0
+    total, squares = 0.0, 0.0
     for m in range(n):
         s = states[m]
         x, v = s[0], s[1]
         pos[start + m] = x
         vel[start + m] = v
-        total += x + v
-    return total
+        total += x
+        squares += v * v
+    return squares + 0.0 * total      # 0 * inf and 0 * NaN are NaN
 
 
 class _Kernels:

@@ -21,6 +21,7 @@ import pybullet as p
 
 from ..control import bank
 from ..control.hardware import JointData, RobotHW
+from .guard import MIN_JOINT_SPEED, joint_speed_bound
 from .handles import SensorReader
 
 
@@ -78,6 +79,11 @@ class PybulletHW(RobotHW):
         self._prev_pos_cmd = {j.name: None for j in self._position}
         self.sensors = SensorReader(robot, self)
         self.bind()
+        # the guard's bounds (sim/guard.py), URDF joint order as robot.moving_joints, and the
+        # square of the smallest one, which read() tests the sum of squared speeds against
+        by_name = {j.name: joint_speed_bound(j.velocity_limit) for j in order}
+        self.speed_bounds = [by_name.get(name, MIN_JOINT_SPEED) for name in robot.moving_joints]
+        self._speed_bound2 = min(self.speed_bounds, default=MIN_JOINT_SPEED) ** 2
 
     def bind(self):
         """(Re)read the pybullet body id and joint indices (after a world rebuild)."""
@@ -109,20 +115,21 @@ class PybulletHW(RobotHW):
     def read(self):
         """Every non-fixed joint's position (unwrapped: pybullet's raw joint coordinate) and
         velocity, with one getJointStates call; then the active sensor handles. Returns whether
-        every value read is finite (None for a robot without moving joints)."""
+        every value read is finite and the joints slower than the guard's smallest bound (the
+        sum of their squared speeds below its square; None for a robot without moving joints)."""
         self.sensors.read()
         if not self._all_idx:
             return None
         states = p.getJointStates(self._body, self._all_idx, physicsClientId=self._cid)
         cols = self.bank_columns
         n = cols.stop - cols.start
-        total = bank.read_states(self.bank.J, cols.start, states, n)
+        squares = bank.read_states(self.bank.J, cols.start, states, n)
         if self._plain:
             for j, s in zip(self._plain, states[n:]):
                 j.position = s[0]
                 j.velocity = s[1]
-                total += s[0] + s[1]
-        return total - total == 0.0       # inf - inf and NaN - NaN are NaN
+                squares += s[1] * s[1] + 0.0 * s[0]
+        return squares <= self._speed_bound2          # False for NaN too
 
     def write(self, saturated=False):
         """Apply every actuated joint's command for the next physics step (`saturated`: the

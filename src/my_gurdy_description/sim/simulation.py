@@ -6,8 +6,8 @@ One `step()` is (as gazebo_ros_control's Update for every robot, then the physic
                           ran, in one vectorised update (control/bank.py)
     world.bank.saturate_all(); for every robot: hw.write()  (every step: efforts apply for one
                           physics step, as ODE forces)
-then one physics step, the non-finite state guard (sim/guard.py: a model whose state turned
-NaN/inf is put back to its last finite state), then every due sensor hook: fn(time, reading)
+then one physics step, the state guard (sim/guard.py: a model whose state turned NaN/inf or
+unphysical is put back to its last good state), then every due sensor hook: fn(time, reading)
 with the state after the step, stamped with the new time.
 
 The hw.read() of a robot whose control is due at the next step happens right after the physics
@@ -71,7 +71,8 @@ class Simulation:
         self._sensors = []
         world.subscribe(self._on_world_event)
         self.guard = FiniteGuard(world)
-        self._tested = set()        # robots found finite by the read after a step (reused)
+        self._tested = set()        # robots found plausible by the read after a step (reused)
+        self._suspects = set()      # ... and those found not so (sim/guard.py examines them)
 
     # ------------------------------------------------------------------------ registration
     def add_robot(self, robot):
@@ -144,7 +145,7 @@ class Simulation:
         t0, k0 = world.time_base
         bank = world.bank
         guard_check = self.guard.check
-        tested = self._tested
+        tested, suspects = self._tested, self._suspects
         for _ in range(n):
             k = world.steps
             t = t0 + (k - k0) * dt
@@ -175,13 +176,17 @@ class Simulation:
             # guard's test of them (a non-finite value anywhere reaches every joint velocity).
             k += 1
             tested.clear()
+            if suspects:
+                suspects.clear()
             for entry in entries:
                 if entry.next_due <= k:
-                    finite = entry.hw.read()
-                    if finite:
+                    plausible = entry.hw.read()
+                    if plausible:
                         entry.fresh = True
                         tested.add(entry.robot.name)
-            guard_check(tested)
+                    elif plausible is not None:
+                        suspects.add(entry.robot.name)
+            guard_check(tested, suspects)
             if self._sensors:
                 for hook in self._sensors:
                     if k >= hook.next_step:
