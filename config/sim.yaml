@@ -41,10 +41,11 @@ joints:
   # (the servo friction the course's URDF leaves out; 0 = the faithful model): it keeps the
   # course's hop upright with every move <= 0.5 s
   default_friction_share: 0.05
-  # s sim: how often the effective inertia behind an implicit damper/spring (a joint with
-  # <implicitSpringDamper>) is recomputed from the mass matrix (and after every state change);
-  # Gurdy's leg inertias change by 2x over their range, by < 1 % in 10 ms of a fast move
-  inertia_refresh: 0.01
+  # rad (m): the effective inertia behind an implicit damper/spring (a joint with
+  # <implicitSpringDamper>) is recomputed from the mass matrix once a joint of the model moved
+  # this far since the last time (and after every state change): Gurdy's leg inertias change by
+  # 2x over their range, by up to 42 % in 10 ms of its fastest moves, by <= 14 % within 0.1 rad
+  inertia_refresh_travel: 0.05
 
 sdf_contact:
   # SDF models (spawn_sdf_model, world files) whose collisions give no <kp>/<kd>: Gazebo's ODE

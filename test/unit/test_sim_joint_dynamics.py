@@ -1,13 +1,12 @@
 """Joint damping, springs and friction as Gazebo's ODE applies them (sim/joint_dynamics.py),
 against closed forms: a pendulum's damped decay, a joint spring's period, Coulomb stiction."""
 import math
-import re
 
 import numpy as np
 import pybullet as p
 import pytest
 
-from my_gurdy_description.sim.rig import GurdyRig, gurdy_urdf_text
+from my_gurdy_description.sim.rig import GurdyRig, gurdy_urdf_text, with_joint_dynamics
 from my_gurdy_description.sim.world import World
 
 G = 9.8
@@ -143,13 +142,7 @@ def test_set_joint_damping_takes_the_joints_way():
 
 def user_gurdy(implicit):
     """Gurdy as a user's package has it: damping 0.2, friction 0.01 on every moving joint."""
-    xml = re.sub(r'(<joint name="\w+" type="revolute">)',
-                 r'\1<dynamics damping="0.2" friction="0.01"/>', gurdy_urdf_text())
-    if implicit:
-        names = re.findall(r'<joint name="(\w+)" type="revolute">', xml)
-        xml = xml.replace('</robot>', ''.join(
-            '<gazebo reference="%s">%s</gazebo>' % (n, IMPLICIT) for n in names) + '</robot>')
-    return xml
+    return with_joint_dynamics(gurdy_urdf_text(), 0.2, 0.01, implicit)
 
 
 def test_gurdy_with_implicit_leg_damping_holds_a_crouch_after_a_reset():

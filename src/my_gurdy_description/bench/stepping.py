@@ -2,7 +2,7 @@
 and the loop with N robots in one world.
 
     python3 -m my_gurdy_description.bench.stepping [--steps N] [--repeat R] [--scale]
-        [--robots 1,2,4,8,16,32] [--plot build/artifacts/bench_scale.png]
+        [--robots 1,2,4,8,16,32] [--plot build/artifacts/bench_scale.png] [--implicit-damping B]
 
 All in one run and from the same physical state (Gurdy standing, settled, restored with
 pybullet.saveState/restoreState before each timing):
@@ -22,6 +22,10 @@ timing thread, which other processes' load does not stretch) and loop/replay. Th
 are timed in turns (raw, replay, loop, raw, ...) and the best of `repeat` turns counts, so a
 neighbour's load hits them alike.
 
+--implicit-damping B: the same for Gurdy with damping B and friction 0.01 N m in every joint and
+<implicitSpringDamper> (sim/joint_dynamics.py: a motor write per step, the effective inertias every
+10 ms), against the plain Gurdy's loop / raw.
+
 --scale: N Gurdys in one World, each with the controller manager the server runs (the 7
 controllers of config/gurdy_control.yaml), stepped by one Simulation: aggregate robot-sim-seconds
 per wall second, as a share of raw single-robot stepping timed in turns with it; also raw
@@ -36,7 +40,7 @@ import time
 import pybullet as p
 
 from ..sim.guard import SNAPSHOT_EVERY
-from ..sim.rig import GurdyRig
+from ..sim.rig import GurdyRig, gurdy_urdf_text, with_joint_dynamics
 
 
 def _stepping(cid, state, steps):
@@ -64,10 +68,10 @@ def _turns(fns, repeat, cpu=None):
     return best
 
 
-def measure(steps=20000, repeat=3, settle=1.0):
+def measure(steps=20000, repeat=3, settle=1.0, urdf_xml=None):
     """{'raw', 'replay', 'loop': steps per wall s; 'raw_cpu', 'loop_cpu': steps per CPU s of
     this thread; 'time_step': dt}."""
-    rig = GurdyRig()
+    rig = GurdyRig(urdf_xml=urdf_xml)
     try:
         rig.run(settle)
         cid, body, dt = rig.world.client, rig.robot.body_id, rig.world.time_step
@@ -271,6 +275,9 @@ def main(argv=None):
     parser.add_argument('--scale', action='store_true', help='also N robots in one world')
     parser.add_argument('--robots', default='1,2,4,8,16,32', help='robot counts for --scale')
     parser.add_argument('--plot', default=None, help='--scale figure (PNG)')
+    parser.add_argument('--implicit-damping', type=float, default=None, metavar='B',
+                        help='also Gurdy with damping B and friction 0.01 in every joint, '
+                             'implicit (<implicitSpringDamper>): the loop with its dampers')
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
     if args.scale:
@@ -288,6 +295,11 @@ def main(argv=None):
     print('loop / replay = %.2f' % (r['loop'] / r['replay']))
     print('guard   %.2f us per robot and step = %.1f %% of a loop step'
           % (r['guard_us'], 100 * r['guard_share']))
+    if args.implicit_damping is not None:
+        xml = with_joint_dynamics(gurdy_urdf_text(), args.implicit_damping, 0.01)
+        d = measure(args.steps, args.repeat, urdf_xml=xml)
+        print('implicit damping %g: loop %.0f steps/s, loop / raw = %.2f (without: %.2f)'
+              % (args.implicit_damping, d['loop'], d['loop'] / d['raw'], r['loop'] / r['raw']))
     return 0
 
 

@@ -30,15 +30,16 @@ Here (pybullet):
   the step's forces (btMultiBodyJointMotor: target velocity = kp (q_target - q) / dt + v_free +
   kd (v_target - v_free)). With kd = 1 - 1 / D, kp = dt^2 k / (I D), D = 1 + dt b / I +
   dt^2 k / I, q_target = q_ref it is the v' above. I is the inertia the row sees, 1 / (M^-1)_jj
-  of the model's mass matrix M (floating base included), refreshed every
-  joints.inertia_refresh s of sim time and after any state change;
+  of the model's mass matrix M (floating base included), refreshed whenever a joint has moved
+  joints.inertia_refresh_travel since the last refresh (it depends on the configuration only)
+  and after any state change;
 * friction is the same motor's: alone, target 0 and max force = friction (as ODE). With implicit
   damping on the same joint (one pybullet motor per joint), the motor's target also carries the
   friction: v' = (w - dt F sign(w) / I) / D, w = v - dt k (q - q_ref) / I from the state before
   the step, and where friction can stop the joint within the step (|w| <= dt F / I) the motor
-  holds it with max force F, the spring then a torque (stiction, as ODE's friction row). This
-  takes one joint read and one motor write per step for such a model; the others write only
-  at the inertia refresh.
+  holds it with max force F, the spring then a torque (stiction, as ODE's friction row).
+  A model with implicit rows or springs costs one joint read per step, a motor write where
+  friction changed its mode, and the refreshes (bench.stepping --implicit-damping).
 
 A model with neither springs nor implicit damping costs nothing per step.
 """
@@ -117,8 +118,7 @@ class JointDynamics:
         # weak: robot -> dynamics -> robot would be a reference cycle (see sim/pybullet_hw.py)
         self.robot = robot = weakref.proxy(robot)
         self.table = joint_table(robot)
-        dt, refresh = robot.world.time_step, robot.world.params['joints']['inertia_refresh']
-        self._refresh_steps = max(1, int(round(float(refresh) / dt)))
+        self._travel = float(robot.world.params['joints']['inertia_refresh_travel'])
         self._arrange()
 
     def _arrange(self):
@@ -129,11 +129,12 @@ class JointDynamics:
         implicit = {d.name for d in self.implicit}
         self.springs = [d for d in self.table.values()
                         if d.stiffness > 0 and d.name not in implicit]
-        self.sliding = [d for d in self.implicit if d.friction > 0]
         self.active = bool(self.implicit or self.springs)
         self._dofs = {name: k for k, name in enumerate(robot.moving_joints)}
+        self._idx = [robot.joint_index[j] for j in robot.moving_joints]
         self.inertia = {}
-        self._next_refresh = 0
+        self._rows, self._slide_rows, self._modes = [], [], None
+        self._at = None             # joint positions of the last refresh (None: refresh now)
 
     def configure(self):
         """Apply the table to the loaded body: friction motors, explicit damping, implicit rows."""
@@ -147,7 +148,7 @@ class JointDynamics:
         for d in self.table.values():
             p.changeDynamics(body, d.index, jointDamping=0.0 if d.implicit_row else d.damping,
                              physicsClientId=cid)
-        self._next_refresh = 0
+        self._at = None
         if self.implicit:
             self.before_step(robot.world.steps)
 
@@ -160,71 +161,93 @@ class JointDynamics:
 
     def stale(self):
         """The state was set: the effective inertias are refreshed before the next step."""
-        self._next_refresh = 0
+        self._at = None
 
     # --------------------------------------------------------------------------- per step
     def before_step(self, steps):
-        if self.sliding or self.springs:
-            self._per_step(steps)
-        elif steps >= self._next_refresh:
-            self._refresh(steps, None)
-
-    def _states(self):
+        """Before each physics step: the joints read; the implicit rows refreshed when a joint
+        moved joints.inertia_refresh_travel since the last refresh (the inertias depend on the
+        configuration only), else rewritten where friction changed its mode; the springs."""
         robot = self.robot
-        idx = [robot.joint_index[j] for j in robot.moving_joints]
-        return p.getJointStates(robot.body_id, idx, physicsClientId=robot.client)
-
-    def _per_step(self, steps):
-        states = self._states()
+        states = p.getJointStates(robot.body_id, self._idx, physicsClientId=robot.client)
         if self.implicit:
-            if steps >= self._next_refresh:
-                self._refresh(steps, states)
-            elif self.sliding:
-                self._write_rows(states)
+            at = self._at
+            if at is None:
+                self._refresh(states)
+            else:
+                travel = self._travel
+                for s, a in zip(states, at):
+                    d = s[0] - a
+                    if d > travel or d < -travel:
+                        self._refresh(states)
+                        break
+                else:
+                    if self._slide_rows:
+                        self._write_rows(states)
         if self.springs:
             self._write_springs(states, self.springs)
 
-    def _refresh(self, steps, states):
-        """Effective inertias at the current configuration, then the rows."""
-        states = states if states is not None else self._states()
-        inertia = effective_inertias(self.robot, [s[0] for s in states])
-        for d in self.implicit:
-            self.inertia[d.name] = inertia[self._dofs[d.name]]
-        self._next_refresh = steps + self._refresh_steps
-        self._write_rows(states)
-
-    def _write_rows(self, states):
-        """The implicit rows' motors (see the module docstring)."""
+    def _states(self):
         robot = self.robot
-        dt = robot.world.time_step
-        gains_p, gains_v, targets_q, targets_v, forces = [], [], [], [], []
-        hold = []
-        for d in self.implicit:
-            inertia = self.inertia[d.name]
-            denominator = 1.0 + dt * d.damping / inertia + dt * dt * d.stiffness / inertia
+        return p.getJointStates(robot.body_id, self._idx, physicsClientId=robot.client)
+
+    def _refresh(self, states):
+        """Effective inertias at the current configuration, then each row's constants (see
+        the module docstring) and the rows."""
+        positions = [s[0] for s in states]
+        inertia = effective_inertias(self.robot, positions)
+        dt = self.robot.world.time_step
+        rows, slide_rows = [], []
+        for k, d in enumerate(self.implicit):
+            dof = self._dofs[d.name]
+            i = self.inertia[d.name] = inertia[dof]
+            denominator = 1.0 + dt * d.damping / i + dt * dt * d.stiffness / i
             kd = 1.0 - 1.0 / denominator
-            kp = dt * dt * d.stiffness / (inertia * denominator)
-            target_v, force = 0.0, IMPLICIT_MAX_FORCE
+            kp = dt * dt * d.stiffness / (i * denominator)
+            stop = dt * d.friction / i
+            rows.append((d, kp, kd, stop / (denominator * kd)))
             if d.friction > 0:
-                q, v = states[self._dofs[d.name]][:2]
-                w = v - dt * d.stiffness * (q - d.reference) / inertia
-                stop = dt * d.friction / inertia
-                if abs(w) <= stop:          # friction holds the joint in this step
-                    kp, kd, force = 0.0, 1.0, d.friction
-                    hold.append(d)
+                slide_rows.append((k, dof, d.reference, dt * d.stiffness / i, stop))
+        self._rows, self._slide_rows, self._at = rows, slide_rows, positions
+        self._write_rows(states, True)
+
+    def _write_rows(self, states, changed=False):
+        """The implicit rows' motors (see the module docstring); written when a joint's
+        friction changed from holding to sliding or its direction (or after a refresh).
+        Modes: 0 friction holds, +-1 sliding that way, 2 no friction."""
+        modes = self._modes
+        if changed or modes is None:
+            modes = self._modes = [2] * len(self._rows)
+            changed = True
+        hold = None
+        for k, dof, reference, spring, stop in self._slide_rows:
+            s = states[dof]
+            w = s[1] - spring * (s[0] - reference)
+            mode = 1 if w > stop else -1 if w < -stop else 0
+            if mode != modes[k]:
+                modes[k] = mode
+                changed = True
+            if mode == 0 and spring:
+                hold = (hold or []) + [self._rows[k][0]]
+        if changed:
+            gains_p, gains_v, targets_v, forces = [], [], [], []
+            for (d, kp, kd, slide), mode in zip(self._rows, modes):
+                if mode == 0:           # friction holds the joint in this step
+                    kp, kd, target, force = 0.0, 1.0, 0.0, d.friction
                 else:
-                    target_v = -math.copysign(stop, w) / (denominator * kd)
-            gains_p.append(kp)
-            gains_v.append(kd)
-            targets_q.append(d.reference)
-            targets_v.append(target_v)
-            forces.append(force)
-        p.setJointMotorControlArray(
-            robot.body_id, [d.index for d in self.implicit], p.POSITION_CONTROL,
-            targetPositions=targets_q, targetVelocities=targets_v, positionGains=gains_p,
-            velocityGains=gains_v, forces=forces, physicsClientId=robot.client)
+                    target, force = (0.0 if mode == 2 else -mode * slide), IMPLICIT_MAX_FORCE
+                gains_p.append(kp)
+                gains_v.append(kd)
+                targets_v.append(target)
+                forces.append(force)
+            robot = self.robot
+            p.setJointMotorControlArray(
+                robot.body_id, [d.index for d in self.implicit], p.POSITION_CONTROL,
+                targetPositions=[d.reference for d in self.implicit], targetVelocities=targets_v,
+                positionGains=gains_p, velocityGains=gains_v, forces=forces,
+                physicsClientId=robot.client)
         if hold:
-            self._write_springs(states, [d for d in hold if d.stiffness > 0])
+            self._write_springs(states, hold)
 
     def _write_springs(self, states, joints):
         """Spring torques from the state at the start of the step (ODE's explicit rule)."""

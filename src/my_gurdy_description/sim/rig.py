@@ -56,6 +56,24 @@ def with_joint_friction(urdf_xml, friction=SERVO_FRICTION):
     return ET.tostring(robot, encoding='unicode')
 
 
+def with_joint_dynamics(urdf_xml, damping, friction=0.0, implicit=True):
+    """The URDF with `<dynamics damping friction>` on every revolute/continuous joint (replacing
+    its own) and, with `implicit`, `<implicitSpringDamper>true` in a `<gazebo reference>` for
+    each: a user's robot package as written for Gazebo (sim/joint_dynamics.py)."""
+    robot = ET.fromstring(urdf_xml)
+    for joint in robot.findall('joint'):
+        if joint.get('type') not in ('revolute', 'continuous'):
+            continue
+        for old in joint.findall('dynamics'):
+            joint.remove(old)
+        ET.SubElement(joint, 'dynamics', damping=repr(float(damping)),
+                      friction=repr(float(friction)))
+        if implicit:
+            gazebo = ET.SubElement(robot, 'gazebo', reference=joint.get('name'))
+            ET.SubElement(gazebo, 'implicitSpringDamper').text = 'true'
+    return ET.tostring(robot, encoding='unicode')
+
+
 class GurdyRig:
     """World + Simulation + Gurdy + the course's position controllers (+ a tilt sampler)."""
 
