@@ -166,3 +166,16 @@ def test_gurdy_with_implicit_leg_damping_holds_a_crouch_after_a_reset():
         assert max(abs(e) for e in rig.errors(crouch).values()) < 0.2
     finally:
         rig.close()
+
+
+def test_a_model_without_springs_or_implicit_dampers_adds_nothing_to_the_step():
+    world = World()
+    try:
+        world.spawn('plain', with_joint_dynamics(gurdy_urdf_text(), 0.2, 0.01, implicit=False))
+        assert world._dynamics == []
+        world.spawn('flagged', user_gurdy(True), pose=((1, 0, 0.2), (0, 0, 0)))
+        assert [d.robot.name for d in world._dynamics] == ['flagged']
+        world.delete('flagged')
+        assert world._dynamics == []
+    finally:
+        world.close()

@@ -314,3 +314,21 @@ def test_a_reset_starts_the_report_throttle_afresh(world, caplog):
         sim.step(1)                       # t = 0.201 s: reported too
     lines = [r.getMessage() for r in caplog.records if 'non-finite' in r.getMessage()]
     assert len(lines) == 2 and 't = 0.201 s' in lines[1]
+
+
+def test_a_controlled_models_base_is_tested_at_the_next_kept_state(world, caplog):
+    """A model whose joints the loop reads every step has its base tested every SNAPSHOT_EVERY
+    steps: restored to the same kept state as a test at every step would have."""
+    sim = Simulation(world)
+    robot = spawn(world)
+    sim.add_control(robot, lambda t, period: None)
+    sim.step(SNAPSHOT_EVERY * 3)                 # a kept state, at t = 0.150 s
+    kept = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=world.client)
+    p.resetBaseVelocity(robot.body_id, (0, 0, 25.0), (0, 0, 0), physicsClientId=world.client)
+    with caplog.at_level(logging.ERROR):
+        sim.step(SNAPSHOT_EVERY - 1)
+        assert sim.guard.restores == 0
+        sim.step(1)
+    assert sim.guard.restores == 1 and "unphysical base speed at t = 0.200 s" in caplog.text
+    pos = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=world.client)[0]
+    assert pos == pytest.approx(kept[0], abs=1e-9)
