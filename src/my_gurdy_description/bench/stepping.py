@@ -14,9 +14,9 @@ pybullet.saveState/restoreState before each timing):
           without any Python of its own (the most such a loop could reach)
   loop    Simulation.step(): read -> 6 effort_controllers/JointPositionController (course PID)
           -> saturation/gating -> write -> step
-  guard   the loop's non-finite state guard (sim/guard.py) alone: its per-step test plus its
-          state keeping (every SNAPSHOT_EVERY steps), per robot and step, and as a share of a
-          loop step
+  guard   the loop's state guard (sim/guard.py: non-finite and unphysical states) alone: its
+          per-step test plus its state keeping (every SNAPSHOT_EVERY steps), per robot and step,
+          and as a share of a loop step
 Prints steps/s, sim seconds per wall second and the ratios loop/raw (also in CPU time of the
 timing thread, which other processes' load does not stretch) and loop/replay. The three
 are timed in turns (raw, replay, loop, raw, ...) and the best of `repeat` turns counts, so a

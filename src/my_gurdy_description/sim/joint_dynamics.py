@@ -126,7 +126,7 @@ class JointDynamics:
         # joints a velocity interface drives keep that motor (sim/pybullet_hw.py writes it)
         driven = {j.name for j in robot.parsed.joints if j.interface == 'velocity'}
         self.implicit = [d for d in self.table.values() if d.implicit_row and d.name not in driven]
-        implicit = {d.name for d in self.implicit}
+        self._implicit_names = implicit = {d.name for d in self.implicit}
         self.springs = [d for d in self.table.values()
                         if d.stiffness > 0 and d.name not in implicit]
         self.active = bool(self.implicit or self.springs)
@@ -140,13 +140,14 @@ class JointDynamics:
         """Apply the table to the loaded body: friction motors, explicit damping, implicit rows."""
         robot = self.robot
         cid, body = robot.client, robot.body_id
-        plain = [d for d in self.table.values() if d not in self.implicit]
+        implicit = self._implicit_names
+        plain = [d for d in self.table.values() if d.name not in implicit]
         if plain:
             p.setJointMotorControlArray(body, [d.index for d in plain], p.VELOCITY_CONTROL,
                                         targetVelocities=[0.0] * len(plain),
                                         forces=[d.friction for d in plain], physicsClientId=cid)
         for d in self.table.values():
-            p.changeDynamics(body, d.index, jointDamping=0.0 if d.implicit_row else d.damping,
+            p.changeDynamics(body, d.index, jointDamping=0.0 if d.name in implicit else d.damping,
                              physicsClientId=cid)
         self._at = None
         if self.implicit:
@@ -263,7 +264,8 @@ class JointDynamics:
         """(joint, dt b / I) of every joint whose explicit damping diverges at this step
         (dt b / I > 2, I its effective inertia now), the worst first."""
         robot = self.robot
-        explicit = [d for d in self.table.values() if d.damping > 0 and not d.implicit_row]
+        explicit = [d for d in self.table.values()
+                    if d.damping > 0 and d.name not in self._implicit_names]
         if not explicit:
             return []
         inertia = effective_inertias(robot, [s[0] for s in self._states()])
