@@ -43,8 +43,9 @@ joints:
   default_friction_share: 0.05
   # rad (m): the effective inertia behind an implicit damper/spring (a joint with
   # <implicitSpringDamper>) is recomputed from the mass matrix once a joint of the model moved
-  # this far since the last time (and after every state change): Gurdy's leg inertias change by
-  # 2x over their range, by up to 42 % in 10 ms of its fastest moves, by <= 14 % within 0.1 rad
+  # this far since the last time (and after every state change; it depends on the configuration
+  # only): Gurdy's leg inertias span 1.8e-5 .. 7.7e-5 kg m^2 and change by <= 6 % within 0.05 rad
+  # (python3 -m my_gurdy_description.sim.joint_dynamics)
   inertia_refresh_travel: 0.05
 
 sdf_contact:

@@ -272,3 +272,47 @@ class JointDynamics:
         dt = robot.world.time_step
         ratios = [(d.name, dt * d.damping / inertia[self._dofs[d.name]]) for d in explicit]
         return sorted((r for r in ratios if r[1] > 2.0), key=lambda r: -r[1])
+
+
+def main(argv=None):
+    """Print the range of Gurdy's effective joint inertias over seeded random configurations
+    within its joint limits, and their largest change within joints.inertia_refresh_travel of
+    joint travel along straight moves between them (the refresh rule above)."""
+    import argparse
+    import logging
+    import random
+
+    from .rig import GurdyRig
+    parser = argparse.ArgumentParser(description=main.__doc__)
+    parser.add_argument('--configurations', type=int, default=20)
+    parser.add_argument('--seed', type=int, default=0)
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.ERROR)
+    rig = GurdyRig()
+    try:
+        robot = rig.robot
+        limits = {j.name: (j.lower, j.upper) for j in robot.parsed.joints}
+        rng = random.Random(args.seed)
+        configurations = [[rng.uniform(*limits[j]) for j in robot.moving_joints]
+                          for _ in range(args.configurations)]
+        travel = float(robot.world.params['joints']['inertia_refresh_travel'])
+        seen, worst = [], 0.0
+        for a, b in zip(configurations, configurations[1:]):
+            steps = max(1, int(math.ceil(max(abs(x - y) for x, y in zip(a, b)) / travel)))
+            path = [effective_inertias(robot, [x + (y - x) * k / steps for x, y in zip(a, b)])
+                    for k in range(steps + 1)]
+            seen += path
+            for u, v in zip(path, path[1:]):
+                worst = max(worst, max(abs(y / x - 1.0) for x, y in zip(u, v)))
+        for k, name in enumerate(robot.moving_joints):
+            values = [i[k] for i in seen]
+            print('%-30s %.3g .. %.3g kg m^2' % (name, min(values), max(values)))
+        print('largest change within %g rad of travel: %.1f %%' % (travel, 100 * worst))
+    finally:
+        rig.close()
+    return 0
+
+
+if __name__ == '__main__':
+    import sys
+    sys.exit(main())
