@@ -219,13 +219,16 @@ def test_explicit_damping_beyond_its_bound_is_caught_at_the_step_with_its_cause(
         robot, cid = rig.robot, rig.world.client
         idx = list(robot.joint_index.values())
         rig.command({j: -1.55 if j.startswith('head_') else -2.45 for j in rig.controllers})
-        fastest = 0.0
+        run = longest = 0                # consecutive steps with a joint beyond 100 rad/s
         with caplog.at_level(logging.ERROR):
             for _ in range(400):
                 rig.sim.step(1)
-                fastest = max([fastest] + [abs(s[1]) for s in p.getJointStates(
-                    robot.body_id, idx, physicsClientId=cid)])
-        assert rig.sim.guard.restores >= 1 and fastest <= 100.0     # never seen beyond it
+                fast = any(abs(s[1]) > 100.0 for s in p.getJointStates(
+                    robot.body_id, idx, physicsClientId=cid))
+                run = run + 1 if fast else 0
+                longest = max(longest, run)
+        # restored at pybullet's clamp, or after JOINT_SPEED_PERSIST (10 steps) at the latest
+        assert rig.sim.guard.restores >= 1 and longest <= 10
         line = next(r.getMessage() for r in caplog.records if 'unphysical' in r.getMessage())
         assert line.startswith("model 'gurdy': unphysical joint speed at t = ")
         assert "explicit damping 0.2 is beyond its stable bound at this step" in line
@@ -332,3 +335,25 @@ def test_a_controlled_models_base_is_tested_at_the_next_kept_state(world, caplog
     assert sim.guard.restores == 1 and "unphysical base speed at t = 0.200 s" in caplog.text
     pos = p.getBasePositionAndOrientation(robot.body_id, physicsClientId=world.client)[0]
     assert pos == pytest.approx(kept[0], abs=1e-9)
+
+
+def test_a_light_joints_brief_burst_of_speed_is_no_blow_up():
+    """The yaw_joints variant's hips (2.2e-6 kg m^2 behind a 1 N m servo) pass 100 rad/s for a
+    few steps moving 0.5 rad: neither restored nor reported."""
+    from my_gurdy_description.description.generate import run_xacro
+    from my_gurdy_description.resources import resource
+    from my_gurdy_description.sim.rig import GurdyRig
+    rig = GurdyRig(urdf_xml=run_xacro(resource('urdf', 'gurdy.urdf.xacro'),
+                                      {'yaw_joints': 'true'}))
+    try:
+        yaw = {j: 0.5 for j in rig.controllers if j.endswith('_yaw_joint')}
+        rig.run(0.5)
+        rig.command(yaw)
+        top = 0.0
+        for _ in range(100):
+            rig.sim.step(1)
+            top = max([top] + [abs(rig.robot.joints[j].velocity) for j in yaw])
+        assert top > 100.0 and rig.sim.guard.restores == 0
+        assert max(abs(e) for e in rig.errors(yaw).values()) < 0.1
+    finally:
+        rig.close()

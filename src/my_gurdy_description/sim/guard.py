@@ -6,7 +6,11 @@ joint speeds of 1000 rad/s, from then on, and with it every joint state, odometr
 reading. The guard finds that and puts the model back. A model is unphysical when
 
 * a joint is faster than JOINT_SPEED_FACTOR x its URDF velocity limit, and at least
-  MIN_JOINT_SPEED (rad/s or m/s; a joint without a limit: MIN_JOINT_SPEED), or
+  MIN_JOINT_SPEED (rad/s or m/s; a joint without a limit: MIN_JOINT_SPEED), at pybullet's
+  velocity clamp (limits.max_joint_velocity: a diverging solve reaches it within steps) or at
+  every test for JOINT_SPEED_PERSIST: light joints with strong actuators pass 100 rad/s for a
+  few steps in ordinary moves and impacts (the yaw_joints variant's 2.2e-6 kg m^2 hips reach
+  440 rad/s for 1-4 steps moving 0.5 rad), and such a state is not kept either; or
 * its base (root link origin) is faster than MAX_BASE_SPEED, or
 * its base is more than MAX_TRAVEL from where it was TRAVEL_WINDOW of sim time before.
 
@@ -48,6 +52,9 @@ LOG_PERIOD = 1.0         # s sim, at most one error line per model
 MAX_NAMED = 4            # bodies named in one error line
 JOINT_SPEED_FACTOR = 10.0   # x the URDF velocity limit ...
 MIN_JOINT_SPEED = 100.0     # ... and at least this (rad/s, m/s)
+JOINT_SPEED_PERSIST = 0.01  # s sim: so long beyond the bound at every test, or ...
+CLAMP_SHARE = 0.99          # ... at this share of pybullet's clamp (limits.max_joint_velocity)
+PENDING = 'pending'         # a verdict: too fast, not yet for long enough
 MAX_BASE_SPEED = 20.0       # m/s
 MAX_TRAVEL = 10.0           # m within TRAVEL_WINDOW
 TRAVEL_WINDOW = 0.1         # s sim
@@ -71,6 +78,7 @@ class FiniteGuard:
         self.world = world
         self._kept = {}          # model name -> _Kept
         self._logged = {}        # model name -> (sim time of the last error line, restores since)
+        self._fast = {}          # model name -> (first, last) step its joints were found too fast
         self.restores = 0        # models put back, all models together
         for robot in world.models.values():
             self.keep(robot, service=True)
@@ -81,6 +89,7 @@ class FiniteGuard:
         if event == 'delete':
             self._kept.pop(robot.name, None)
             self._logged.pop(robot.name, None)
+            self._fast.pop(robot.name, None)
         elif event in ('spawn', 'set_state'):
             self.keep(robot, service=True)
         elif event in ('reset_simulation', 'reset_world'):
@@ -108,6 +117,8 @@ class FiniteGuard:
         base, velocity, joints = self._read(robot)
         kept = self._kept.get(robot.name)
         verdict = self._verdict(robot, base, velocity, joints, kept, service)
+        if verdict is PENDING:
+            return None              # not kept, not broken (yet)
         if verdict is not None:
             return verdict
         if kept is None:
@@ -137,8 +148,24 @@ class FiniteGuard:
     def _base_plausible(lin):
         return lin[0] * lin[0] + lin[1] * lin[1] + lin[2] * lin[2] <= MAX_BASE_SPEED ** 2
 
-    def _verdict(self, robot, base, velocity, joints, kept, service=False):
-        """None when the state is finite and physical, else (what, bodies)."""
+    def _persists(self, robot, fast, gap):
+        """Whether joints beyond their bounds are unphysical: at pybullet's velocity clamp at
+        once, else once they have been so at every test for JOINT_SPEED_PERSIST (the previous
+        test `gap` steps before)."""
+        world = self.world
+        if max(f[1] for f in fast) >= CLAMP_SHARE * world.params['limits']['max_joint_velocity']:
+            return True
+        k = world.steps
+        first, last = self._fast.get(robot.name, (k, k))
+        if last < k - gap:
+            first = k
+        self._fast[robot.name] = (first, k)
+        return (k - first) * world.time_step >= JOINT_SPEED_PERSIST - 1e-9
+
+    def _verdict(self, robot, base, velocity, joints, kept, service=False, gap=SNAPSHOT_EVERY):
+        """None when the state is finite and physical, PENDING when joints are beyond their
+        bounds but not yet for long enough, else (what, bodies). `gap`: steps since the
+        previous test of this model."""
         values = sum(base[0]) + sum(base[1]) + sum(velocity[0]) + sum(velocity[1]) + \
             sum(a + b for a, b in joints)
         if not math.isfinite(values):
@@ -148,9 +175,12 @@ class FiniteGuard:
         fast = [(name, abs(v), bound) for name, (_, v), bound
                 in zip(robot.moving_joints, joints, robot.hw.speed_bounds) if abs(v) > bound]
         if fast:
+            if not self._persists(robot, fast, gap):
+                return PENDING
             fast.sort(key=lambda f: -f[1] / f[2])
             bodies = ['%s (%.4g > %g)' % f for f in fast]
             return 'unphysical joint speed', bodies
+        self._fast.pop(robot.name, None)
         exempt = kept is not None and kept.exempt
         lin = velocity[0]
         if not exempt and not self._base_plausible(lin):
@@ -237,7 +267,9 @@ class FiniteGuard:
         """A model that failed a quick test: tested in full, restored when broken."""
         base, velocity, joints = self._read(robot)
         kept = self._kept.get(robot.name)
-        verdict = self._verdict(robot, base, velocity, joints, kept)
+        verdict = self._verdict(robot, base, velocity, joints, kept, gap=1)
+        if verdict is PENDING:
+            return 0
         if verdict is None:
             return self._snapshot(robot) if snapshot else 0
         self._restore(robot, verdict)
