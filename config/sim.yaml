@@ -41,6 +41,12 @@ joints:
   # (the servo friction the course's URDF leaves out; 0 = the faithful model): it keeps the
   # course's hop upright with every move <= 0.5 s
   default_friction_share: 0.05
+  # rad (m): the effective inertia behind an implicit damper/spring (a joint with
+  # <implicitSpringDamper>) is recomputed from the mass matrix once a joint of the model moved
+  # this far since the last time (and after every state change; it depends on the configuration
+  # only): Gurdy's leg inertias span 1.8e-5 .. 7.7e-5 kg m^2 and change by <= 6 % within 0.05 rad
+  # (python3 -m my_gurdy_description.sim.joint_dynamics)
+  inertia_refresh_travel: 0.05
 
 sdf_contact:
   # SDF models (spawn_sdf_model, world files) whose collisions give no <kp>/<kd>: Gazebo's ODE
