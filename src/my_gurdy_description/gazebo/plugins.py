@@ -8,7 +8,8 @@
                                <ns>/<topicName> at updateRate, in <frameName> (world)
   libgazebo_ros_camera.so   -> CameraPlugin: sensor_msgs/Image <ns>/<cameraName>/<imageTopicName>
   (in <sensor type="camera">)  and sensor_msgs/CameraInfo .../<cameraInfoTopicName> at the
-                               sensor's rate, rendered (CPU) only while someone subscribes
+                               sensor's rate, rendered (CPU) only while someone subscribes, in
+                               a process beside the loop (sensors/camera_worker.py)
 
 Every plugin object has reset(time) (reset_simulation), joints_set(time, names)
 (set_model_configuration) and shutdown() (delete_model).
@@ -24,6 +25,7 @@ from .. import sim_math
 from ..errors import GurdyError
 from ..ros_util import check_ros_name, sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
+from ..sensors.camera_worker import CameraFrames, snapshot
 from ..sensors.imu import Imu
 from ..timing import steps_near_rate
 
@@ -165,7 +167,7 @@ class CameraPlugin(_Plugin):
     """gazebo_ros_camera: renders the world from a link with sensors.camera.CameraModel."""
 
     def __init__(self, server, robot, spec):
-        self.sim, self.world, self.robot = server.sim, server.world, robot
+        self.server, self.sim, self.world, self.robot = server, server.sim, server.world, robot
         self.camera = spec.with_namespace(spec.robot_namespace or robot.namespace)
         if spec.link not in robot.link_index:
             raise GurdyError("camera %s: no link '%s'" % (spec.name, spec.link))
@@ -174,6 +176,9 @@ class CameraPlugin(_Plugin):
         self.info_pub = sim_publisher(self.camera.camera_info_topic, CameraInfo)
         self.frame_id = self.camera.frame_id()
         self.info = self._camera_info()
+        self.frame_info = self._camera_info()       # the rendering thread's
+        self.frames = CameraFrames(self.camera, self._publish_frame,
+                                   '%s (%s)' % (self.camera.name, self.camera.image_topic))
         period = self.camera.steps_per_update(self.world.time_step) * self.world.time_step
         self.hook = server.sim.add_control(robot, self.update, period)
 
@@ -185,22 +190,30 @@ class CameraPlugin(_Plugin):
         return info
 
     def update(self, time, period):
-        stamp = None
+        if self.frames.failed:
+            return
         if self.image_pub.get_num_connections():
-            pixels = self.camera.render_link(self.world.client, self.robot.body_id,
-                                             self.robot.link_index[self.link])
-            stamp = sim_stamp(time)
-            img = Image(height=self.camera.height, width=self.camera.width,
-                        encoding=self.camera.encoding, step=self.camera.step,
-                        data=pixels.tobytes())
-            img.header.stamp, img.header.frame_id = stamp, self.frame_id
-            self.image_pub.publish(img)
-        if self.info_pub.get_num_connections():
-            self.info.header.stamp = stamp or sim_stamp(time)
+            # rendered beside the loop; fast mode and stepping wait for the image (deterministic)
+            wait = self.server.real_time_factor == 0 or self.server.paused
+            self.frames.due(time, snapshot(self.world, self.robot, self.link), wait)
+        elif self.info_pub.get_num_connections():
+            self.info.header.stamp = sim_stamp(time)
             self.info_pub.publish(self.info)
+
+    def _publish_frame(self, time, data):
+        """An image of sim time `time` (the rendering thread), with its camera_info."""
+        stamp = sim_stamp(time)
+        img = Image(height=self.camera.height, width=self.camera.width,
+                    encoding=self.camera.encoding, step=self.camera.step, data=data)
+        img.header.stamp, img.header.frame_id = stamp, self.frame_id
+        self.image_pub.publish(img)
+        if self.info_pub.get_num_connections():
+            self.frame_info.header.stamp = stamp
+            self.info_pub.publish(self.frame_info)
 
     def shutdown(self):
         self.sim.remove_hook(self.hook)
+        self.frames.close()
         self.image_pub.unregister()
         self.info_pub.unregister()
 

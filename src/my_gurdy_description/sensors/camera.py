@@ -30,7 +30,8 @@ Upstream, read from gazebo_ros_camera_utils.cpp (noetic) and sdformat's camera.s
 Rendering: `render(client_id, pos, quat)` draws the pybullet world (every body's visual shapes)
 with ER_TINY_RENDERER (CPU, works headless) from the link pose, with OpenGL view and projection
 matrices built here from hfov, aspect, near and far. Call it from a per-step sensor hook when
-`steps_per_update(time_step)` steps have passed (upstream publishes only while subscribed).
+`steps_per_update(time_step)` steps have passed (upstream publishes only while subscribed); the
+simulation server calls it in a process beside its loop (sensors/camera_worker.py).
 """
 import logging
 import math

@@ -26,6 +26,18 @@ def _ground_visual():
     return path if os.path.exists(path) else None
 
 
+def plane_body(cid, normal, pos, q):
+    """The plane's pybullet body (collision and visual shapes, no contact values) in client
+    `cid`; the camera's rendering process builds its copy of the world with it too."""
+    shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=normal, physicsClientId=cid)
+    visual, mesh = -1, _ground_visual()
+    if mesh and tuple(normal) == (0.0, 0.0, 1.0):
+        visual = p.createVisualShape(p.GEOM_MESH, fileName=mesh, physicsClientId=cid)
+    return p.createMultiBody(baseMass=0, baseCollisionShapeIndex=shape,
+                             baseVisualShapeIndex=visual, basePosition=pos,
+                             baseOrientation=q, physicsClientId=cid)
+
+
 class GroundPlane(Robot):
     """A static plane through the pose's origin, normal `normal` in the model frame."""
 
@@ -36,14 +48,7 @@ class GroundPlane(Robot):
 
     def load(self):
         cid, g = self.client, self.world.params['ground']
-        shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=self.normal, physicsClientId=cid)
-        visual, mesh = -1, _ground_visual()
-        if mesh and self.normal == (0.0, 0.0, 1.0):
-            visual = p.createVisualShape(p.GEOM_MESH, fileName=mesh, physicsClientId=cid)
-        pos, q = self.spawn_pose
-        body = p.createMultiBody(baseMass=0, baseCollisionShapeIndex=shape,
-                                 baseVisualShapeIndex=visual, basePosition=pos,
-                                 baseOrientation=q, physicsClientId=cid)
+        body = plane_body(cid, self.normal, *self.spawn_pose)
         p.changeDynamics(body, -1, lateralFriction=1.0, restitution=g['restitution'],
                          contactStiffness=g['kp'], contactDamping=g['kd'], physicsClientId=cid)
         self.body_id = body
