@@ -4,6 +4,7 @@ a crash stopping only the camera, no orphan when the server dies (real pybullet,
 import logging
 import os
 import signal
+import socket
 import subprocess
 import sys
 import textwrap
@@ -35,11 +36,14 @@ def gurdy_text():
 
 @pytest.fixture
 def scene(gurdy_text):
-    """A world with the ground and Gurdy with its camera arm, dropped from 0.2 m."""
+    """A world with the ground and Gurdy with its camera arm, dropped from 0.2 m; sockets with a
+    default timeout, as in a rospy node."""
     world = World()
     robot = world.spawn('gurdy', gurdy_text, pose=((0, 0, 0.2), (0, 0, 0)))
     camera = robot.gazebo.cameras[0]
+    socket.setdefaulttimeout(60.0)
     yield world, robot, camera
+    socket.setdefaulttimeout(None)
     world.close()
 
 

@@ -183,6 +183,8 @@ class CameraFrames:
 
     def _start(self):
         ours, theirs = socket.socketpair()
+        for end in (ours, theirs):      # blocking file descriptors, whatever the default timeout
+            end.setblocking(True)       # (rospy sets one) made them
         package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
             __file__))))
         env = dict(os.environ)
