@@ -20,6 +20,16 @@ def image():
     return np.frombuffer(m.data, np.uint8).reshape(m.height, m.width, 3), m
 
 
+def server_children():
+    """The command lines of the simulation server's child processes."""
+    import xmlrpc.client
+    import psutil
+    import rosgraph
+    caller = rospy.get_name()
+    _, _, pid = xmlrpc.client.ServerProxy(rosgraph.Master(caller).lookupNode('/gazebo')).getPid(caller)
+    return [child.cmdline() for child in psutil.Process(pid).children()]
+
+
 class Variants(unittest.TestCase):
 
     @classmethod
@@ -78,8 +88,13 @@ class Variants(unittest.TestCase):
         self.assertGreater(np.mean(np.any(lower != 255, axis=2)), 0.5,
                            'ground in the lower half (robot tilt %.1f deg; picture %s)' % (tilt, out))
         self.hold({PAN: 1.5}, 0.05)
-        panned, _ = image()
+        panned, later = image()
         self.assertGreater(np.mean(np.abs(panned.astype(int) - first.astype(int))), 2.0)
+        # rendered beside the loop, each image stamped with the sim time of its 10 Hz due step
+        periods = (later.header.stamp - msg.header.stamp).to_sec() / 0.1
+        self.assertAlmostEqual(periods, round(periods), places=5)
+        self.assertIn('my_gurdy_description.sensors.camera_worker',
+                      [arg for child in server_children() for arg in child])
         st.gazebo('pause_physics')()
         s = st.model_state()
         ms = gmsg.ModelState(model_name='gurdy', pose=s.pose)
