@@ -18,6 +18,7 @@ import tempfile
 import time
 
 from . import speed
+from ..sensors.camera_worker import WORKER_NICE
 
 GOAL_RTF = 0.9                  # the factor with the camera subscribed
 SIZE = (640, 480)
@@ -31,7 +32,7 @@ def camera_urdf(path):
     from ..resources import resource
     text = run_xacro(resource('urdf', 'gurdy.urdf.xacro'), {'camera_arm': 'true'})
     rate = repr(1.0 / (STEPS_PER_FRAME * 0.001))
-    sensor = re.search(r'<sensor type="camera".*?</sensor>', text, re.S).group(0)
+    sensor = re.search(r'<sensor [^>]*type="camera".*?</sensor>', text, re.S).group(0)
     changed = sensor
     for tag, value in (('width', SIZE[0]), ('height', SIZE[1]), ('update_rate', rate),
                        ('updateRate', rate)):
@@ -104,7 +105,7 @@ def measure(runs, window):
             images.close()
             out['cam'].append(rtf)
             out['hz'].append(sum(1 for s in images.stamps if s0 < s <= s1) / (s1 - s0))
-            out['server_cpu'].append(100.0 * (c1 - c0 - (w1 - w0)) / (t1 - t0))
+            out['server_cpu'].append(100.0 * (c1 - c0) / (t1 - t0))
             out['worker_cpu'].append(100.0 * (w1 - w0) / (t1 - t0))
             time.sleep(1.0)                            # the server sees the subscriber gone
         clock.close()
@@ -123,8 +124,9 @@ def report(out):
         % (med('base') + (IMAGE_TOPIC,) + med('cam') + (GOAL_RTF,
            speed._ratio('with / without', ratio))),
         '   images %.1f per sim s (%.1f-%.1f) of %.1f requested; CPU: server %.0f%% of a core, '
-        'its camera process %.0f%%'
-        % (med('hz') + (out['rate'], med('server_cpu')[0], med('worker_cpu')[0]))]
+        'its camera process %.0f%% (at nice +%d; the machine\'s load average %.1f)'
+        % (med('hz') + (out['rate'], med('server_cpu')[0], med('worker_cpu')[0],
+                        WORKER_NICE, os.getloadavg()[0]))]
     return lines
 
 

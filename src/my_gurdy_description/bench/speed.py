@@ -17,6 +17,8 @@
      this process while the server is paused: sim s per wall s and per CPU s, and the ratios
   5. robots in one world at real time: the most robots (each with its controllers) that keep
      the real-time factor >= 0.99
+  6. a subscribed 640x480 ~30 Hz camera at real time: the real-time factor with it and without
+     (same run), the images per sim second it publishes (bench.camera)
 Everything runs on a private ROS master on a free loopback port. Ratios are medians over the
 runs, the spread (min-max) beside them.
 """
@@ -292,15 +294,22 @@ def main(argv=None):
         robots = robots_at_real_time(args.max_robots, window / 2)
         best = max([n for n, r in robots if r >= 0.99] or [0])
         print('   %d robots keep real time (goal >= %d)' % (best, GOALS['robots']), flush=True)
+
+        from . import camera as bench_camera
+        print(bench_camera.header(runs, window), flush=True)
+        cam = bench_camera.measure(runs, window)
+        for line in bench_camera.report(cam):
+            print(line, flush=True)
     print()
     print('summary: raw %.1fx | calls/raw %.2f | loop/raw %.2f (CPU; wall %.2f) | '
           'fast/raw %.2f (CPU; wall %.2f) | '
           'scale (worst N) %.2f | rtf %.3f | server CPU %.1fx the physics | launch %.2f s, %.2f of '
-          'before | robots at real time %d'
+          'before | robots at real time %d | camera subscribed: rtf %.3f, %.1f images/s'
           % (raw, _spread(calls_cpu)[0], _spread(loop_cpu)[0], _spread(loop_wall)[0],
              _spread(fast_cpu)[0],
              _spread(fast_wall)[0], worst_scale, _spread(rtfs)[0], _spread(cpu_x)[0],
-             timed['new']['ready'], launch_x, best))
+             timed['new']['ready'], launch_x, best, _spread(cam['cam'])[0],
+             _spread(cam['hz'])[0]))
     return 0
 
 

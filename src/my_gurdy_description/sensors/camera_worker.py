@@ -163,19 +163,23 @@ class CameraFrames:
     def _run(self):
         try:
             self._start()
+            done = None         # (ticket, time, pixels) received, not yet published
             while True:
-                with self._cond:
-                    self._cond.wait_for(lambda: self._pending is not None or self.closed)
+                with self._cond:    # the next frame: waited for only with nothing to publish
+                    if done is None:
+                        self._cond.wait_for(lambda: self._pending is not None or self.closed)
                     if self.closed or self.failed:
                         return
-                    ticket, time, frame = self._pending
-                    self._pending = None
-                pixels = self._render(ticket, frame)
-                self._publish(time, pixels)
-                with self._cond:
-                    self.rendered += 1
-                    self._finished = ticket
-                    self._cond.notify_all()
+                    job, self._pending = self._pending, None
+                if job is not None:
+                    self._send(job[0], job[2])    # rendered while the previous one goes out
+                if done is not None:
+                    self._publish(done[1], done[2])
+                    with self._cond:
+                        self.rendered += 1
+                        self._finished = done[0]
+                        self._cond.notify_all()
+                done = None if job is None else (job[0], job[1], self._receive(job[0]))
         except (WorkerError, OSError, EOFError) as e:
             self._fail(self._exit_reason(e))
         except Exception as e:      # publishing failed: the camera stops, the loop runs on
@@ -204,7 +208,7 @@ class CameraFrames:
             raise WorkerError('closed')
         self._conn.send(('camera', self.camera))
 
-    def _render(self, ticket, frame):
+    def _send(self, ticket, frame):
         pos, q, bodies = frame
         conn = self._conn
         keys = set()
@@ -217,7 +221,9 @@ class CameraFrames:
             conn.send(('remove', key))
         self._loaded = keys
         conn.send(('render', ticket, (pos, q), [b[:1] + b[2:] for b in bodies]))
-        reply = conn.recv()
+
+    def _receive(self, ticket):
+        reply = self._conn.recv()
         if reply[0] == 'error':
             raise WorkerError(reply[1])
         if reply[:2] != ('frame', ticket):
