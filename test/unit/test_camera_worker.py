@@ -107,7 +107,7 @@ def test_images_are_those_of_in_loop_rendering(scene):
         assert np.mean(np.any(with_box != without, axis=2)) > 0.01   # the box was seen
     finally:
         frames.close()
-    assert frames._proc.poll() is not None                          # closed: the worker is gone
+    assert all(not _alive(pid) for pid in frames.pids)             # closed: the workers are gone
 
 
 def test_paced_the_latest_due_step_wins(scene):
@@ -136,7 +136,9 @@ def test_a_crash_is_one_log_line_and_the_camera_stops(scene, caplog):
     frames = CameraFrames(camera, lambda t, data: out.append(t), name='cam')
     try:
         frames.due(world.time, snapshot(world, robot, camera.link), wait=True)
-        os.kill(frames.pid, signal.SIGKILL)
+        assert len(frames.pids) == 2          # two frames in flight at most
+        os.kill(frames.pids[0], signal.SIGKILL)
+        _wait_gone(frames.pids[0])
         with caplog.at_level(logging.ERROR, logger=camera_worker.__name__):
             for _ in range(3):
                 steps(world, 100)
@@ -162,7 +164,7 @@ def test_the_worker_exits_with_the_server(tmp_path):
         from my_gurdy_description.sensors.camera import CameraModel
         frames = CameraFrames(CameraModel(name='c', link='b', width=16, height=12), print)
         frames.due(0.0, snapshot(world, robot, 'b'), wait=True)
-        print(frames.pid, flush=True)
+        print(*frames.pids, flush=True)
         time.sleep(60)
     '''))
     urdf = tmp_path / 'box.urdf'
@@ -171,15 +173,20 @@ def test_the_worker_exits_with_the_server(tmp_path):
                               text=True)
     try:
         server.stdout.readline()                    # the frame
-        pid = int(server.stdout.readline())
-        assert _alive(pid)
+        pids = [int(pid) for pid in server.stdout.readline().split()]
+        assert pids and all(_alive(pid) for pid in pids)
     finally:
         server.kill()
         server.wait()
-    deadline = time.monotonic() + 10
+    for pid in pids:
+        _wait_gone(pid)
+        assert not _alive(pid), 'a camera worker outlived its server'
+
+
+def _wait_gone(pid, timeout=10.0):
+    deadline = time.monotonic() + timeout
     while _alive(pid) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert not _alive(pid), 'the camera worker outlived its server'
+        time.sleep(0.02)
 
 
 def _alive(pid):

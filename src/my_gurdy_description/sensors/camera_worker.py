@@ -35,6 +35,7 @@ publishing, the simulation runs on.
     python3 -m my_gurdy_description.bench.camera    (real-time factor with and without a
                                                      subscribed 640x480 camera, achieved rate)
 """
+import collections
 import itertools
 import logging
 import os
@@ -53,6 +54,9 @@ LOG = logging.getLogger(__name__)
 WAIT_TIMEOUT = 30.0
 # the worker's niceness above the server's: on a loaded machine the physics gets the CPU first
 WORKER_NICE = 10
+# processes per camera: two frames in flight, ~30 Hz of 640x480 (a frame ~50 ms) where a second
+# core is free
+PROCESSES = min(2, os.cpu_count() or 1)
 RATE_LOG_PERIOD = 10.0      # s sim between two lines with the achieved rate (paced)
 _BASE_NICE = os.nice(0)
 _KEYS = weakref.WeakKeyDictionary()     # model object -> key in the workers' copies
@@ -97,43 +101,132 @@ class WorkerError(Exception):
 
 
 # ------------------------------------------------------------------------------ parent side
-class CameraFrames:
-    """One camera's rendering process and the thread that talks to it (see the module
-    docstring). `publish(time, pixel bytes)` runs in that thread for every frame, in order;
-    `name` labels the log lines."""
+class _Process:
+    """One rendering process, the parent's end of its socket and the models it holds."""
 
-    def __init__(self, camera, publish, name=None, timeout=WAIT_TIMEOUT):
+    def __init__(self, camera):
+        ours, theirs = socket.socketpair()
+        for end in (ours, theirs):      # blocking file descriptors, whatever the default timeout
+            end.setblocking(True)       # (rospy sets one) made them
+        package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
+            __file__))))
+        env = dict(os.environ)
+        env['PYTHONPATH'] = os.pathsep.join(
+            [package_root] + [p for p in env.get('PYTHONPATH', '').split(os.pathsep) if p])
+        try:
+            self.proc = subprocess.Popen(
+                [sys.executable, '-m', __name__, str(theirs.fileno()),
+                 str(_BASE_NICE + WORKER_NICE)],
+                pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
+                stdout=subprocess.DEVNULL, env=env)
+        except OSError:
+            ours.close()
+            raise
+        finally:
+            theirs.close()
+        self.sock = ours
+        self.conn = Connection(os.dup(ours.fileno()))
+        self.loaded = set()             # keys of the models it holds
+        self.conn.send(('camera', camera))
+
+    def send(self, ticket, frame):
+        """The models it lacks or holds in vain, then the frame's poses."""
+        pos, q, bodies = frame
+        conn = self.conn
+        keys = set()
+        for key, spec, _, _, _ in bodies:
+            keys.add(key)
+            if key not in self.loaded:
+                conn.send(('load', key, spec))
+                self.loaded.add(key)
+        for key in self.loaded - keys:
+            conn.send(('remove', key))
+        self.loaded = keys
+        conn.send(('render', ticket, (pos, q), [b[:1] + b[2:] for b in bodies]))
+
+    def receive(self, ticket):
+        reply = self.conn.recv()
+        if reply[0] == 'error':
+            raise WorkerError('rendering failed: %s' % reply[1])
+        if reply[:2] != ('frame', ticket):
+            raise WorkerError('rendering failed: unexpected reply %r' % (reply[:2],))
+        return reply[2]
+
+    def exit_reason(self, error=None, timeout=1.0):
+        """Why it is gone, in a few words (None while it runs)."""
+        if isinstance(error, WorkerError):
+            return str(error)
+        try:
+            code = self.proc.wait(timeout) if timeout else self.proc.poll()
+        except subprocess.TimeoutExpired:
+            code = None
+        if code is None:
+            return None if error is None else 'lost the rendering process (%s)' % (
+                error or type(error).__name__)
+        if code < 0:
+            return 'the rendering process was killed (signal %d)' % -code
+        return 'the rendering process exited (status %d)' % code
+
+    def stop(self, grace):
+        """End of its socket (it exits at once when idle), then kill it after `grace` s."""
+        try:
+            self.sock.shutdown(socket.SHUT_RDWR)      # also wakes a receive blocked on it
+        except OSError:
+            pass
+        try:
+            self.proc.wait(grace)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+
+    def close(self):
+        self.conn.close()
+        self.sock.close()
+
+
+class CameraFrames:
+    """One camera's rendering processes and the threads that talk to them, one each (see the
+    module docstring). `publish(time, pixel bytes)` runs in those threads for every frame, one
+    at a time, in the order of the frames' steps; `name` labels the log lines."""
+
+    def __init__(self, camera, publish, name=None, processes=PROCESSES, timeout=WAIT_TIMEOUT):
         self.camera, self._publish = camera, publish
         self.name = name or camera.name
-        self.timeout = timeout
+        self.processes, self.timeout = processes, timeout
         self._cond = threading.Condition()
-        self._pending = None          # (ticket, time, snapshot) not handed to the worker yet
+        self._pending = None          # (ticket, time, snapshot) not handed to a worker yet
         self._submitted = self._finished = 0
-        self._thread = self._proc = self._conn = self._sock = None
-        self._loaded = set()          # keys the worker holds
+        self._order = collections.deque()   # tickets handed out, not yet published, in order
+        self._threads, self._workers = [], []
         self.failed = None            # why the camera stopped (one line), once it has
         self.closed = False
         self.rendered = self.skipped = 0
-        self._window = None           # (sim time, rendered) at the start of the rate window
+        self._window = None           # (sim time, rendered, last due time): the rate window
 
     @property
-    def pid(self):
-        return self._proc.pid if self._proc is not None else None
+    def pids(self):
+        return [w.proc.pid for w in self._workers]
 
     def due(self, time, frame, wait):
         """Hand over the snapshot `frame` of sim time `time`; wait: until its image is out."""
         with self._cond:
             if self.failed or self.closed:
                 return
+            for worker in self._workers:
+                reason = worker.exit_reason(timeout=0)
+                if reason:
+                    self._fail_locked(reason)
+                    return
             if self._pending is not None:
                 self.skipped += 1
             self._submitted += 1
             ticket = self._submitted
             self._pending = (ticket, time, frame)
-            if self._thread is None:
-                self._thread = threading.Thread(target=self._run, daemon=True,
-                                                name='camera %s' % self.name)
-                self._thread.start()
+            if not self._threads:
+                for k in range(self.processes):
+                    self._threads.append(threading.Thread(
+                        target=self._run, daemon=True, name='camera %s %d' % (self.name, k)))
+                    self._threads[-1].start()
             self._cond.notify_all()
             if wait and not self._cond.wait_for(
                     lambda: self._finished >= ticket or self.failed or self.closed,
@@ -159,91 +252,41 @@ class CameraFrames:
                      self.camera.height)
             self._window = (time, self.rendered, time)
 
-    # -- the talking thread --------------------------------------------------------------
+    # -- the talking threads ------------------------------------------------------------
     def _run(self):
+        worker = None
         try:
-            self._start()
-            done = None         # (ticket, time, pixels) received, not yet published
+            worker = _Process(self.camera)  # started here: the loop never waits for a start
+            with self._cond:
+                self._workers.append(worker)
+                if self.closed:
+                    return
             while True:
-                with self._cond:    # the next frame: waited for only with nothing to publish
-                    if done is None:
-                        self._cond.wait_for(lambda: self._pending is not None or self.closed)
+                with self._cond:
+                    self._cond.wait_for(lambda: self._pending is not None or self.closed
+                                        or self.failed)
                     if self.closed or self.failed:
                         return
-                    job, self._pending = self._pending, None
-                if job is not None:
-                    self._send(job[0], job[2])    # rendered while the previous one goes out
-                if done is not None:
-                    self._publish(done[1], done[2])
-                    with self._cond:
-                        self.rendered += 1
-                        self._finished = done[0]
-                        self._cond.notify_all()
-                done = None if job is None else (job[0], job[1], self._receive(job[0]))
+                    (ticket, time, frame), self._pending = self._pending, None
+                    self._order.append(ticket)
+                worker.send(ticket, frame)
+                pixels = worker.receive(ticket)
+                with self._cond:            # the frames before it out first
+                    self._cond.wait_for(lambda: self._order[0] == ticket or self.closed
+                                        or self.failed)
+                    if self.closed or self.failed:
+                        return
+                self._publish(time, pixels)
+                with self._cond:
+                    self._order.popleft()
+                    self.rendered += 1
+                    self._finished = ticket
+                    self._cond.notify_all()
         except (WorkerError, OSError, EOFError) as e:
-            self._fail(self._exit_reason(e))
+            self._fail(worker.exit_reason(e) if worker is not None
+                       else 'cannot start the rendering process (%s)' % e)
         except Exception as e:      # publishing failed: the camera stops, the loop runs on
             self._fail('%s: %s' % (type(e).__name__, e))
-
-    def _start(self):
-        ours, theirs = socket.socketpair()
-        for end in (ours, theirs):      # blocking file descriptors, whatever the default timeout
-            end.setblocking(True)       # (rospy sets one) made them
-        package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
-            __file__))))
-        env = dict(os.environ)
-        env['PYTHONPATH'] = os.pathsep.join(
-            [package_root] + [p for p in env.get('PYTHONPATH', '').split(os.pathsep) if p])
-        try:
-            self._proc = subprocess.Popen(
-                [sys.executable, '-m', __name__, str(theirs.fileno()),
-                 str(_BASE_NICE + WORKER_NICE)],
-                pass_fds=(theirs.fileno(),), stdin=subprocess.DEVNULL,
-                stdout=subprocess.DEVNULL, env=env)
-        finally:
-            theirs.close()
-        self._sock = ours
-        self._conn = Connection(os.dup(ours.fileno()))
-        if self.closed:                     # closed while starting
-            raise WorkerError('closed')
-        self._conn.send(('camera', self.camera))
-
-    def _send(self, ticket, frame):
-        pos, q, bodies = frame
-        conn = self._conn
-        keys = set()
-        for key, spec, _, _, _ in bodies:
-            keys.add(key)
-            if key not in self._loaded:
-                conn.send(('load', key, spec))
-                self._loaded.add(key)
-        for key in self._loaded - keys:
-            conn.send(('remove', key))
-        self._loaded = keys
-        conn.send(('render', ticket, (pos, q), [b[:1] + b[2:] for b in bodies]))
-
-    def _receive(self, ticket):
-        reply = self._conn.recv()
-        if reply[0] == 'error':
-            raise WorkerError(reply[1])
-        if reply[:2] != ('frame', ticket):
-            raise WorkerError('unexpected reply %r' % (reply[:2],))
-        return reply[2]
-
-    def _exit_reason(self, error):
-        if isinstance(error, WorkerError) and str(error) != 'closed':
-            return 'rendering failed: %s' % error
-        code = None
-        if self._proc is not None:
-            try:
-                code = self._proc.wait(1.0)
-            except subprocess.TimeoutExpired:
-                pass
-        if code is not None and code < 0:
-            return 'the rendering process was killed (signal %d)' % -code
-        if code is not None:
-            return 'the rendering process exited (status %d)' % code
-        return 'lost the rendering process (%s)' % (error or type(error).__name__)
 
     # -- stopping -----------------------------------------------------------------------
     def _fail(self, reason):
@@ -256,37 +299,28 @@ class CameraFrames:
         self.failed = reason
         self._cond.notify_all()
         LOG.error('camera %s: %s; the camera stops, the simulation runs on', self.name, reason)
-        self._stop_process()
-
-    def _stop_process(self):
-        if self._sock is not None:
+        for worker in self._workers:
             try:
-                self._sock.shutdown(socket.SHUT_RDWR)   # wakes a blocked receive; worker: EOF
+                worker.sock.shutdown(socket.SHUT_RDWR)   # the threads' receives return
             except OSError:
                 pass
-        if self._proc is not None and self._proc.poll() is None:
-            if threading.current_thread() is not self._thread:
-                try:
-                    self._proc.wait(2.0)
-                    return
-                except subprocess.TimeoutExpired:
-                    pass
-            self._proc.kill()
 
     def close(self):
-        """Stop the worker and the thread (the camera's model was deleted, the server exits)."""
+        """Stop the workers and the threads (the camera's model was deleted, the server exits)."""
         with self._cond:
             if self.closed:
                 return
             self.closed = True
             self._cond.notify_all()
-        self._stop_process()
-        if self._thread is not None and self._thread is not threading.current_thread():
-            self._thread.join(5.0)
-        self._stop_process()        # a worker the thread started meanwhile
-        for handle in (self._conn, self._sock):
-            if handle is not None:
-                handle.close()
+            workers = list(self._workers)
+        for worker in workers:
+            worker.stop(2.0)
+        for thread in self._threads:
+            if thread is not threading.current_thread():
+                thread.join(5.0)
+        for worker in self._workers:    # those a thread started meanwhile too
+            worker.stop(2.0)
+            worker.close()
 
 
 # ------------------------------------------------------------------------------ worker side
