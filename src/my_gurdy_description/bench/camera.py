@@ -8,7 +8,7 @@ camera made 640x480 at 1000/33 Hz (30 Hz rounded to whole 1 ms steps, as the phy
 a frame every 33 steps). Per run: a window with nobody on the camera's topics (baseline), then one
 with a subscriber on image_raw: the real-time factor of each (sim s per wall s of /clock), the
 images received per sim second (by their stamps) and the CPU of the server and of its camera
-process (sensors/camera_worker.py). Medians over the runs, the spread (min-max) beside them.
+processes (sensors/camera_worker.py). Medians over the runs, the spread (min-max) beside them.
 """
 import argparse
 import os
@@ -72,14 +72,15 @@ def _cpu(proc):
     return times.user + times.system
 
 
-def _worker(server):
-    children = server.children()
-    return children[0] if children else None
+def _workers(server):
+    return [child for child in server.children()
+            if 'my_gurdy_description.sensors.camera_worker' in child.cmdline()]
 
 
 def measure(runs, window):
     """{'rate': requested Hz, 'base': [factor], 'cam': [factor], 'hz': [images per sim s],
-    'server_cpu': [% of a core], 'worker_cpu': [% of a core]} (rospy initialised)."""
+    'server_cpu': [% of a core], 'worker_cpu': [% of a core, all its camera processes],
+    'processes': how many} (rospy initialised)."""
     out = {'base': [], 'cam': [], 'hz': [], 'server_cpu': [], 'worker_cpu': []}
     path = os.path.join(tempfile.gettempdir(), 'gurdy_bench_camera_%d.urdf' % os.getpid())
     out['rate'] = camera_urdf(path)
@@ -96,17 +97,18 @@ def measure(runs, window):
             images = Images()
             images.wait_first()
             time.sleep(1.0)                            # the camera process has started
-            worker = _worker(server)
-            c0, w0 = _cpu(server), _cpu(worker) if worker else 0.0
+            workers = _workers(server)
+            c0, w0 = _cpu(server), sum(map(_cpu, workers))
             s0, t0 = clock.sim, time.perf_counter()
             rtf, _ = clock.rate(window)
             s1, t1 = clock.sim, time.perf_counter()
-            c1, w1 = _cpu(server), _cpu(worker) if worker else 0.0
+            c1, w1 = _cpu(server), sum(map(_cpu, workers))
             images.close()
             out['cam'].append(rtf)
             out['hz'].append(sum(1 for s in images.stamps if s0 < s <= s1) / (s1 - s0))
             out['server_cpu'].append(100.0 * (c1 - c0) / (t1 - t0))
             out['worker_cpu'].append(100.0 * (w1 - w0) / (t1 - t0))
+            out['processes'] = len(workers)
             time.sleep(1.0)                            # the server sees the subscriber gone
         clock.close()
     finally:
@@ -124,8 +126,8 @@ def report(out):
         % (med('base') + (IMAGE_TOPIC,) + med('cam') + (GOAL_RTF,
            speed._ratio('with / without', ratio))),
         '   images %.1f per sim s (%.1f-%.1f) of %.1f requested; CPU: server %.0f%% of a core, '
-        'its camera process %.0f%% (at nice +%d; the machine\'s load average %.1f)'
-        % (med('hz') + (out['rate'], med('server_cpu')[0], med('worker_cpu')[0],
+        'its %d camera processes %.0f%% (at nice +%d; the machine\'s load average %.1f)'
+        % (med('hz') + (out['rate'], med('server_cpu')[0], out['processes'], med('worker_cpu')[0],
                         WORKER_NICE, os.getloadavg()[0]))]
     return lines
 

@@ -206,10 +206,14 @@ class CameraPlugin(_Plugin):
         img = Image(height=self.camera.height, width=self.camera.width,
                     encoding=self.camera.encoding, step=self.camera.step, data=data)
         img.header.stamp, img.header.frame_id = stamp, self.frame_id
-        self.image_pub.publish(img)
-        if self.info_pub.get_num_connections():
-            self.frame_info.header.stamp = stamp
-            self.info_pub.publish(self.frame_info)
+        try:
+            self.image_pub.publish(img)
+            if self.info_pub.get_num_connections():
+                self.frame_info.header.stamp = stamp
+                self.info_pub.publish(self.frame_info)
+        except rospy.ROSException:
+            if not rospy.is_shutdown():     # (a frame out while the node shuts down: dropped)
+                raise
 
     def shutdown(self):
         self.sim.remove_hook(self.hook)
