@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """The variants' joints and camera in the simulation."""
+import time
 import unittest
 
 import numpy as np
@@ -101,10 +102,37 @@ class Variants(unittest.TestCase):
         ms.pose.position.x += 0.3
         ms.pose.position.y += 0.2
         self.assertTrue(st.gazebo('set_model_state', gsrv.SetModelState)(ms).success)
+        self.assert_stepping_waits_for_every_image()
         st.gazebo('unpause_physics')()
         st.wait_sim(0.3)
         moved, _ = image()
         self.assertGreater(np.mean(np.abs(moved.astype(int) - panned.astype(int))), 2.0)
+
+    def assert_stepping_waits_for_every_image(self):
+        """Paused, /gazebo/step_physics: every due step's image comes out, none skipped."""
+        from gurdy_msgs.srv import StepPhysics
+        step = st.service('/gazebo/step_physics', StepPhysics)
+        stamps = []
+        sub = rospy.Subscriber('/gurdy/camera/image_raw', Image,
+                               lambda m: stamps.append(m.header.stamp.to_sec()))
+        for _ in range(100):                # until the server publishes to this subscriber
+            start = step(100).sim_time.to_sec()
+            if self.wait_for(lambda: stamps, 0.1):
+                break
+        self.assertTrue(step(500).success)
+        after = lambda: [t for t in stamps if t >= start - 1e-9]
+        self.assertTrue(self.wait_for(lambda: len(after()) >= 5, 10.0), stamps)
+        sub.unregister()
+        self.assertEqual(len(after()), 5)
+        for a, b in zip(after(), after()[1:]):
+            self.assertAlmostEqual(b - a, 0.1, places=6)
+
+    @staticmethod
+    def wait_for(check, wall_seconds):
+        deadline = time.monotonic() + wall_seconds
+        while not check() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        return bool(check())
 
     def test_6_joint_mover_hops_on_the_variant(self):
         import subprocess
