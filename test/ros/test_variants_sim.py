@@ -27,7 +27,8 @@ def server_children():
     import psutil
     import rosgraph
     caller = rospy.get_name()
-    _, _, pid = xmlrpc.client.ServerProxy(rosgraph.Master(caller).lookupNode('/gazebo')).getPid(caller)
+    server = xmlrpc.client.ServerProxy(rosgraph.Master(caller).lookupNode('/gazebo'))
+    _, _, pid = server.getPid(caller)
     return [child.cmdline() for child in psutil.Process(pid).children()]
 
 

@@ -127,8 +127,8 @@ def report(out):
            speed._ratio('with / without', ratio))),
         '   images %.1f per sim s (%.1f-%.1f) of %.1f requested; CPU: server %.0f%% of a core, '
         'its %d camera processes %.0f%% (at nice +%d; the machine\'s load average %.1f)'
-        % (med('hz') + (out['rate'], med('server_cpu')[0], out['processes'], med('worker_cpu')[0],
-                        WORKER_NICE, os.getloadavg()[0]))]
+        % (med('hz') + (out['rate'], med('server_cpu')[0], out['processes'],
+                        med('worker_cpu')[0], WORKER_NICE, os.getloadavg()[0]))]
     return lines
 
 

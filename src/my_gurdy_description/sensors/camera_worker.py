@@ -1,18 +1,21 @@
-"""A camera's rendering beside the stepping loop: a process of its own with its own pybullet DIRECT
-client holding a copy of the world's bodies, fed the poses of each due step.
+"""A camera's rendering beside the stepping loop: processes of its own (PROCESSES, two where two
+cores are), each with a pybullet DIRECT client holding a copy of the world's bodies, fed the poses
+of each due step.
 
 pybullet's TinyRenderer draws on the CPU: a 640x480 frame of Gurdy takes ~50 ms here, so inside the
-loop a subscribed 30 Hz camera held the physics at a real-time factor of ~0.15. Gazebo renders in
-a thread of its own too (sensors::SensorManager's rendering thread, gazebo11 SensorManager.cc);
-here a process, because Python runs one thread at a time.
+loop a subscribed 30 Hz camera held the physics at a real-time factor of ~0.15. Gazebo renders
+beside its physics too: image sensors update in gzserver's main thread (Server::Run ->
+sensors::run_once -> SensorManager::Update -> ImageSensorContainer::Update, gazebo11
+gazebo/sensors/SensorManager.cc), the physics in the world's own thread. Here processes, because
+Python runs one thread at a time.
 
 What the loop does at a camera's due step (CameraFrames.due, under the server's lock): read every
 model's base pose (pybullet's inertial frame) and joint positions and the camera link's pose
 (`snapshot`), and hand them over with the step's sim time:
-  paced (real time or any real_time_factor): the loop goes on at once. One frame renders at a
-      time; a due step that finds one in progress replaces the one waiting (the latest due step
-      wins, the older one is skipped: never a queue), and every frame is stamped with the sim
-      time of its own step, whenever it comes out.
+  paced (real time or any real_time_factor): the loop goes on at once. A frame renders in each
+      process at most; a due step that finds them all busy replaces the one waiting (the latest
+      due step wins, the older one is skipped: never a queue). Frames come out in the order of
+      their steps, each stamped with the sim time of its own step.
   deterministic (fast mode, stepped while paused): the loop waits for the frame, so the images
       are those of in-loop rendering, bit for bit (the worker's bodies are loaded from the same
       URDF text and set to the same base poses and joint positions; tested).
