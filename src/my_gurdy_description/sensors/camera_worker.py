@@ -396,7 +396,20 @@ def main(argv=None):
         os.setpriority(os.PRIO_PROCESS, 0, max(int(args[1]), os.nice(0)))
     except (OSError, IndexError, ValueError):
         pass
+    _quiet_import('pybullet')   # its build-time banner: the server's log has it once already
     return serve(Connection(int(args[0])))
+
+
+def _quiet_import(module):
+    """Import `module` with file descriptor 2 (C-level stderr) on /dev/null meanwhile."""
+    saved, devnull = os.dup(2), os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 2)
+        __import__(module)
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(devnull)
 
 
 if __name__ == '__main__':
