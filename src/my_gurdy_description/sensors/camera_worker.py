@@ -3,7 +3,7 @@ cores are), each with a pybullet DIRECT client holding a copy of the world's bod
 of each due step.
 
 pybullet's TinyRenderer draws on the CPU: a 640x480 frame of Gurdy takes ~50 ms here, so inside the
-loop a subscribed 30 Hz camera held the physics at a real-time factor of ~0.15. Gazebo renders
+loop a subscribed 30 Hz camera kept the physics far from real time. Gazebo renders
 beside its physics too: image sensors update in gzserver's main thread (Server::Run ->
 sensors::run_once -> SensorManager::Update -> ImageSensorContainer::Update, gazebo11
 gazebo/sensors/SensorManager.cc), the physics in the world's own thread. Here processes, because
