@@ -195,3 +195,21 @@ def _alive(pid):
             return f.read().rsplit(')', 1)[1].split()[0] != 'Z'
     except FileNotFoundError:
         return False
+
+
+def test_paced_the_rate_published_is_logged_every_10_s_sim(scene, caplog):
+    world, robot, camera = scene
+    frames = CameraFrames(camera, lambda t, data: None, name='cam', processes=1)
+    frame = snapshot(world, robot, camera.link)
+    try:
+        with caplog.at_level(logging.INFO, logger=camera_worker.__name__):
+            for k in range(23):             # 0 .. 11 s sim, a frame due every 0.5 s
+                frames.due(0.5 * k, frame, wait=False)
+    finally:
+        frames.close()
+    lines = [r.getMessage() for r in caplog.records]
+    assert len(lines) == 1, lines           # at 10 s
+    rate = float(lines[0].split(': ')[1].split()[0])
+    assert lines[0] == ('camera cam: %.1f images/s published of 10 requested (160x120, rendered '
+                        'beside the physics; a frame not out in time is skipped)' % rate)
+    assert 0 <= rate <= 2.0
