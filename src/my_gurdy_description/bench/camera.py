@@ -79,9 +79,10 @@ def _workers(server):
 
 def measure(runs, window):
     """{'rate': requested Hz, 'base': [factor], 'cam': [factor], 'hz': [images per sim s],
-    'server_cpu': [% of a core], 'worker_cpu': [% of a core, all its camera processes],
+    'base_cpu', 'server_cpu': [% of a core, the server without / with the subscriber],
+    'worker_cpu': [% of a core, all its camera processes],
     'processes': how many} (rospy initialised)."""
-    out = {'base': [], 'cam': [], 'hz': [], 'server_cpu': [], 'worker_cpu': []}
+    out = {'base': [], 'base_cpu': [], 'cam': [], 'hz': [], 'server_cpu': [], 'worker_cpu': []}
     path = os.path.join(tempfile.gettempdir(), 'gurdy_bench_camera_%d.urdf' % os.getpid())
     out['rate'] = camera_urdf(path)
     launch = speed._launch('spawn_gurdy.launch', 'camera_arm:=true', 'model:=' + path)
@@ -93,7 +94,9 @@ def measure(runs, window):
         time.sleep(2.0)
         server = speed._server_process(launch)
         for _ in range(runs):
-            out['base'].append(clock.rate(window)[0])
+            rtf, cpu = clock.rate(window, server)
+            out['base'].append(rtf)
+            out['base_cpu'].append(cpu)
             images = Images()
             images.wait_first()
             time.sleep(1.0)                            # the camera process has started
@@ -125,9 +128,10 @@ def report(out):
         '(%.3f-%.3f; goal >= %.1f); %s'
         % (med('base') + (IMAGE_TOPIC,) + med('cam') + (GOAL_RTF,
            speed._ratio('with / without', ratio))),
-        '   images %.1f per sim s (%.1f-%.1f) of %.1f requested; CPU: server %.0f%% of a core, '
-        'its %d camera processes %.0f%% (at nice +%d; the machine\'s load average %.1f)'
-        % (med('hz') + (out['rate'], med('server_cpu')[0], out['processes'],
+        '   images %.1f per sim s (%.1f-%.1f) of %.1f requested; CPU: server %.0f%% of a core '
+        '(%.0f%% without the subscriber), its %d camera processes %.0f%% (at nice +%d; the '
+        'machine\'s load average %.1f)'
+        % (med('hz') + (out['rate'], med('server_cpu')[0], med('base_cpu')[0], out['processes'],
                         med('worker_cpu')[0], WORKER_NICE, os.getloadavg()[0]))]
     return lines
 
