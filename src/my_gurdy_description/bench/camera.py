@@ -80,9 +80,10 @@ def _workers(server):
 def measure(runs, window):
     """{'rate': requested Hz, 'base': [factor], 'cam': [factor], 'hz': [images per sim s],
     'base_cpu', 'server_cpu': [% of a core, the server without / with the subscriber],
-    'worker_cpu': [% of a core, all its camera processes],
+    'worker_cpu': [% of a core, all its camera processes], 'frame_cpu': [their ms per image],
     'processes': how many} (rospy initialised)."""
-    out = {'base': [], 'base_cpu': [], 'cam': [], 'hz': [], 'server_cpu': [], 'worker_cpu': []}
+    out = {'base': [], 'base_cpu': [], 'cam': [], 'hz': [], 'server_cpu': [], 'worker_cpu': [],
+           'frame_cpu': []}
     path = os.path.join(tempfile.gettempdir(), 'gurdy_bench_camera_%d.urdf' % os.getpid())
     out['rate'] = camera_urdf(path)
     launch = speed._launch('spawn_gurdy.launch', 'camera_arm:=true', 'model:=' + path)
@@ -108,7 +109,9 @@ def measure(runs, window):
             c1, w1 = _cpu(server), sum(map(_cpu, workers))
             images.close()
             out['cam'].append(rtf)
-            out['hz'].append(sum(1 for s in images.stamps if s0 < s <= s1) / (s1 - s0))
+            count = sum(1 for s in images.stamps if s0 < s <= s1)
+            out['hz'].append(count / (s1 - s0))
+            out['frame_cpu'].append(1e3 * (w1 - w0) / max(1, count))
             out['server_cpu'].append(100.0 * (c1 - c0) / (t1 - t0))
             out['worker_cpu'].append(100.0 * (w1 - w0) / (t1 - t0))
             out['processes'] = len(workers)
@@ -132,7 +135,10 @@ def report(out):
         '(%.0f%% without the subscriber), its %d camera processes %.0f%% (at nice +%d; the '
         'machine\'s load average %.1f)'
         % (med('hz') + (out['rate'], med('server_cpu')[0], med('base_cpu')[0], out['processes'],
-                        med('worker_cpu')[0], WORKER_NICE, os.getloadavg()[0]))]
+                        med('worker_cpu')[0], WORKER_NICE, os.getloadavg()[0])),
+        '   an image costs its process %.0f ms of CPU (%.0f-%.0f): %d processes with a core each '
+        'would render %.0f a second'
+        % (med('frame_cpu') + (out['processes'], out['processes'] * 1e3 / med('frame_cpu')[0]))]
     return lines
 
 
