@@ -213,3 +213,20 @@ def test_paced_the_rate_published_is_logged_every_10_s_sim(scene, caplog):
     assert lines[0] == ('camera cam: %.1f images/s published of 10 requested (160x120, rendered '
                         'beside the physics; a frame not out in time is skipped)' % rate)
     assert 0 <= rate <= 2.0
+
+
+def test_an_error_in_the_worker_is_one_log_line_and_the_camera_stops(caplog):
+    camera = CameraModel(name='c', width=16, height=12)
+    frames = CameraFrames(camera, lambda t, data: None, name='cam', processes=1)
+    bad = ((0, 0, 1), (0, 0, 0, 1), [(-1, ('urdf', 'bad', '<robot name="bad">', False),
+                                       (0, 0, 0), (0, 0, 0, 1), ())])
+    try:
+        with caplog.at_level(logging.ERROR, logger=camera_worker.__name__):
+            frames.due(0.0, bad, wait=True)
+            frames.due(0.1, bad, wait=True)
+    finally:
+        frames.close()
+    lines = [r.getMessage() for r in caplog.records]
+    assert len(lines) == 1 and lines[0].startswith('camera cam: rendering failed: '), lines
+    assert lines[0].endswith('; the camera stops, the simulation runs on')
+    assert frames.failed and frames.rendered == 0
