@@ -8,7 +8,8 @@
                                <ns>/<topicName> at updateRate, in <frameName> (world)
   libgazebo_ros_camera.so   -> CameraPlugin: sensor_msgs/Image <ns>/<cameraName>/<imageTopicName>
   (in <sensor type="camera">)  and sensor_msgs/CameraInfo .../<cameraInfoTopicName> at the
-                               sensor's rate, rendered (CPU) only while someone subscribes
+                               sensor's rate, rendered (CPU) only while someone subscribes, in
+                               a process beside the loop (sensors/camera_worker.py)
 
 and the contact, force, ft_sensor and joint state publisher plugins of gazebo/more_plugins.py.
 Every plugin object has reset(time) (reset_simulation), joints_set(time, names)
@@ -23,6 +24,7 @@ from .. import sim_math
 from ..errors import GurdyError
 from ..ros_util import check_ros_name, sim_publisher
 from ..control.ros_manager import RosControllerManager, sim_stamp
+from ..sensors.camera_worker import CameraFrames, snapshot
 from ..sensors.imu import Imu
 from ..timing import period_of_rate
 from .more_plugins import attach_more, noise_rng, ns_join
@@ -162,7 +164,7 @@ class CameraPlugin(_Plugin):
     """gazebo_ros_camera: renders the world from a link with sensors.camera.CameraModel."""
 
     def __init__(self, server, robot, spec):
-        self.sim, self.world, self.robot = server.sim, server.world, robot
+        self.server, self.sim, self.world, self.robot = server, server.sim, server.world, robot
         self.camera = spec       # its own <robotNamespace> or the spawn's, else global
         if spec.link not in robot.link_index:
             raise GurdyError("camera %s: no link '%s'" % (spec.name, spec.link))
@@ -171,6 +173,9 @@ class CameraPlugin(_Plugin):
         self.info_pub = sim_publisher(self.camera.camera_info_topic, CameraInfo)
         self.frame_id = self.camera.frame_id()
         self.info = self._camera_info()
+        self.frame_info = self._camera_info()       # the rendering thread's
+        self.frames = CameraFrames(self.camera, self._publish_frame,
+                                   '%s (%s)' % (self.camera.name, self.camera.image_topic))
         self.last = None           # sim time of the last frame published
         self.hook = server.sim.add_control(robot, self.update, self.camera.sensor_period,
                                            schedule=True, what='camera %s' % spec.name)
@@ -183,25 +188,37 @@ class CameraPlugin(_Plugin):
         return info
 
     def update(self, time, period):
-        stamp = None
+        if self.frames.failed:
+            return
         if not self.camera.plugin_due(time, self.last):
             return
         self.last = time
         if self.image_pub.get_num_connections():
-            pixels = self.camera.render_link(self.world.client, self.robot.body_id,
-                                             self.robot.link_index[self.link])
-            stamp = sim_stamp(time)
-            img = Image(height=self.camera.height, width=self.camera.width,
-                        encoding=self.camera.encoding, step=self.camera.step,
-                        data=pixels.tobytes())
-            img.header.stamp, img.header.frame_id = stamp, self.frame_id
-            self.image_pub.publish(img)
-        if self.info_pub.get_num_connections():
-            self.info.header.stamp = stamp or sim_stamp(time)
+            # rendered beside the loop; fast mode and stepping wait for the image (deterministic)
+            wait = self.server.real_time_factor == 0 or self.server.paused
+            self.frames.due(time, snapshot(self.world, self.robot, self.link), wait)
+        elif self.info_pub.get_num_connections():
+            self.info.header.stamp = sim_stamp(time)
             self.info_pub.publish(self.info)
+
+    def _publish_frame(self, time, data):
+        """An image of sim time `time` (the rendering thread), with its camera_info."""
+        stamp = sim_stamp(time)
+        img = Image(height=self.camera.height, width=self.camera.width,
+                    encoding=self.camera.encoding, step=self.camera.step, data=data)
+        img.header.stamp, img.header.frame_id = stamp, self.frame_id
+        try:
+            self.image_pub.publish(img)
+            if self.info_pub.get_num_connections():
+                self.frame_info.header.stamp = stamp
+                self.info_pub.publish(self.frame_info)
+        except rospy.ROSException:
+            if not rospy.is_shutdown():     # (a frame out while the node shuts down: dropped)
+                raise
 
     def shutdown(self):
         self.sim.remove_hook(self.hook)
+        self.frames.close()
         self.image_pub.unregister()
         self.info_pub.unregister()
 

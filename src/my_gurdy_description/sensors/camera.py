@@ -32,7 +32,8 @@ with ER_TINY_RENDERER (CPU, works headless) from the link pose, with OpenGL view
 matrices built here from hfov, aspect, near and far. The sensor updates at Gazebo's sensor due times
 of its <update_rate> (`sensor_period`, timing.SensorSchedule); the plugin publishes an update
 when `plugin_due(time, last)` (its own <updateRate> throttle, gazebo_ros_camera.cpp OnNewFrame)
-and only while subscribed.
+and only while subscribed. The simulation server renders in processes beside its loop
+(sensors/camera_worker.py).
 """
 import logging
 import math
