@@ -12,6 +12,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, JointState
 
 import sim_testing as st
+from my_gurdy_description.description.namespaces import with_robot_namespace
 from my_gurdy_description.sim_math import quaternion_from_rpy, rpy_from_quaternion
 
 
@@ -126,8 +127,8 @@ class WorldServices(unittest.TestCase):
                   '/nopkg', gmsg.ModelState().pose, '')
         self.assertFalse(r.success)
         self.assertIn('no_such_pkg', r.status_message)
-        # a second robot, then delete it twice
-        r = spawn('gurdy2', xml, '/gurdy2', gmsg.ModelState().pose, '')
+        # a second robot (its plugins in its own namespace), then delete it twice
+        r = spawn('gurdy2', with_robot_namespace(xml, '/gurdy2'), '', gmsg.ModelState().pose, '')
         self.assertTrue(r.success, r.status_message)
         delete = st.gazebo('delete_model', gsrv.DeleteModel)
         self.assertTrue(delete('gurdy2').success)
