@@ -28,6 +28,8 @@ import subprocess
 import sys
 import time
 
+from . import markdown
+
 GOALS = {'fast_vs_raw': 0.8, 'loop_vs_raw': 0.9, 'scale': 0.7, 'rtf': (0.99, 1.01), 'cpu_x': 2.0,
          'robots': 16}
 
@@ -185,7 +187,16 @@ def main(argv=None):
     parser.add_argument('--quick', action='store_true', help='shorter measuring windows')
     parser.add_argument('--runs', type=int, default=3, help='runs of each measurement (spread)')
     parser.add_argument('--max-robots', type=int, default=32, help='stop the robot count there')
+    parser.add_argument('--write', metavar='FILE',
+                        help='also write the report as a Markdown page (docs/benchmarks.md)')
     args = parser.parse_args(argv)
+    command = ' '.join(['python3 -m my_gurdy_description.bench.speed'] + list(
+        sys.argv[1:] if argv is None else argv))
+    with markdown.written(args.write, 'Speed benchmarks', command):
+        return _measure(args)
+
+
+def _measure(args):
     window = 4.0 if args.quick else 10.0
     runs = max(1, args.runs)
     from ..tools import ros_master
