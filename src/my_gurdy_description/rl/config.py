@@ -1,0 +1,87 @@
+"""The environment's configuration: config/rl/walk.yaml (or a mapping of the same shape), checked.
+
+`load_env_config(source=None, **overrides)` -> a plain dict (JSON-able: a policy file keeps it):
+source None = the package's file, a path, or a mapping; overrides replace top-level keys
+(`randomisation={'enabled': False}` merges into that section). GurdyError names the bad key.
+"""
+import copy
+import math
+
+from ..errors import GurdyError
+from ..gait.config import read_yaml
+from ..resources import resource
+
+WALK_YAML = resource('config', 'rl', 'walk.yaml')
+VARIANTS = ('base', 'yaw_joints')
+RANDOMISED = ('friction', 'mass', 'motor_strength', 'latency')
+REWARD_TERMS = ('tracking', 'velocity_scale', 'yaw_tracking', 'yaw_rate_scale', 'action_rate',
+                'tilt', 'fall')
+
+
+def _number(value, where, positive=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or value < 0 or (positive and value == 0):
+        raise GurdyError('%s: expected a number %s 0, got %r' % (where, '>' if positive else '>=',
+                                                                  value))
+    return float(value)
+
+
+def _range(value, where, signed=False):
+    if not isinstance(value, (list, tuple)) or len(value) != 2:
+        raise GurdyError('%s: expected [low, high], got %r' % (where, value))
+    lo, hi = value
+    for v in value:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise GurdyError('%s: expected [low, high] numbers, got %r' % (where, value))
+    if lo > hi or (not signed and lo < 0):
+        raise GurdyError('%s: expected %slow <= high, got %r'
+                         % (where, '' if signed else '0 <= ', value))
+    return [float(lo), float(hi)]
+
+
+def check_env_config(data, source='<dict>'):
+    """The checked, normalised copy of a configuration mapping."""
+    if not isinstance(data, dict):
+        raise GurdyError('%s: expected a mapping, got %r' % (source, data))
+    out = copy.deepcopy(data)
+    for key in ('policy_rate', 'episode_seconds', 'action_scale'):
+        out[key] = _number(data.get(key), '%s: %s' % (source, key), positive=True)
+    for key in ('settle_seconds', 'gait_clock_hz'):
+        out[key] = _number(data.get(key, 0.0), '%s: %s' % (source, key))
+    out['imu_noise_seed'] = int(data.get('imu_noise_seed', 0))
+    command = data.get('command')
+    if not isinstance(command, dict):
+        raise GurdyError('%s: command: expected a mapping of variants' % source)
+    for variant in VARIANTS:
+        ranges = command.get(variant)
+        if not isinstance(ranges, dict):
+            raise GurdyError('%s: command.%s: expected {vx, vy, wz} ranges' % (source, variant))
+        out['command'][variant] = {axis: _range(ranges.get(axis), '%s: command.%s.%s'
+                                                % (source, variant, axis), signed=True)
+                                   for axis in ('vx', 'vy', 'wz')}
+    reward = data.get('reward') or {}
+    out['reward'] = {k: _number(reward.get(k), '%s: reward.%s' % (source, k),
+                                positive=k.endswith('_scale')) for k in REWARD_TERMS}
+    rand = data.get('randomisation') or {}
+    out['randomisation'] = {'enabled': bool(rand.get('enabled', False))}
+    for key in RANDOMISED:
+        out['randomisation'][key] = _range(rand.get(key), '%s: randomisation.%s' % (source, key))
+    for key in ('friction', 'mass', 'motor_strength'):
+        if out['randomisation'][key][0] <= 0:
+            raise GurdyError('%s: randomisation.%s: factors must be > 0' % (source, key))
+    return out
+
+
+def load_env_config(source=None, **overrides):
+    """See the module docstring."""
+    if source is None or isinstance(source, str) or hasattr(source, '__fspath__'):
+        path = WALK_YAML if source is None else source
+        data, where = read_yaml(path), str(path)
+    else:
+        data, where = copy.deepcopy(source), '<dict>'
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(data.get(key), dict):
+            data[key] = dict(data[key], **value)
+        else:
+            data[key] = value
+    return check_env_config(data, where)

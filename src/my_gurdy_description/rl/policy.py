@@ -1,0 +1,83 @@
+"""The policy file: a linear policy with its observation normalisation, as numpy .npz.
+
+    action = clip(weights @ ((observation - obs_mean) / obs_std), -1, 1)
+
+Arrays of the file (numpy.load(path) reads it; nothing is pickled):
+  format            'gurdy-linear-policy/1'
+  weights           float64 (n_actions, n_observations)
+  obs_mean, obs_std float64 (n_observations,): the running statistics of every observation the
+                    training saw (each at least STD_FLOOR)
+  obs_count         float64 (): how many observations they were computed from
+  obs_names         str (n_observations,): rl/policy_io.py's observation_names()
+  action_names      str (n_actions,): the joints whose targets the actions are, in order
+  env_id, variant   str: 'GurdyWalk-v0', 'base' or 'yaw_joints'
+  env_config        str: the environment's configuration as JSON (config/rl/walk.yaml's keys)
+  training          str: JSON of the trainer's state ({} for a policy made elsewhere): method,
+                    seed, iteration, hyperparameters, the learning curve
+A policy trained with another library can be written here when it is linear; otherwise use the
+environment with that library's own files (see the README's section for learners).
+"""
+import json
+
+import numpy as np
+
+from ..errors import GurdyError
+
+FORMAT = 'gurdy-linear-policy/1'
+STD_FLOOR = 1e-2           # an observation that hardly varied is divided by this, not by ~0
+
+
+class LinearPolicy:
+    """See the module docstring."""
+
+    def __init__(self, weights, obs_mean, obs_std, obs_count=0.0, obs_names=(), action_names=(),
+                 env_id='GurdyWalk-v0', variant='base', env_config=None, training=None):
+        self.weights = np.array(weights, np.float64)
+        self.obs_mean = np.array(obs_mean, np.float64)
+        self.obs_std = np.maximum(np.array(obs_std, np.float64), STD_FLOOR)
+        n_act, n_obs = self.weights.shape
+        if self.obs_mean.shape != (n_obs,) or self.obs_std.shape != (n_obs,):
+            raise GurdyError('policy: weights are %dx%d but the normalisation has %s / %s entries'
+                             % (n_act, n_obs, self.obs_mean.shape, self.obs_std.shape))
+        self.obs_count = float(obs_count)
+        self.obs_names = [str(n) for n in obs_names]
+        self.action_names = [str(n) for n in action_names]
+        self.env_id, self.variant = str(env_id), str(variant)
+        self.env_config = env_config or {}
+        self.training = training or {}
+
+    @classmethod
+    def zeros(cls, io, **kwargs):
+        """The policy that stands (all actions 0) for a PolicyIO."""
+        return cls(np.zeros((io.n, io.obs_size)), np.zeros(io.obs_size), np.ones(io.obs_size),
+                   obs_names=io.observation_names(), action_names=io.joints, **kwargs)
+
+    def act(self, observation):
+        x = (np.asarray(observation, np.float64) - self.obs_mean) / self.obs_std
+        return np.clip(self.weights @ x, -1.0, 1.0).astype(np.float32)
+
+    def save(self, path):
+        """Write the .npz (path as given; numpy adds .npz when it is missing)."""
+        np.savez(path, format=np.array(FORMAT), weights=self.weights, obs_mean=self.obs_mean,
+                 obs_std=self.obs_std, obs_count=np.array(self.obs_count),
+                 obs_names=np.array(self.obs_names, dtype=str),
+                 action_names=np.array(self.action_names, dtype=str),
+                 env_id=np.array(self.env_id), variant=np.array(self.variant),
+                 env_config=np.array(json.dumps(self.env_config, sort_keys=True)),
+                 training=np.array(json.dumps(self.training, sort_keys=True)))
+
+    @classmethod
+    def load(cls, path):
+        """Read a policy file; GurdyError (one line) for anything else."""
+        try:
+            with np.load(path, allow_pickle=False) as data:
+                fmt = str(data['format'])
+                if fmt != FORMAT:
+                    raise GurdyError('%s: not a %s file (format %r)' % (path, FORMAT, fmt))
+                return cls(data['weights'], data['obs_mean'], data['obs_std'],
+                           float(data['obs_count']), data['obs_names'].tolist(),
+                           data['action_names'].tolist(), str(data['env_id']),
+                           str(data['variant']), json.loads(str(data['env_config'])),
+                           json.loads(str(data['training'])))
+        except (OSError, ValueError, KeyError) as exc:
+            raise GurdyError('%s: cannot read the policy file: %s' % (path, exc)) from None

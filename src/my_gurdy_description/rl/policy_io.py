@@ -1,0 +1,90 @@
+"""Observation and action of a Gurdy walking policy: the one implementation the environment
+(rl/env.py) and a ros_control controller in the loop both call, so the two see the same numbers.
+
+Joints: the leg joints of the robot's leg map (gait/legs.py), leg by leg (M1, M2, M3), each leg's
+yaw (the yaw_joints variant only), hip (`upper`) and knee (`lower`): 6 on the course's model, 9 on
+the yaw variant. Their neutral pose is the walking controller's stand pose (config/gait/walk.yaml
+through gait/walk.py), so action 0 stands as `gurdy_walk.launch` does.
+
+Action: n numbers in [-1, 1] -> position targets stand + action_scale * a, clipped to the joint
+limits (what effort_controllers/JointPositionController would clamp them to anyway).
+
+Observation (float32), in this order (`observation_names()` spells each entry):
+  joint positions (n, rad), joint velocities (n, rad/s),
+  gravity in the IMU frame (3: the IMU orientation without its heading, a unit vector; (0, 0, -1)
+      standing level), the IMU's angular rate in its own frame (3, rad/s, REP 145),
+  the previous action (n), the gait clock (sin, cos of 2 pi f t, t the time since the episode's
+      first action), the command (3: vx, vy m/s in base_link, wz rad/s).
+"""
+import math
+
+import numpy as np
+
+from .. import sim_math
+from ..gait.config import read_yaml
+from ..gait.walk import gait_for_legs
+from ..gait.walk_config import WALK_YAML, parse_walk_config
+
+ROLES = ('yaw', 'upper', 'lower')
+
+
+def stand_pose(legs, walk_config=None):
+    """{joint: rad} of the walking controller's stand pose for this leg map (a yaw joint the gait
+    does not drive holds 0, as control/walk_controller.py does)."""
+    config = walk_config or parse_walk_config(read_yaml(WALK_YAML), str(WALK_YAML))
+    pose = gait_for_legs(config, legs).stand()
+    for leg in legs:
+        if leg.yaw is not None:
+            pose.setdefault(leg.yaw.name, 0.0)
+    return pose
+
+
+class PolicyIO:
+    """See the module docstring. `legs`: a gait.legs.LegMap; `config`: the env config (rl/config.py:
+    action_scale, gait_clock_hz)."""
+
+    def __init__(self, legs, config, stand=None):
+        self.joints = legs.joints(*ROLES)
+        self.n = len(self.joints)
+        limits = {j.name: (j.lower, j.upper) for leg in legs for j in
+                  (leg.joint(r) for r in ROLES) if j is not None}
+        self.lower = np.array([limits[j][0] for j in self.joints])
+        self.upper = np.array([limits[j][1] for j in self.joints])
+        stand = stand or stand_pose(legs)
+        # the stand pose within the limits, as the controllers would clamp it
+        self.stand = np.clip([stand[j] for j in self.joints], self.lower, self.upper)
+        self.action_scale = float(config['action_scale'])
+        self.clock_hz = float(config['gait_clock_hz'])
+        self.obs_size = 3 * self.n + 11
+
+    def observation_names(self):
+        n = self.joints
+        return ([j + '/position' for j in n] + [j + '/velocity' for j in n]
+                + ['imu/gravity_' + a for a in 'xyz'] + ['imu/angular_velocity_' + a for a in 'xyz']
+                + [j + '/previous_action' for j in n] + ['clock/sin', 'clock/cos']
+                + ['command/vx', 'command/vy', 'command/wz'])
+
+    def targets(self, action):
+        """Joint position targets (float64, self.joints' order) for an action."""
+        a = np.clip(np.asarray(action, np.float64), -1.0, 1.0)
+        return np.clip(self.stand + self.action_scale * a, self.lower, self.upper)
+
+    def clock(self, time):
+        phase = 2.0 * math.pi * self.clock_hz * time
+        return math.sin(phase), math.cos(phase)
+
+    def observation(self, positions, velocities, orientation, angular_velocity, previous_action,
+                    time, command):
+        """The observation vector; orientation (x, y, z, w) world, angular_velocity in the IMU
+        frame, time since the episode's first action, command (vx, vy, wz)."""
+        gravity = sim_math.rotate(sim_math.quaternion_conjugate(orientation), (0.0, 0.0, -1.0))
+        out = np.empty(self.obs_size, np.float32)
+        n = self.n
+        out[:n] = positions
+        out[n:2 * n] = velocities
+        out[2 * n:2 * n + 3] = gravity
+        out[2 * n + 3:2 * n + 6] = angular_velocity
+        out[2 * n + 6:3 * n + 6] = previous_action
+        out[3 * n + 6:3 * n + 8] = self.clock(time)
+        out[3 * n + 8:] = command
+        return out
