@@ -4,7 +4,7 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/env.sh &&
 ARGS ?=
 
-.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning soak screenshot clean
+.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning soak screenshot train clean
 
 setup:
 	@bash setup/setup.sh
@@ -40,13 +40,15 @@ meshes: setup
 ## bench: the simulator's speed goals, the demo GIF's rendering time, then the behaviour benchmarks without ROS
 ## (LOCOMOTION_ARGS, e.g. --quick), then through ROS in fast mode and at real time, side by side
 ## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min), then the
-## browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu)
+## browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu), then the gymnasium
+## environment's throughput: one env against the loop, AsyncVectorEnv and Ray workers (RL_ARGS, e.g. --quick)
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
 	@$(ENV) { test -f build/artifacts/demo.bag || python3 -m my_gurdy_description.tools.demo --no-pictures >/dev/null; } && python3 -m my_gurdy_description.bench.render
 	@$(ENV) python3 -m my_gurdy_description.bench.locomotion $(LOCOMOTION_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.behaviours $(BEHAVIOUR_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
+	@$(ENV) python3 -m my_gurdy_description.bench.rl $(RL_ARGS)
 
 ## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md
 tuning: setup
@@ -57,6 +59,12 @@ tuning: setup
 ## short version make test runs (~40 s)
 soak: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.soak $(ARGS)
+
+## train: the default recipe: a linear walking policy for GurdyWalk-v0 by Augmented Random Search on 2 Ray
+## workers -> build/artifacts/rl/gurdy_walk_base.npz and its learning curve (ARGS, e.g. --variant yaw_joints
+## --resume --address auto)
+train: setup
+	@$(ENV) python3 -m my_gurdy_description.rl.train $(ARGS)
 
 clean:
 	rm -rf build

@@ -30,6 +30,7 @@ from .. import sim_math
 from ..control.bank import J_POS, J_VEL
 from ..description.generate import run_xacro
 from ..errors import GurdyError
+from ..gait import ik
 from ..gait.fall import load_fall_config, FallClassifier
 from ..gait.legs import LegMap
 from ..resources import resource
@@ -114,16 +115,9 @@ class GurdyWalkEnv(gym.Env):
 
     @staticmethod
     def _spawn_height(legs, stand):
-        """base_link height with the feet on the ground in the stand pose (the legs' planar
-        forward kinematics: hip at hip_z, upper then lower link, both angles from straight
-        down; a hip swing `sign` turns the foot outwards)."""
-        low = 0.0
-        for leg in legs:
-            hip = leg.hip.sign * stand[leg.hip.name]
-            knee = hip + leg.knee.sign * stand[leg.knee.name]
-            depth = leg.upper * math.cos(hip) + leg.lower * math.cos(knee)
-            low = max(low, depth - leg.hip_z + leg.foot_radius)
-        return low + SPAWN_CLEARANCE
+        """base_link height with the lowest foot on the ground in the stand pose."""
+        return max(ik.foot_position(leg, stand[leg.hip.name], stand[leg.knee.name])[2]
+                   + leg.foot_radius for leg in legs) + SPAWN_CLEARANCE
 
     def _reset_state(self):
         self.steps = 0
@@ -212,7 +206,7 @@ class GurdyWalkEnv(gym.Env):
         err = math.hypot(velocity[0] - vx, velocity[1] - vy) / w['velocity_scale']
         yaw_err = (velocity[2] - wz) / w['yaw_rate_scale']
         reward = (w['tracking'] * math.exp(-err * err) + w['yaw_tracking'] * math.exp(-yaw_err ** 2)
-                  - w['action_rate'] * float(np.mean(np.square(action_change)))
+                  - w['action_rate'] * float(np.dot(action_change, action_change)) / self.io.n
                   - w['tilt'] * tilt * tilt)
         return reward - w['fall'] if fallen else reward
 

@@ -1,0 +1,170 @@
+"""Throughput of the gymnasium environment GurdyWalk-v0 (rl/env.py), measured in one run:
+
+  1. one env in this process: env steps per wall s (the stand action) against the simulator's own
+     loop stepping the same world with the same controllers (Harness.step of as many physics
+     steps), timed in turns, best of `repeat`; also per CPU s of this thread (which other
+     processes' load does not stretch). The goal: the env keeps >= 0.9 of the loop's rate.
+  2. gymnasium.vector.AsyncVectorEnv with 2 envs (2 processes) against the one env of 1.
+  3. the trainer's rollouts (rl/workers.py) on 1, 2 and 4 Ray workers against the same rollouts
+     in this process (LocalPool): env steps per wall s, the scaling table. The goal on a 2-core
+     machine: 2 workers (and 2 vector envs) >= 1.8 x one process.
+The machine's load average is printed beside the figures: other processes share its cores.
+
+    python3 -m my_gurdy_description.bench.rl [--quick] [--repeat 3] [--workers 1 2 4]
+"""
+import argparse
+import logging
+import os
+import sys
+import time
+
+import numpy as np
+
+GOALS = {'env_vs_loop': 0.9, 'parallel_x': 1.8}
+
+
+def _best(fns, repeat):
+    """Best (wall, thread CPU) seconds of each function, timed in turns."""
+    wall = [float('inf')] * len(fns)
+    cpu = [float('inf')] * len(fns)
+    for _ in range(repeat):
+        for n, fn in enumerate(fns):
+            c0, t0 = time.thread_time(), time.perf_counter()
+            fn()
+            wall[n] = min(wall[n], time.perf_counter() - t0)
+            cpu[n] = min(cpu[n], time.thread_time() - c0)
+    return wall, cpu
+
+
+def single(steps, repeat):
+    """{'env', 'loop': env steps per wall s; *_cpu: per CPU s}."""
+    from ..rl.workers import make_env
+    env = make_env('base', _long_config())
+    try:
+        env.reset(seed=0)
+        zero = np.zeros(env.action_space.shape, np.float32)
+        n = env.substeps
+
+        def run_env():
+            for _ in range(steps):
+                env.step(zero)
+
+        def run_loop():
+            env.harness.step(steps * n)
+        wall, cpu = _best([run_env, run_loop], repeat)
+    finally:
+        env.close()
+    return {'env': steps / wall[0], 'loop': steps / wall[1], 'env_cpu': steps / cpu[0],
+            'loop_cpu': steps / cpu[1]}
+
+
+def _long_config():
+    from ..rl.config import load_env_config
+    return load_env_config(episode_seconds=3600.0, randomisation={'enabled': False})
+
+
+def vector(steps, repeat, n=2):
+    """Env steps per wall s of AsyncVectorEnv with n envs (all envs' steps), best of `repeat`."""
+    import gymnasium as gym
+    import my_gurdy_description.rl  # noqa: F401
+    config = _long_config()
+    vec = gym.vector.AsyncVectorEnv([lambda: gym.make('GurdyWalk-v0', config=config)] * n)
+    try:
+        vec.reset(seed=0)
+        zero = np.zeros((n,) + vec.single_action_space.shape, np.float32)
+        for _ in range(5):
+            vec.step(zero)
+
+        def run():
+            for _ in range(steps):
+                vec.step(zero)
+        return n * steps / _best([run], repeat)[0][0]
+    finally:
+        vec.close()
+
+
+def rollouts(worker_counts, jobs, seconds, repeat):
+    """{0 (this process) or n workers: env steps per wall s} of the same `jobs` rollouts, best of
+    `repeat` runs."""
+    from ..rl import workers
+    from ..rl.config import load_env_config
+    config = load_env_config(episode_seconds=seconds)
+    from ..rl.env import GurdyWalkEnv
+    probe = GurdyWalkEnv(config=config)
+    shape = (probe.io.n, probe.io.obs_size)
+    probe.close()
+    batch = [(np.zeros(shape), np.zeros(shape[1]), np.ones(shape[1]), 1000 + k)
+             for k in range(jobs)]
+    out = {}
+
+    def timed(pool):
+        pool.run(batch[:pool.size])                 # every worker's first rollout: warm
+        steps = []
+        wall = _best([lambda: steps.append(sum(r.steps for r in pool.run(batch)))], repeat)[0][0]
+        return steps[0] / wall
+    local = workers.LocalPool('base', config)
+    try:
+        out[0] = timed(local)
+    finally:
+        local.close()
+    workers.start_ray(None, max(worker_counts))
+    try:
+        for n in worker_counts:
+            pool = workers.RayPool('base', config, n)
+            try:
+                out[n] = timed(pool)
+            finally:
+                pool.close()
+    finally:
+        workers.stop_ray()
+    return out
+
+
+def load():
+    return '%.2f %.2f %.2f' % os.getloadavg()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        prog='python3 -m my_gurdy_description.bench.rl',
+        description='Throughput of the GurdyWalk-v0 environment: one env against the '
+                    "simulator's own loop, AsyncVectorEnv and Ray workers against one process, "
+                    'measured in one run.')
+    ap.add_argument('--quick', action='store_true', help='shorter timings (a smoke run).')
+    ap.add_argument('--repeat', type=int, default=3,
+                    help='turns of each timing (the best counts; default: 3).')
+    ap.add_argument('--workers', type=int, nargs='+', default=[1, 2, 4],
+                    help='Ray worker counts of the scaling table (default: 1 2 4).')
+    args = ap.parse_args(argv)
+    logging.getLogger('my_gurdy_description').setLevel(logging.ERROR)
+    steps = 100 if args.quick else 500
+    print('GurdyWalk-v0 throughput (cores: %d, load average before: %s)'
+          % (os.cpu_count(), load()))
+    s = single(steps, args.repeat)
+    ratio, ratio_cpu = s['env'] / s['loop'], s['env_cpu'] / s['loop_cpu']
+    print('  one env       %7.0f env steps/s   the loop alone %7.0f /s (x20 physics steps)'
+          % (s['env'], s['loop']))
+    print('  env / loop    %.3f wall, %.3f CPU  (goal >= %.1f) %s'
+          % (ratio, ratio_cpu, GOALS['env_vs_loop'], 'ok' if ratio >= GOALS['env_vs_loop']
+             else 'MISSED'))
+    vec = vector(steps // 2 if args.quick else steps, args.repeat)
+    vx = vec / s['env']
+    print('  AsyncVectorEnv x2 %5.0f env steps/s = %.2f x one env  (goal >= %.1f) %s'
+          % (vec, vx, GOALS['parallel_x'], 'ok' if vx >= GOALS['parallel_x'] else 'MISSED'))
+    jobs, seconds = (4, 1.0) if args.quick else (8, 4.0)
+    table = rollouts(args.workers, jobs, seconds, 1 if args.quick else 2)
+    print('  rollouts (%d episodes of %g s, the trainer\'s pools):' % (jobs, seconds))
+    print('    workers   env steps/s   x one process')
+    print('    process   %11.0f   1.00' % table[0])
+    for n in args.workers:
+        print('    %7d   %11.0f   %.2f' % (n, table[n], table[n] / table[0]))
+    if 2 in table:
+        x2 = table[2] / table[0]
+        print('  Ray x2 %.2f x one process (goal >= %.1f) %s'
+              % (x2, GOALS['parallel_x'], 'ok' if x2 >= GOALS['parallel_x'] else 'MISSED'))
+    print('  load average after: %s' % load())
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

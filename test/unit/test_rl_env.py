@@ -1,0 +1,149 @@
+"""GurdyWalk-v0 (rl/env.py) on the real simulator: gymnasium's own checker, the same seed giving
+the same trajectory bit for bit (again in the same env, in a fresh one and in AsyncVectorEnv's
+worker processes), domain randomisation drawn within its ranges and present in the physics, the
+observation/action layout (rl/policy_io.py) and the policy file's round trip (rl/policy.py)."""
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pybullet as p
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import my_gurdy_description.rl  # noqa: F401  (registers GurdyWalk-v0)
+from my_gurdy_description.control.bank import J_EFFORT_LIMIT
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.rl import randomise
+from my_gurdy_description.rl.env import GurdyWalkEnv
+from my_gurdy_description.rl.policy import LinearPolicy
+
+SHORT = dict(episode_seconds=0.4)
+
+
+@pytest.fixture(scope='module')
+def env():
+    e = GurdyWalkEnv(**SHORT)
+    yield e
+    e.close()
+
+
+def run(env, seed, steps=12):
+    """Observations and rewards of `steps` seeded random actions after reset(seed)."""
+    obs, info = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    out, rewards = [obs], []
+    for _ in range(steps):
+        obs, reward, terminated, truncated, _ = env.step(
+            rng.uniform(-1, 1, env.action_space.shape).astype(np.float32))
+        out.append(obs)
+        rewards.append(reward)
+        if terminated or truncated:
+            break
+    return np.array(out), np.array(rewards), info
+
+
+def test_gymnasium_checker_passes():
+    made = gym.make('GurdyWalk-v0', render_mode='rgb_array', **SHORT)
+    try:
+        with warnings.catch_warnings():
+            warnings.filterwarnings('ignore', message='.*infinity.*')
+            check_env(made.unwrapped)
+        made.reset(seed=0)
+        picture = made.render()
+        assert picture.shape == (240, 320, 3) and picture.dtype == np.uint8
+        assert picture.std() > 10          # the robot on the checkered ground, not a blank
+    finally:
+        made.close()
+
+
+def test_same_seed_same_trajectory_bit_for_bit(env):
+    first = run(env, 7)
+    other = run(env, 8)
+    again = run(env, 7)
+    fresh_env = GurdyWalkEnv(**SHORT)
+    try:
+        fresh = run(fresh_env, 7)
+    finally:
+        fresh_env.close()
+    for a, b in ((first, again), (first, fresh)):
+        assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes()
+        assert a[2]['command'] == b[2]['command'] and a[2]['randomisation'] == b[2]['randomisation']
+    assert other[2]['command'] != first[2]['command']
+    assert not np.array_equal(first[0][-1], other[0][-1])
+
+
+def test_randomisation_drawn_in_range_and_applied():
+    ranges = {'enabled': True, 'friction': [0.3, 0.4], 'mass': [1.5, 1.6],
+              'motor_strength': [0.5, 0.6], 'latency': [0.004, 0.006]}
+    e = GurdyWalkEnv(randomisation=ranges, settle_seconds=0.0, **SHORT)
+    try:
+        robot = e.robot
+        seen = []
+        for seed in range(6):
+            _, info = e.reset(seed=seed)
+            draw = info['randomisation']
+            assert randomise.ranges_hold(draw, e.config['randomisation'], e.time_step), draw
+            assert 4 <= e.latency <= 6
+            dyn = {link: p.getDynamicsInfo(robot.body_id, i, physicsClientId=robot.client)
+                   for link, i in robot.link_index.items()}
+            seen.append((draw, dyn))
+            for c in e.controllers:
+                assert c.pid.gains.p == pytest.approx(3.0 * draw['motor_strength'], rel=1e-12)
+                col = robot.hw.bank_columns.column[c.joint.name]
+                assert e.harness.world.bank.J[J_EFFORT_LIMIT, col] == pytest.approx(
+                    1.0 * draw['motor_strength'], rel=1e-12)
+        (d0, y0), (d1, y1) = seen[0], seen[1]
+        for link in robot.link_index:
+            # the world is rebuilt at every reset: the ratios of two draws are the factors' ratio
+            assert y0[link][1] / y1[link][1] == pytest.approx(d0['friction'] / d1['friction'])
+            assert y0[link][0] / y1[link][0] == pytest.approx(d0['mass'][link] / d1['mass'][link])
+    finally:
+        e.close()
+    with pytest.raises(GurdyError, match='randomisation.mass'):
+        GurdyWalkEnv(randomisation={'mass': [1.2, 1.1]})
+
+
+def test_action_zero_is_the_stand_pose_and_names_match(env):
+    io = env.io
+    assert np.array_equal(io.targets(np.zeros(io.n)), io.stand)
+    assert np.all(io.targets(np.full(io.n, 5.0)) <= io.upper)
+    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 11
+    obs, _ = env.reset(seed=1)
+    assert obs[2 * io.n + 2] == pytest.approx(-1.0, abs=1e-3)     # gravity down, standing
+
+
+def test_policy_file_round_trip(tmp_path, env):
+    rng = np.random.default_rng(0)
+    io = env.io
+    policy = LinearPolicy(rng.normal(size=(io.n, io.obs_size)), rng.normal(size=io.obs_size),
+                          rng.uniform(0.1, 2, io.obs_size), 123.0, io.observation_names(),
+                          io.joints, variant='base', env_config=env.config,
+                          training={'iteration': 3, 'curve': [{'eval_return': 1.5}]})
+    path = str(tmp_path / 'walk.npz')
+    policy.save(path)
+    back = LinearPolicy.load(path)
+    for key in ('weights', 'obs_mean', 'obs_std'):
+        assert np.array_equal(getattr(back, key), getattr(policy, key))
+    assert (back.obs_names, back.action_names, back.env_config, back.training, back.obs_count) == \
+        (policy.obs_names, policy.action_names, policy.env_config, policy.training, 123.0)
+    obs, _ = env.reset(seed=2)
+    assert np.array_equal(back.act(obs), policy.act(obs))
+    (tmp_path / 'bad.npz').write_bytes(b'not a policy')
+    with pytest.raises(GurdyError, match='cannot read the policy file'):
+        LinearPolicy.load(str(tmp_path / 'bad.npz'))
+
+
+def test_async_vector_env_matches_single_envs(env):
+    vec = gym.vector.AsyncVectorEnv([lambda: gym.make('GurdyWalk-v0', **SHORT)] * 2)
+    try:
+        obs, _ = vec.reset(seed=[11, 12])
+        actions = np.zeros((2,) + env.action_space.shape, np.float32)
+        seq = [obs]
+        for _ in range(5):
+            obs, *_ = vec.step(actions)
+            seq.append(obs)
+    finally:
+        vec.close()
+    for i, seed in enumerate((11, 12)):
+        single = [env.reset(seed=seed)[0]] + [env.step(actions[i])[0] for _ in range(5)]
+        assert np.array(single).tobytes() == np.array([s[i] for s in seq]).tobytes()

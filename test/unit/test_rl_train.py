@@ -1,0 +1,45 @@
+"""The ARS trainer (rl/train.py, rl/ars.py) for real: one short iteration on a private Ray instance
+with 2 workers (every Ray server on loopback, nothing left running afterwards), then --resume in
+this process, which goes on from the saved iteration."""
+import psutil
+import pytest
+
+from my_gurdy_description.rl import train, workers
+from my_gurdy_description.rl.policy import LinearPolicy
+
+TINY = ['--iterations', '1', '--directions', '1', '--top', '1', '--eval-episodes', '1',
+        '--episode-seconds', '0.2', '--quiet']
+
+
+def ray_processes():
+    return [c for c in psutil.Process().children(recursive=True)
+            if c.is_running() and c.status() != psutil.STATUS_ZOMBIE]
+
+
+def test_one_iteration_on_two_ray_workers_then_resume(tmp_path):
+    out = str(tmp_path / 'walk.npz')
+    ray = workers.start_ray(None, 2)
+    try:
+        listening = [c.laddr.ip.replace('::ffff:', '') for proc in ray_processes() for c in proc.net_connections('tcp')
+                     if c.status == psutil.CONN_LISTEN]
+        assert listening and set(listening) <= {'127.0.0.1', '::1'}, listening
+        args = train.build_parser().parse_args(TINY + ['--workers', '2', '--out', out])
+        policy = train.train(args, say=lambda text: None)
+    finally:
+        workers.stop_ray()
+    assert not ray.is_initialized()
+    psutil.wait_procs(ray_processes(), timeout=10)
+    assert ray_processes() == []
+    assert policy.training['iteration'] == 1 and policy.training['env_steps'] == 3 * 10
+    assert policy.weights.any() and (tmp_path / 'walk.png').stat().st_size > 1000
+    args = train.build_parser().parse_args(TINY[:1] + ['2'] + TINY[2:] +
+                                           ['--workers', '0', '--out', out, '--resume'])
+    resumed = train.train(args, say=lambda text: None)
+    saved = LinearPolicy.load(out)
+    assert saved.training['iteration'] == resumed.training['iteration'] == 2
+    assert [c['iteration'] for c in saved.training['curve']] == [1, 2]
+    assert saved.env_config['episode_seconds'] == pytest.approx(0.2)
+    bad = train.build_parser().parse_args(TINY + ['--workers', '0', '--out', out, '--resume',
+                                                 '--noise', '0.5'])
+    with pytest.raises(Exception, match='--noise'):
+        train.train(bad, say=lambda text: None)
