@@ -93,7 +93,9 @@ class GurdyWalkEnv(gym.Env):
         self.max_steps = int(round(self.config['episode_seconds'] / self.dt))
         self.settle_steps = int(round(self.config['settle_seconds'] / self.time_step))
         cols = self.robot.hw.bank_columns
-        self._columns = np.array([cols.column[j] for j in self.io.joints])
+        columns = [cols.column[j] for j in self.io.joints]
+        contiguous = columns == list(range(columns[0], columns[0] + len(columns)))
+        self._columns = slice(columns[0], columns[-1] + 1) if contiguous else np.array(columns)
         self._bank = world.bank
         imu = self.robot.gazebo.imus[0]
         self.imu = Imu(imu.body_name, self.time_step, frame_name=imu.frame_name,
@@ -155,7 +157,7 @@ class GurdyWalkEnv(gym.Env):
         return obs, info
 
     def step(self, action):
-        action = np.asarray(action, np.float32)
+        action = np.clip(np.asarray(action, np.float32), -1.0, 1.0)
         if action.shape != self.action_space.shape:
             raise GurdyError('action must have shape %s, got %s'
                              % (self.action_space.shape, action.shape))
@@ -167,7 +169,7 @@ class GurdyWalkEnv(gym.Env):
             c.set_command(t)
         self.harness.step(self.substeps - late)
         previous = self.prev_action
-        self.prev_action = np.clip(action, -1.0, 1.0)
+        self.prev_action = action
         self.steps += 1
         obs, (pos, yaw, tilt, state) = self._observe()
         (x0, y0, _), yaw0 = self._pose
@@ -205,8 +207,9 @@ class GurdyWalkEnv(gym.Env):
         vx, vy, wz = self.command
         err = math.hypot(velocity[0] - vx, velocity[1] - vy) / w['velocity_scale']
         yaw_err = (velocity[2] - wz) / w['yaw_rate_scale']
+        change = action_change.tolist()
         reward = (w['tracking'] * math.exp(-err * err) + w['yaw_tracking'] * math.exp(-yaw_err ** 2)
-                  - w['action_rate'] * float(np.dot(action_change, action_change)) / self.io.n
+                  - w['action_rate'] * sum(d * d for d in change) / len(change)
                   - w['tilt'] * tilt * tilt)
         return reward - w['fall'] if fallen else reward
 

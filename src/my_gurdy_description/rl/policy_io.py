@@ -67,7 +67,7 @@ class PolicyIO:
     def targets(self, action):
         """Joint position targets (float64, self.joints' order) for an action."""
         a = np.clip(np.asarray(action, np.float64), -1.0, 1.0)
-        return np.clip(self.stand + self.action_scale * a, self.lower, self.upper)
+        return np.minimum(np.maximum(self.stand + self.action_scale * a, self.lower), self.upper)
 
     def clock(self, time):
         phase = 2.0 * math.pi * self.clock_hz * time
