@@ -205,24 +205,25 @@ def train(args, say=print):
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
-    for key in ('iterations', 'directions', 'top', 'eval_episodes', 'workers'):
-        if getattr(args, key) < (0 if key in ('eval_episodes', 'workers') else 1):
-            print('error: --%s must be >= %d' % (key.replace('_', '-'),
-                  0 if key in ('eval_episodes', 'workers') else 1), file=sys.stderr)
-            return 2
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    for key in ('iterations', 'directions', 'top'):
+        if getattr(args, key) < 1:
+            parser.error('--%s must be >= 1' % key)
+    if args.eval_episodes < 0 or args.workers < 0:
+        parser.error('--eval-episodes and --workers must be >= 0')
     if not (args.step_size > 0 and args.noise > 0 and math.isfinite(args.step_size + args.noise)):
-        print('error: --step-size and --noise must be > 0', file=sys.stderr)
-        return 2
+        parser.error('--step-size and --noise must be > 0')
+    status = 0
     try:
         train(args)
-    except GurdyError as exc:
-        print('error: %s' % exc, file=sys.stderr)
-        return 1
     except KeyboardInterrupt:
         print('\ninterrupted: the last iteration is saved; --resume continues', file=sys.stderr)
-        return 130
-    return 0
+        status = 130
+    except GurdyError as exc:
+        print('error: %s' % exc, file=sys.stderr)
+        status = 1
+    return status
 
 
 if __name__ == '__main__':
