@@ -1,12 +1,12 @@
 """The policy file: a linear policy with its observation normalisation, as numpy .npz.
 
-    action = clip(weights @ ((observation - obs_mean) / obs_std), -1, 1)
+    action = clip(weights @ clip((observation - obs_mean) / obs_std, -OBS_CLIP, OBS_CLIP), -1, 1)
 
 Arrays of the file (numpy.load(path) reads it; nothing is pickled):
   format            'gurdy-linear-policy/1'
   weights           float64 (n_actions, n_observations)
   obs_mean, obs_std float64 (n_observations,): the running statistics of every observation the
-                    training saw (each at least STD_FLOOR)
+                    training saw (std at least STD_FLOOR)
   obs_count         float64 (): how many observations they were computed from
   obs_names         str (n_observations,): rl/policy_io.py's observation_names()
   action_names      str (n_actions,): the joints whose targets the actions are, in order
@@ -24,7 +24,11 @@ import numpy as np
 from ..errors import GurdyError
 
 FORMAT = 'gurdy-linear-policy/1'
-STD_FLOOR = 1e-2           # an observation that hardly varied is divided by this, not by ~0
+# An observation that hardly varied in training (a joint velocity while standing) is divided by
+# this, not by ~0, and no normalised entry goes beyond OBS_CLIP: a policy met with more motion than
+# it has seen does not saturate every action at once.
+STD_FLOOR = 0.1
+OBS_CLIP = 5.0
 
 
 class LinearPolicy:
@@ -54,7 +58,7 @@ class LinearPolicy:
 
     def act(self, observation):
         x = (np.asarray(observation, np.float64) - self.obs_mean) / self.obs_std
-        return np.clip(self.weights @ x, -1.0, 1.0).astype(np.float32)
+        return np.clip(self.weights @ np.clip(x, -OBS_CLIP, OBS_CLIP), -1.0, 1.0).astype(np.float32)
 
     def save(self, path):
         """Write the .npz (path as given; numpy adds .npz when it is missing)."""

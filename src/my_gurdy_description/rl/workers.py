@@ -17,6 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .policy import LinearPolicy
+
 LOCAL_ONLY = 'RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER'
 QUIET_LOGGERS = ('my_gurdy_description.sim.world', 'my_gurdy_description.sim.robot')
 
@@ -31,9 +33,7 @@ class Rollout(NamedTuple):
 def rollout(env, weights, obs_mean, obs_std, seed):
     """One episode from reset(seed=seed) until terminated or truncated (see the module docstring)."""
     obs, _ = env.reset(seed=int(seed))
-    w = np.asarray(weights, np.float64)
-    mean = np.asarray(obs_mean, np.float64)
-    std = np.asarray(obs_std, np.float64)
+    policy = LinearPolicy(weights, obs_mean, obs_std)
     total, steps = 0.0, 0
     s = np.zeros(obs.shape, np.float64)
     ss = np.zeros(obs.shape, np.float64)
@@ -41,7 +41,7 @@ def rollout(env, weights, obs_mean, obs_std, seed):
         x = obs.astype(np.float64)
         s += x
         ss += x * x
-        action = np.clip(w @ ((x - mean) / std), -1.0, 1.0).astype(np.float32)
+        action = policy.act(obs)
         obs, reward, terminated, truncated, _ = env.step(action)
         total += reward
         steps += 1
