@@ -64,7 +64,8 @@ def _long_config():
 
 
 def vector(steps, repeat, n=2):
-    """Env steps per wall s of AsyncVectorEnv with n envs (all envs' steps), best of `repeat`."""
+    """(env steps per wall s, per CPU s of its env processes) of AsyncVectorEnv with n envs (all
+    envs' steps), best of `repeat`."""
     import gymnasium as gym
     import my_gurdy_description.rl  # noqa: F401
     config = _long_config()
@@ -75,17 +76,23 @@ def vector(steps, repeat, n=2):
         for _ in range(5):
             vec.step(zero)
 
+        import psutil
+        procs = [psutil.Process(proc.pid) for proc in vec.processes]
+        cpu = []
+
         def run():
+            c0 = sum(sum(p.cpu_times()[:2]) for p in procs)
             for _ in range(steps):
                 vec.step(zero)
-        return n * steps / _best([run], repeat)[0][0]
+            cpu.append(sum(sum(p.cpu_times()[:2]) for p in procs) - c0)
+        return n * steps / _best([run], repeat)[0][0], n * steps / min(cpu)
     finally:
         vec.close()
 
 
 def rollouts(worker_counts, jobs, seconds, repeat):
-    """{0 (this process) or n workers: env steps per wall s} of the same `jobs` rollouts, best of
-    `repeat` runs."""
+    """{0 (this process) or n workers: (env steps per wall s, per CPU s of all workers)} of the
+    same `jobs` rollouts, best of `repeat` runs."""
     from ..rl import workers
     from ..rl.config import load_env_config
     config = load_env_config(episode_seconds=seconds)
@@ -99,9 +106,14 @@ def rollouts(worker_counts, jobs, seconds, repeat):
 
     def timed(pool):
         pool.run(batch[:pool.size])                 # every worker's first rollout: warm
-        steps = []
-        wall = _best([lambda: steps.append(sum(r.steps for r in pool.run(batch)))], repeat)[0][0]
-        return steps[0] / wall
+        steps, cpu = [], []
+
+        def run():
+            c0 = pool.cpu_seconds()
+            steps.append(sum(r.steps for r in pool.run(batch)))
+            cpu.append(pool.cpu_seconds() - c0)
+        wall = _best([run], repeat)[0][0]
+        return steps[0] / wall, steps[0] / min(cpu)
     local = workers.LocalPool('base', config)
     try:
         out[0] = timed(local)
@@ -147,19 +159,25 @@ def main(argv=None):
     print('  env / loop    %.3f wall, %.3f CPU  (goal >= %.1f) %s'
           % (ratio, ratio_cpu, GOALS['env_vs_loop'], 'ok' if ratio >= GOALS['env_vs_loop']
              else 'MISSED'))
-    vec = vector(steps // 2 if args.quick else steps, args.repeat)
+    vec, vec_cpu = vector(steps // 2 if args.quick else steps, args.repeat)
     vx = vec / s['env']
     print('  AsyncVectorEnv x2 %5.0f env steps/s = %.2f x one env  (goal >= %.1f) %s'
           % (vec, vx, GOALS['parallel_x'], 'ok' if vx >= GOALS['parallel_x'] else 'MISSED'))
+    print('                    %5.0f env steps per CPU s of its processes = %.2f x one env\'s'
+          % (vec_cpu, vec_cpu / s['env_cpu']))
     jobs, seconds = (4, 1.0) if args.quick else (8, 4.0)
     table = rollouts(args.workers, jobs, seconds, 1 if args.quick else 2)
     print('  rollouts (%d episodes of %g s, the trainer\'s pools):' % (jobs, seconds))
-    print('    workers   env steps/s   x one process')
-    print('    process   %11.0f   1.00' % table[0])
+    print('    workers   env steps/s   x one process   steps per CPU s (x one process)')
+    base, base_cpu = table[0]
+    print('    process   %11.0f   1.00            %5.0f (1.00)' % (base, base_cpu))
     for n in args.workers:
-        print('    %7d   %11.0f   %.2f' % (n, table[n], table[n] / table[0]))
+        wall, cpu = table[n]
+        print('    %7d   %11.0f   %.2f            %5.0f (%.2f)' % (n, wall, wall / base, cpu,
+                                                              cpu / base_cpu))
+    print('  (steps per CPU s: what each core does; n workers on n free cores run n x that)')
     if 2 in table:
-        x2 = table[2] / table[0]
+        x2 = table[2][0] / base
         print('  Ray x2 %.2f x one process (goal >= %.1f) %s'
               % (x2, GOALS['parallel_x'], 'ok' if x2 >= GOALS['parallel_x'] else 'MISSED'))
     print('  load average after: %s' % load())

@@ -13,6 +13,7 @@ every server on 127.0.0.1) or, with an address ('auto' or host:port), joins a ru
 """
 import logging
 import os
+import time
 from typing import NamedTuple
 
 import numpy as np
@@ -66,6 +67,9 @@ class LocalPool:
     def run(self, jobs):
         return [rollout(self.env, *job) for job in jobs]
 
+    def cpu_seconds(self):
+        return time.process_time()
+
     def close(self):
         self.env.close()
 
@@ -81,6 +85,10 @@ class _Worker:
 
     def ping(self):
         return True
+
+    def cpu_seconds(self):
+        """CPU time of this worker's process so far (for the benchmark's per-CPU rates)."""
+        return time.process_time()
 
 
 class RayPool:
@@ -102,6 +110,10 @@ class RayPool:
         for i, results in enumerate(done):
             out[i::n] = results
         return out
+
+    def cpu_seconds(self):
+        """Every worker's process CPU time so far, summed."""
+        return sum(self.ray.get([w.cpu_seconds.remote() for w in self.workers]))
 
     def close(self):
         for w in self.workers:
