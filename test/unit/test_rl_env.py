@@ -11,6 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import my_gurdy_description.rl  # noqa: F401  (registers GurdyWalk-v0)
+from my_gurdy_description import sim_math
 from my_gurdy_description.control.bank import J_EFFORT_LIMIT
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.rl import randomise
@@ -110,6 +111,16 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
     assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 11
     obs, _ = env.reset(seed=1)
     assert obs[2 * io.n + 2] == pytest.approx(-1.0, abs=1e-3)     # gravity down, standing
+    rng = np.random.default_rng(3)
+    for _ in range(20):                # gravity in the IMU frame = R(q)^T (0, 0, -1)
+        q = tuple(rng.normal(size=4))
+        unit = tuple(np.array(q) / np.linalg.norm(q))
+        obs = io.observation(np.zeros(io.n), np.ones(io.n), q, (1.0, 2.0, 3.0), np.zeros(io.n),
+                             0.25, (0.01, 0.02, 0.3))
+        gravity = sim_math.rotate(sim_math.quaternion_conjugate(unit), (0.0, 0.0, -1.0))
+        assert obs[2 * io.n:2 * io.n + 3] == pytest.approx(gravity, abs=1e-6)
+        assert list(obs[2 * io.n + 3:2 * io.n + 6]) == [1.0, 2.0, 3.0]
+        assert obs[-5:] == pytest.approx(io.clock(0.25) + (0.01, 0.02, 0.3))
 
 
 def test_policy_file_round_trip(tmp_path, env):

@@ -20,7 +20,6 @@ import math
 
 import numpy as np
 
-from .. import sim_math
 from ..gait.config import read_yaml
 from ..gait.walk import gait_for_legs
 from ..gait.walk_config import WALK_YAML, parse_walk_config
@@ -77,14 +76,16 @@ class PolicyIO:
                     time, command):
         """The observation vector; orientation (x, y, z, w) world, angular_velocity in the IMU
         frame, time since the episode's first action, command (vx, vy, wz)."""
-        gravity = sim_math.rotate(sim_math.quaternion_conjugate(orientation), (0.0, 0.0, -1.0))
+        x, y, z, w = orientation
+        norm2 = x * x + y * y + z * z + w * w
+        # R(q)^T (0, 0, -1): minus the third row of the rotation matrix (any norm > 0)
+        gravity = (-2.0 * (x * z - w * y) / norm2, -2.0 * (y * z + w * x) / norm2,
+                   -1.0 + 2.0 * (x * x + y * y) / norm2)
         out = np.empty(self.obs_size, np.float32)
         n = self.n
         out[:n] = positions
         out[n:2 * n] = velocities
-        out[2 * n:2 * n + 3] = gravity
-        out[2 * n + 3:2 * n + 6] = angular_velocity
         out[2 * n + 6:3 * n + 6] = previous_action
-        out[3 * n + 6:3 * n + 8] = self.clock(time)
-        out[3 * n + 8:] = command
+        out[2 * n:2 * n + 6] = gravity + tuple(angular_velocity)
+        out[3 * n + 6:] = self.clock(time) + tuple(command)
         return out
