@@ -43,3 +43,18 @@ def test_one_iteration_on_two_ray_workers_then_resume(tmp_path):
                                                  '--noise', '0.5'])
     with pytest.raises(Exception, match='--noise'):
         train.train(bad, say=lambda text: None)
+
+
+def test_resumed_run_repeats_the_uninterrupted_one(tmp_path):
+    def run(out, iterations, resume=False):
+        args = train.build_parser().parse_args(
+            ['--iterations', str(iterations)] + TINY[2:] + ['--directions', '2', '--workers', '0',
+                                                            '--out', out]
+            + (['--resume'] if resume else []))
+        return train.train(args, say=lambda text: None)
+    straight = run(str(tmp_path / 'a.npz'), 2)
+    run(str(tmp_path / 'b.npz'), 1)
+    resumed = run(str(tmp_path / 'b.npz'), 2, resume=True)
+    assert straight.weights.any()
+    assert straight.weights.tobytes() == resumed.weights.tobytes()
+    assert straight.obs_mean.tobytes() == resumed.obs_mean.tobytes()
