@@ -58,7 +58,7 @@ def model_xml(variant):
 class GurdyWalkEnv(gym.Env):
     """See the module docstring. config: None (config/rl/walk.yaml), a path or a mapping;
     further keywords override its top-level keys (e.g. randomisation={'enabled': False})."""
-    metadata = {'render_modes': ['rgb_array'], 'render_fps': 25}
+    metadata = {'render_modes': ['rgb_array'], 'render_fps': 50}
 
     def __init__(self, variant='base', config=None, render_mode=None, **overrides):
         if render_mode is not None and render_mode not in self.metadata['render_modes']:
@@ -90,6 +90,7 @@ class GurdyWalkEnv(gym.Env):
             raise GurdyError('policy_rate %g Hz is not a whole divisor of the physics rate %g Hz'
                              % (self.config['policy_rate'], 1.0 / self.time_step))
         self.dt = self.substeps * self.time_step
+        self.metadata = dict(self.metadata, render_fps=self.config['policy_rate'])  # a frame a step
         self.max_steps = int(round(self.config['episode_seconds'] / self.dt))
         self.settle_steps = int(round(self.config['settle_seconds'] / self.time_step))
         cols = self.robot.hw.bank_columns
