@@ -72,15 +72,11 @@ class GurdyWalkEnv(gym.Env):
         stand = dict(zip(self.io.joints, self.io.stand.tolist()))
         self.harness = Harness(self.urdf_xml, pose=((0.0, 0.0, self._spawn_height(legs, stand)),
                                                     (0.0, 0.0, 0.0)), joint_positions=stand)
-        for path in CONTROL_YAML[variant]:
-            self.harness.load_params(path)
-        params = self.harness.params(self.harness.namespace) or {}
-        by_joint = {v.get('joint'): k for k, v in params.items()
-                    if isinstance(v, dict) and v.get('type') == POSITION_CONTROLLER}
-        missing = [j for j in self.io.joints if j not in by_joint]
-        if missing:
-            raise GurdyError('no position controller for joint(s) %s' % ', '.join(missing))
-        self.controllers = self.harness.start(*(by_joint[j] for j in self.io.joints))
+        try:
+            self._start_controllers(variant)
+        except GurdyError:
+            self.harness.close()
+            raise
         self.robot = self.harness.robot
         world = self.harness.world
         self.time_step = world.time_step
@@ -115,6 +111,19 @@ class GurdyWalkEnv(gym.Env):
         self.command = (0.0, 0.0, 0.0)
         self.draw = None
         self._reset_state()
+
+    def _start_controllers(self, variant):
+        """Load the variant's controller YAML files and start the position controller of every
+        leg joint, in the policy's joint order (self.controllers)."""
+        for path in CONTROL_YAML[variant]:
+            self.harness.load_params(path)
+        params = self.harness.params(self.harness.namespace) or {}
+        by_joint = {v.get('joint'): k for k, v in params.items()
+                    if isinstance(v, dict) and v.get('type') == POSITION_CONTROLLER}
+        missing = [j for j in self.io.joints if j not in by_joint]
+        if missing:
+            raise GurdyError('no position controller for joint(s) %s' % ', '.join(missing))
+        self.controllers = self.harness.start(*(by_joint[j] for j in self.io.joints))
 
     @staticmethod
     def _spawn_height(legs, stand):
