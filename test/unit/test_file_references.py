@@ -1,5 +1,6 @@
 """Every file the package's code, launch files, configuration and documents name exists: a
 comment or a page that points at a moved or deleted file misleads the next reader."""
+import importlib.util
 import os
 import re
 import subprocess
@@ -34,6 +35,17 @@ def exists(path, files, packages):
         f.startswith(folder + '/') and f.endswith('/' + os.path.basename(rest)) for f in files)
 
 
+def installed(path):
+    """The path's first folder is a Python package installed outside the repository."""
+    top = path.split('/', 1)[0]
+    spec = importlib.util.find_spec(top) if top.isidentifier() else None
+    where = [os.path.realpath(w) for w in (spec.submodule_search_locations or [])] if spec else []
+    root = os.path.realpath(ROOT)
+    inside = [w for w in where                # the venv under build/ is not the repository
+              if w.startswith(root + os.sep) and not w.startswith(os.path.join(root, 'build'))]
+    return bool(where) and not inside
+
+
 def missing_references(files):
     packages = {os.path.basename(os.path.dirname(f)) or 'my_gurdy_description':
                 os.path.dirname(f) for f in files if f.endswith('package.xml')}
@@ -50,8 +62,10 @@ def missing_references(files):
         for number, line in enumerate(lines, 1):
             for match in PATH.finditer(line):
                 path = match.group(1)
-                # build/: made by make; ../: beside the checkout (the course's files)
-                if not path.startswith(('build/', '../')) and not exists(path, files, packages):
+                # build/: made by make; ../: beside the checkout (the course's files); a path
+                # inside an installed Python package (ray/_private/...): not the repository's
+                if not path.startswith(('build/', '../')) and not exists(path, files, packages) \
+                        and not installed(path):
                     found.append('%s:%d: %s' % (name, number, path))
     return found
 
@@ -70,4 +84,5 @@ def test_the_check_catches_what_it_should():
                'gazebo_ros/empty.world'):
         assert exists(ok, files, packages), ok
     for bad in ('config/control/walk.yaml', 'tools/bench_walk_ros.py', 'sim/robots.py'):
-        assert not exists(bad, files, packages), bad
+        assert not exists(bad, files, packages) and not installed(bad), bad
+    assert installed('ray/_private/services.py')
