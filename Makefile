@@ -4,14 +4,18 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/env.sh &&
 ARGS ?=
 
-.PHONY: setup test unit rostest demo urdf check-urdf graph meshes bench tuning soak screenshot train clean
+.PHONY: setup test lint unit rostest demo urdf check-urdf graph meshes bench tuning soak screenshot train clean
 
 setup:
 	@bash setup/setup.sh
 
-## test: unit tests (pytest, no roscore), then every rostest; non-zero on any failure
+## test: ruff, unit tests (pytest, no roscore), then every rostest; non-zero on any failure
 test: setup
 	@$(ENV) bash test/run_all.sh
+
+## lint: ruff (ruff.toml) over the tree
+lint: setup
+	@$(ENV) ruff check .
 
 unit: setup
 	@$(ENV) python3 -m pytest -q -n "$${UNIT_JOBS:-2}" test/unit

@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
 """rostest: the controller manager's ROS API, on the real simulation."""
-import math
 import subprocess
 import time
 import unittest

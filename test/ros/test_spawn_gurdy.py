@@ -39,7 +39,8 @@ class SpawnGurdy(unittest.TestCase):
             '/gazebo/spawn_urdf_model': 'gazebo_msgs/SpawnModel', '/gazebo/delete_model': 'gazebo_msgs/DeleteModel',
             '/gazebo/reset_simulation': 'std_srvs/Empty', '/gazebo/reset_world': 'std_srvs/Empty',
             '/gazebo/pause_physics': 'std_srvs/Empty', '/gazebo/unpause_physics': 'std_srvs/Empty',
-            '/gazebo/get_model_state': 'gazebo_msgs/GetModelState', '/gazebo/set_model_state': 'gazebo_msgs/SetModelState',
+            '/gazebo/get_model_state': 'gazebo_msgs/GetModelState',
+            '/gazebo/set_model_state': 'gazebo_msgs/SetModelState',
             '/gazebo/set_model_configuration': 'gazebo_msgs/SetModelConfiguration',
             '/gurdy/imu/service': 'std_srvs/Empty',
         }

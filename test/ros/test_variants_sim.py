@@ -77,7 +77,8 @@ class Variants(unittest.TestCase):
     def test_5_camera_sees_ground_and_follows_arm_and_robot(self):
         self.hold({PAN: 0.0, TILT: 0.5}, 0.05)
         first, msg = image()
-        import PIL.Image, os
+        import PIL.Image
+        import os
         out = os.path.join(st.ARTIFACTS, 'variants_camera.png')
         PIL.Image.fromarray(first).save(out)     # what the camera saw, for a person
         tilt = st.tilt_deg(st.model_state().pose.orientation)

@@ -35,10 +35,10 @@ class WorldServices(unittest.TestCase):
         self.assertTrue(st.model_state().success)  # services still answer
         st.gazebo('unpause_physics')()
         joints.wait(3)
-        clock.unregister(); joints.unregister()
+        clock.unregister()
+        joints.unregister()
 
     def test_reset_simulation_restores_time_pose_joints_controllers(self):
-        spawn_state = st.model_state()
         pubs = st.command_publishers(['head_upperlegM1_joint'])
         pubs['head_upperlegM1_joint'].publish(-1.2)
         st.wait_joints_at({'head_upperlegM1_joint': -1.2})

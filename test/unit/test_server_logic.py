@@ -76,7 +76,8 @@ def test_relative_and_compose_are_inverse():
 def test_spawn_model_command_line():
     a = parse_args('-urdf -param robot_description -model gurdy -z 0.2 -Y 1.5 '
                    '-J head_upperlegM1_joint -0.5 -J upperlegM1_lowerlegM1_joint 0.3 -unpause -b'.split())
-    assert (a.urdf, a.param, a.model, a.z, a.Y, a.unpause, a.b) == (True, 'robot_description', 'gurdy', 0.2, 1.5, True, True)
+    assert (a.urdf, a.param, a.model, a.z, a.Y, a.unpause, a.b) == (
+        True, 'robot_description', 'gurdy', 0.2, 1.5, True, True)
     assert a.joints == [('head_upperlegM1_joint', -0.5), ('upperlegM1_lowerlegM1_joint', 0.3)]
     assert a.gazebo_namespace == '/gazebo'
     a = parse_args('-sdf -database table -model t'.split())

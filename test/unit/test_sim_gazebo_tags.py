@@ -1,4 +1,5 @@
-"""gazebo_tags (on the description reader's records): surface tags, plugins (ros_control, IMU, p3d, camera) and the warnings list."""
+"""gazebo_tags (on the description reader's records): surface tags, plugins (ros_control, IMU, p3d,
+camera) and the warnings list."""
 
 import pytest
 

@@ -7,7 +7,6 @@ import pytest
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors import contact
-from my_gurdy_description.sensors.camera import CameraModel
 from my_gurdy_description.sim.gazebo_tags import parse_gazebo_tags
 from my_gurdy_description.timing import SensorSchedule, faster_than_step, steps_after
 

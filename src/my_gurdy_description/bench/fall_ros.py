@@ -6,7 +6,6 @@
     python3 -m my_gurdy_description.bench.fall_ros [--mode fast|real] [--count 20]
         [--limit 10] [--quick]
 """
-import os
 import sys
 
 from my_gurdy_description.errors import GurdyError

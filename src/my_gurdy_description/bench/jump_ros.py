@@ -9,7 +9,6 @@ the feet's positions, which ROS does not publish: n/a here).
     python3 -m my_gurdy_description.bench.jump_ros [--mode fast|real] [--jumps 10]
 """
 import math
-import os
 import sys
 
 from my_gurdy_description import sim_math

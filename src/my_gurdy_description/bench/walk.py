@@ -14,7 +14,6 @@ bench/walk_ros.py measures the same through ROS (gurdy_walk.launch, cmd_vel, /gu
 import argparse
 import logging
 import math
-import os
 import sys
 from typing import NamedTuple
 

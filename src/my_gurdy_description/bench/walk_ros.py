@@ -11,7 +11,6 @@ controller in the harness): for each commanded speed 8 directions, `seconds` s s
 cmd_vel sent every 0.25 s sim between steps; --mode real: real time, cmd_vel every 0.1 s sim on
 the running world. Paths plot: build/artifacts/walk_paths_ros_<mode>.png.
 """
-import os
 import sys
 
 from my_gurdy_description.errors import GurdyError

@@ -1,7 +1,8 @@
 """Moves as data: the course's init and hop sequences, random targets and named poses.
 
 A Move is a name and {joint: target rad}. `MovePlanner` turns the gait config (init steps, hop
-phases, written per leg-map role or joint) and poses into Moves for a JointTable: generated targets (hop, random) are clamped to
+phases, written per leg-map role or joint) and poses into Moves for a JointTable: generated targets
+(hop, random) are clamped to
 the joint limits and the clamped joints recorded; written targets (init steps, poses) must lie
 within the limits (GurdyError otherwise). Randomness comes from an injected random.Random.
 """

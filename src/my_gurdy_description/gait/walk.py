@@ -132,7 +132,8 @@ class YawWalkGait(WalkGait):
 
     def stepping(self, vx=0.0, vy=0.0, wz=0.0) -> Stepping:
         """Period, swing share, swing order and body shift for the command: the walking ones
-        (the shift from slow_shift standing to shift at shift_speed and faster), or turning on the spot (no linear velocity) yaw_gait.turn's, its order reversed round the
+        (the shift from slow_shift standing to shift at shift_speed and faster), or turning on the
+        spot (no linear velocity) yaw_gait.turn's, its order reversed round the
         body after the first leg for a clockwise turn."""
         g = self.yaw
         if vx != 0 or vy != 0 or wz == 0:

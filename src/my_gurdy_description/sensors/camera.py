@@ -37,7 +37,7 @@ and only while subscribed. The simulation server renders in processes beside its
 """
 import logging
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import NamedTuple, Tuple
 
 import numpy as np

@@ -51,7 +51,8 @@ class Imu:
 
     update_rate Hz -> `update_period` s (0 = every step); any rate is taken: libgazebo_ros_imu.so
     throttles by elapsed time (`sensor_schedule` False), the REP 145 sensor plugin updates with
-    its <sensor> (Sensor.cc due times, `sensor_schedule` True); see timing.py. `start(time, state)` sets the finite-difference origin (upstream: at
+    its <sensor> (Sensor.cc due times, `sensor_schedule` True); see timing.py. `start(time, state)`
+    sets the finite-difference origin (upstream: at
     plugin load); `update(time, state)` returns an ImuReading; state = (orientation xyzw,
     world angular velocity, world linear velocity) of the body, as Robot.imu_body_state gives.
     """

@@ -14,7 +14,8 @@ Namespaces (each plugin's Load in gazebo_plugins/src, noetic): a plugin's <robot
 its own default: '' (the global namespace) for the IMU, p3d, camera, bumper, force and ft
 plugins, the model name for gazebo_ros_control, libgazebo_ros_imu_sensor.so and the joint state
 publisher (`robot_namespace` holds the resolved one; spawn_model's -robot_namespace is given
-to the plugins without one before they are read, gazebo_tags.py _add_robot_namespace). Each parser takes a `description.urdf_records.Plugin` and a
+to the plugins without one before they are read, gazebo_tags.py _add_robot_namespace). Each parser
+takes a `description.urdf_records.Plugin` and a
 `Warnings` list.
 """
 import math
