@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """/gazebo/step_physics: while paused, N steps advance the sim time by exactly N x 1 ms (reply,
 /clock, joint_states) with the controllers running; refused while running and for N <= 0 with a
-clear status_message, the world left as it was."""
+clear status_message, the world left as it was. A long request holds nothing: every other
+service answers within 0.1 s wall while a 1 000 000-step request runs, a second request queues,
+and pause_physics cancels both (each replies with the steps it took)."""
+import threading
 import time
 import unittest
 
 import rospy
 import rostest
-from gazebo_msgs.srv import GetWorldProperties
+from gazebo_msgs.srv import (GetLinkState, GetModelProperties, GetModelState,
+                             GetPhysicsProperties, GetWorldProperties)
 from gurdy_msgs.srv import StepPhysics
 from sensor_msgs.msg import JointState
 
@@ -55,6 +59,52 @@ class StepPhysicsSim(unittest.TestCase):
                                  'StepPhysics: steps must be > 0, got %d' % bad)
                 self.assertEqual(reply.steps_done, 0)
                 self.assertEqual(self.sim_ns(), before)
+        finally:
+            st.gazebo('unpause_physics')()
+
+    def test_a_long_request_holds_no_service(self):
+        st.gazebo('pause_physics')()
+        try:
+            t0 = self.sim_ns()
+            replies = {}
+
+            def request(key, steps):
+                replies[key] = st.gazebo('step_physics', StepPhysics)(steps)
+            threads = [threading.Thread(target=request, args=('long', 1000000))]
+            threads[0].start()
+            while self.sim_ns() == t0:               # the long request has started
+                time.sleep(0.01)
+            threads.append(threading.Thread(target=request, args=('queued', 5)))
+            threads[1].start()
+            time.sleep(0.2)
+            calls = [('get_world_properties', GetWorldProperties, ()),
+                     ('get_model_state', GetModelState, ('gurdy', 'world')),
+                     ('get_model_properties', GetModelProperties, ('gurdy',)),
+                     ('get_link_state', GetLinkState, ('gurdy::head_link', 'world')),
+                     ('get_physics_properties', GetPhysicsProperties, ())]
+            proxies = [(name, st.gazebo(name, srv), args) for name, srv, args in calls]
+            times = {}
+            for name, proxy, args in proxies * 3:
+                start = time.perf_counter()
+                proxy(*args)
+                times[name] = max(times.get(name, 0.0), time.perf_counter() - start)
+            self.assertNotIn('long', replies, 'the long request is still running')
+            pause = st.gazebo('pause_physics')
+            start = time.perf_counter()
+            pause()
+            times['pause_physics'] = time.perf_counter() - start
+            for t in threads:
+                t.join(5.0)
+            slow = {name: round(t, 3) for name, t in times.items() if t >= 0.1}
+            self.assertEqual(slow, {}, 'services slower than 0.1 s wall: %s' % slow)
+            long, queued = replies['long'], replies['queued']
+            self.assertFalse(long.success)
+            self.assertTrue(0 < long.steps_done < 1000000, long.steps_done)
+            self.assertEqual(long.status_message, 'StepPhysics: %d of 1000000 steps done: '
+                             'cancelled by pause_physics' % long.steps_done)
+            self.assertEqual(long.sim_time.to_nsec(), t0 + long.steps_done * 1000000)
+            self.assertEqual((queued.success, queued.steps_done), (False, 0))
+            self.assertEqual(self.sim_ns(), t0 + long.steps_done * 1000000, 'stepping stopped')
         finally:
             st.gazebo('unpause_physics')()
 

@@ -5,7 +5,9 @@ ROS API (node name `gazebo`, so `~x` is `/gazebo/x`):
             ~get_model_state (GetModelState)   ~set_model_state (SetModelState)
             ~set_model_configuration (SetModelConfiguration)   ~get_world_properties
             ~reset_simulation ~reset_world ~pause_physics ~unpause_physics (std_srvs/Empty)
-            ~step_physics (gurdy_msgs/StepPhysics: N steps while paused, see gazebo/stepping.py)
+            ~step_physics (gurdy_msgs/StepPhysics: N steps while paused, run by the loop in
+            slices with the other services answered between them; requests queue, pause,
+            unpause and reset cancel them: see gazebo/stepping.py)
   Topics    /clock (rosgraph_msgs/Clock)   ~model_states (gazebo_msgs/ModelStates)
   Params    ~world_name (worlds/empty.world: its physics and models, see gazebo/worlds.py)
             ~time_step, ~real_time_factor (0 = as fast as possible): override the world's
@@ -16,7 +18,8 @@ The rest of gazebo_ros' API is gazebo/api.py's. Per spawned model, its <gazebo> 
 their own ROS interfaces (see gazebo/plugins.py).
 
 Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
-the services answer. Services and the stepping loop share one lock, so a service sees a whole step.
+the services answer. Services and the stepping loop share one lock, so a service sees a whole step;
+the loop holds it for one batch of steps at most (FAST_BATCH), a step request too.
 """
 import logging
 import os
@@ -100,6 +103,7 @@ class GazeboServer:
         self.world.subscribe(self._on_world_event)
         self.lock = threading.RLock()
         self.plugins = {}  # model name -> list of plugin objects
+        self.step_queue = stepping.StepQueue()     # step_physics requests, run by the loop
         self.closed = False
         self.clock_pub = sim_publisher('/clock', Clock)
         self.states_pub = sim_publisher('~model_states', gmsg.ModelStates)
@@ -139,7 +143,7 @@ class GazeboServer:
             s('~reset_world', Empty, self._locked(self.reset_world)),
             s('~pause_physics', Empty, self._locked(self.pause_physics)),
             s('~unpause_physics', Empty, self._locked(self.unpause_physics)),
-            s('~step_physics', StepPhysics, self._locked(self.step_physics)),
+            s('~step_physics', StepPhysics, self.step_physics),   # takes the lock itself
         ]
 
     def _locked(self, handler):
@@ -294,6 +298,7 @@ class GazeboServer:
         return resp
 
     def reset_simulation(self, req):
+        self._cancel_steps('reset_simulation')
         self.world.reset_simulation()
         for robot in self.world.models.values():
             for joint in robot.hw.joints.values():
@@ -312,20 +317,44 @@ class GazeboServer:
 
     def pause_physics(self, req):
         self.paused = True
+        self._cancel_steps('pause_physics')
         self._publish_clock(force=True)
         return EmptyResponse()
 
     def unpause_physics(self, req):
         self.paused = False
+        self._cancel_steps('unpause_physics')
         return EmptyResponse()
 
     def step_physics(self, req):
-        result = stepping.step_paused(self.paused, req.steps, self.step_once, FAST_BATCH,
-                                      lambda: self.closed or rospy.is_shutdown())
-        if result.steps_done:
+        """Queues the request for the loop (gazebo/stepping.py) and waits for its end without
+        holding the lock: the other services are answered while it runs."""
+        with self.lock:
+            why = stepping.refusal(self.paused, req.steps)
+            if why is not None:
+                return StepPhysicsResponse(False, 'StepPhysics: %s' % why, self._sim_stamp(), 0)
+            request = self.step_queue.submit(req.steps)
+        while not request.wait(0.1):
+            if self.closed or rospy.is_shutdown():
+                with self.lock:
+                    self._cancel_steps('shutdown')
+        return StepPhysicsResponse(request.success, 'StepPhysics: %s' % request.message,
+                                   rospy.Time(*divmod(request.stamp, 1000000000)), request.done)
+
+    def _cancel_steps(self, why):
+        """Under the lock: the running and queued step requests end here."""
+        if self.step_queue.cancel(why, self.world.time_ns):
             self._publish_clock(force=True)
-        return StepPhysicsResponse(result.success, 'StepPhysics: %s' % result.message,
-                                   self._sim_stamp(), result.steps_done)
+
+    def _step_requested(self):
+        """Under the lock, paused: one slice of the head step request; False when none waits."""
+        k = self.step_queue.next_slice(FAST_BATCH)
+        if not k:
+            return False
+        self.step_once(k)
+        if self.step_queue.took(k, self.world.time_ns) is not None:
+            self._publish_clock(force=True)
+        return True
 
     # ---- stepping ---------------------------------------------------------------------------
     def _sim_stamp(self):
@@ -379,8 +408,10 @@ class GazeboServer:
                 pacer = Pacer(*pacing)
             with self.lock:
                 if self.closed:
+                    self._cancel_steps('shutdown')
                     break
                 paused = self.paused
+                stepped = paused and self._step_requested()
                 if not paused:
                     batch = pacer.burst(1 if self._per_step_topics() else FAST_BATCH)
                     try:
@@ -389,7 +420,10 @@ class GazeboServer:
                         if rospy.is_shutdown():   # rospy closed the publishers under us
                             break
                         raise
-            if paused:
+            if stepped:
+                pacer.restart()
+                time.sleep(0)   # between two slices of a step request: services get the lock
+            elif paused:
                 pacer.restart()
                 time.sleep(0.005)
             elif not pacer.period:
