@@ -26,6 +26,11 @@ def check_ros_name(name, what, private=False):
     return name
 
 
+# characters of a model name: a file name's limit (NAME_MAX); the name becomes a namespace, tf
+# frames and log and bag file names
+MODEL_NAME_MAX = 255
+
+
 def check_model_name(name):
     """GurdyError unless `name` can name a model: not empty, no whitespace or control
     characters, no '/' (it may become the robot's namespace) and no '::' (Gazebo's scope
@@ -33,6 +38,9 @@ def check_model_name(name):
     from .errors import GurdyError
     if not isinstance(name, str) or not name:
         raise GurdyError('model name is empty')
+    if len(name) > MODEL_NAME_MAX:
+        raise GurdyError('model name is %d characters long: at most %d'
+                         % (len(name), MODEL_NAME_MAX))
     bad = [c for c in name if c.isspace() or not c.isprintable() or c == '/']
     if bad or '::' in name:
         raise GurdyError("model name %r: no whitespace, control characters, '/' or '::' allowed"

@@ -107,6 +107,15 @@ class WorldServices(unittest.TestCase):
         r = configure('gurdy', '', ['head_upperlegM1_joint'], [100.0])
         self.assertFalse(r.success)
         self.assertIn("position 100 is outside its limits [-1.55, 0]", r.status_message)
+        ground = gmsg.ModelState(model_name='ground_plane')
+        ground.pose.position.z, ground.pose.orientation.w = 1.0, 1.0
+        r = set_state(ground)
+        self.assertEqual((r.success, r.status_message), (False, 'SetModelState: model '
+                         '[ground_plane] is static: it cannot be moved'))
+        r = st.gazebo('spawn_urdf_model', gsrv.SpawnModel)('g' * 10000, '<robot/>', '',
+                                                           gmsg.ModelState().pose, '')
+        self.assertEqual((r.success, r.status_message), (False, 'SpawnModel: Failure - model '
+                         'name is 10000 characters long: at most 255.'))
         st.wait_sim(0.5)
         after = st.model_state()
         self.assertLess(abs(after.pose.position.z - before.pose.position.z), 0.01)
@@ -153,6 +162,8 @@ class WorldServices(unittest.TestCase):
         client = Client(ctrl + '/pid', timeout=30)
         answer = client.update_configuration({'p': float('nan'), 'd': float('inf')})
         self.assertEqual((answer['p'], answer['d']), (7.5, 0.0))     # refused: as they were
+        answer = client.update_configuration({'p': 1e300})            # not clamped to 100000
+        self.assertEqual(answer['p'], 7.5)
         st.wait_sim(0.1)
         s = rospy.wait_for_message(ctrl + '/state', JointControllerState, timeout=30)
         self.assertEqual((s.p, s.d), (7.5, 0.0))

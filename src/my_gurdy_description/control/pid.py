@@ -12,11 +12,17 @@ compute_command(e, dt) takes e_dot as the finite difference of e against the pre
 the state untouched. Gains are swapped as one tuple, so a dynamic_reconfigure thread can change
 them while the control loop runs.
 """
+import math
 from typing import NamedTuple
 
 from ..errors import GurdyError
 
 INF = float('inf')
+# The most |gain| a pid parameter may hold, at load and through dynamic_reconfigure: the ranges
+# of control_toolbox's Parameters.cfg (the reconfigure server upstream offers for every Pid;
+# it would clamp a value beyond them silently). A NaN, inf or a value beyond is refused.
+GAIN_LIMITS = {'p': 100000.0, 'i': 1000.0, 'd': 1000.0, 'i_clamp': 1000.0,
+               'i_clamp_min': 1000.0, 'i_clamp_max': 1000.0}
 
 
 class Gains(NamedTuple):
@@ -94,7 +100,19 @@ def _number(params, key, namespace, default):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise GurdyError("pid parameter '%s' must be a number, got %r (namespace: %s)"
                          % (key, value, namespace))
+    why = gain_refusal(key, value)
+    if why:
+        raise GurdyError('%s (namespace: %s)' % (why, namespace))
     return float(value)
+
+
+def gain_refusal(key, value):
+    """Why pid parameter `key` cannot take `value` (one line), or None."""
+    limit = GAIN_LIMITS.get(key)
+    if limit is not None and not (math.isfinite(value) and abs(value) <= limit):
+        return "pid parameter '%s' must be finite and within [-%g, %g], got %r" % (
+            key, limit, limit, value)
+    return None
 
 
 def gains_from_params(params, namespace):

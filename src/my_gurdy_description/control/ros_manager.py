@@ -5,7 +5,6 @@ The simulator loop calls, every control period: hw.read(); ros_cm.update(time, p
 (sim time and period in seconds). Nothing here builds a message unless one is due and someone
 subscribes, so update() stays cheap at tens of thousands of calls per second.
 """
-import math
 import threading
 import time as _time
 
@@ -29,6 +28,7 @@ from .controllers import (EffortJointGroupPositionController, EffortJointPositio
                           ForwardCommandController,
                           JointStateController, to_nsec)
 from .manager import ControllerManager
+from .pid import gain_refusal
 
 WARN_PERIOD = 5.0        # s (wall) between two warnings about ignored NaN/inf commands
 
@@ -95,13 +95,14 @@ class _ReconfigureServer(Server):
         rospy.set_param(self.ns.rstrip('/'), stored)
 
     def _set_callback(self, req):
-        """A request with a NaN or infinite double is refused (the answer is the configuration
-        as it stays): the range clamp would turn inf into the range's end (p 100000) and let NaN
-        through, silently."""
-        bad = [(d.name, d.value) for d in req.config.doubles if not math.isfinite(d.value)]
+        """A request with a NaN, infinite or out-of-range gain is refused (the answer is the
+        configuration as it stays): the range clamp would turn inf or 1e300 into the range's end
+        (p 100000) and let NaN through, silently."""
+        bad = [gain_refusal(d.name, d.value) for d in req.config.doubles]
+        bad = [why for why in bad if why]
         if bad:
-            rospy.logwarn('%s: ignoring non-finite %s; the configuration stays as it was'
-                          % (self.ns.rstrip('/'), ', '.join('%s %r' % b for b in bad)))
+            rospy.logwarn('%s: reconfigure rejected: %s; the configuration stays as it was'
+                          % (self.ns.rstrip('/'), '; '.join(bad)))
             return encode_config(self.config)
         return super()._set_callback(req)
 

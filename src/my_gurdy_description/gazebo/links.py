@@ -13,6 +13,7 @@ from gazebo_msgs import msg as gmsg, srv as gsrv
 
 from .. import sim_math
 from ..errors import GurdyError
+from . import bounds
 from . import conversions as conv
 from . import entities
 from .forces import EffortJob, ForceJobs, WrenchJob, cross, rigid_cluster, wrench_in_frame
@@ -71,6 +72,12 @@ class LinkServices:
         point = _vec(req.reference_point)
         if not conv.is_finite(*force, *torque, *point):
             return fail(False, 'ApplyBodyWrench: wrench and reference_point must be finite')
+        try:
+            bounds.check_norm('wrench.force', force, bounds.FORCE_MAX)
+            bounds.check_norm('wrench.torque', torque, bounds.TORQUE_MAX)
+            bounds.check_norm('reference_point', point, bounds.POINT_MAX)
+        except GurdyError as exc:
+            return fail(False, 'ApplyBodyWrench: %s (nothing applied)' % exc)
         if req.reference_frame in entities.WORLD_FRAMES:
             frame_pose = None
         else:
@@ -102,6 +109,10 @@ class LinkServices:
             return fail(False, 'ApplyJointEffort: joint not found')
         if not conv.is_finite(req.effort):
             return fail(False, 'ApplyJointEffort: effort must be finite, got %r' % req.effort)
+        try:
+            bounds.check('effort', req.effort, bounds.TORQUE_MAX)
+        except GurdyError as exc:
+            return fail(False, 'ApplyJointEffort: %s (nothing applied)' % exc)
         start = max(req.start_time.to_nsec(), self._now_ns())
         self.jobs.add(EffortJob(joint.model, joint.name, float(req.effort), start,
                                 _duration_ns(req.duration)))
@@ -141,6 +152,8 @@ class LinkServices:
         if link is None:
             rospy.logerr('Updating LinkState: link [%s] does not exist', st.link_name)
             return fail(False, 'SetLinkState: link does not exist')
+        if link.model.static:
+            return fail(False, 'SetLinkState: link %s is static: it cannot be moved' % link.scoped)
         o = st.pose.orientation
         if not conv.is_finite(*_vec(st.pose.position), o.x, o.y, o.z, o.w,
                               *_vec(st.twist.linear), *_vec(st.twist.angular)):

@@ -13,13 +13,14 @@ nothing here.
 from gazebo_msgs import srv as gsrv
 from std_msgs.msg import ColorRGBA
 
+from ..errors import GurdyError
+from . import bounds
 from . import conversions as conv
 from .pacing import Throttle
 
 ODE_FIELDS = ('auto_disable_bodies', 'sor_pgs_precon_iters', 'sor_pgs_iters', 'sor_pgs_w',
               'sor_pgs_rms_error_tol', 'contact_surface_layer', 'contact_max_correcting_vel',
               'cfm', 'erp', 'max_contacts')
-MAX_TIME_STEP = 0.1          # s: beyond this nothing here stays stable (Gazebo has no bound)
 
 
 class PhysicsServices:
@@ -51,9 +52,12 @@ class PhysicsServices:
                    o.cfm, o.erp]
         if not conv.is_finite(*numbers):
             return fail(False, 'SetPhysicsProperties: every value must be finite')
-        if not 0 < req.time_step <= MAX_TIME_STEP:
-            return fail(False, 'SetPhysicsProperties: time_step must be in (0, %g] s, got %g'
-                        % (MAX_TIME_STEP, req.time_step))
+        try:
+            bounds.check_time_step('time_step', req.time_step)
+            for axis, value in zip('xyz', (g.x, g.y, g.z)):
+                bounds.check('gravity.%s' % axis, value, bounds.GRAVITY_MAX)
+        except GurdyError as e:
+            return fail(False, 'SetPhysicsProperties: %s (nothing set)' % e)
         if round(req.time_step * 1e9) < 1 or abs(round(req.time_step * 1e9) -
                                                  req.time_step * 1e9) > 1e-3:
             return fail(False, 'SetPhysicsProperties: time_step must be whole nanoseconds')

@@ -16,6 +16,8 @@ from lxml import etree
 
 from ..sim import ground
 from ..sim.ground import GroundPlane
+from ..errors import GurdyError
+from . import bounds
 from . import conversions as conv
 from . import entities
 
@@ -51,6 +53,18 @@ def link_table(model):
                 inertial.update({k: float(inertia.get(k, 0)) for k in INERTIA})
         out[name] = (collisions, inertial)
     return out
+
+
+JOINT_BOUNDS = {'damping': (bounds.JOINT_DAMPING_MAX, 0.0), 'fmax': (bounds.JOINT_FMAX_MAX, 0.0),
+                'vel': (bounds.JOINT_VEL_MAX, None), 'hiStop': (bounds.JOINT_STOP_MAX, None),
+                'loStop': (bounds.JOINT_STOP_MAX, None)}
+
+
+def _check_joint_fields(fields):
+    """GurdyError for the first axis-0 value of set_joint_properties outside its bound."""
+    for name, items in fields.items():
+        if items:
+            bounds.check('ode_joint_config.%s' % name, items[0], *JOINT_BOUNDS[name])
 
 
 class PropertyServices:
@@ -122,8 +136,10 @@ class PropertyServices:
         for name, values in list(fields.items()) + [('erp', c.erp), ('cfm', c.cfm)]:
             if not conv.is_finite(*values):
                 return fail(False, 'SetJointProperties: %s must be finite' % name)
-        if any(v < 0 for v in list(c.damping[:1]) + list(c.fmax[:1])):
-            return fail(False, 'SetJointProperties: damping and fmax must be >= 0')
+        try:
+            _check_joint_fields(fields)
+        except GurdyError as e:
+            return fail(False, 'SetJointProperties: %s (nothing set)' % e)
         key = (joint.model.name, joint.name)
         values = dict(self.joint_settings.get(key, {}))
         for name, items in fields.items():

@@ -41,6 +41,7 @@ from ..ros_util import (check_model_name, check_ros_name, drop_clock_subscriptio
                         sim_publisher)
 from . import conversions as conv
 from .plugins import attach_plugins
+from . import bounds
 from . import stepping
 from .pacing import Pacer, Throttle
 from . import worlds
@@ -89,8 +90,9 @@ class GazeboServer:
         self.real_time_factor = _number_param('~real_time_factor', spec.real_time_factor)
         self.paused = bool(rospy.get_param('~paused', False))
         self.verbose = bool(rospy.get_param('~verbose', False))
-        if self.time_step <= 0 or self.real_time_factor < 0:
-            raise GurdyError('time_step must be > 0 and real_time_factor >= 0')
+        if self.real_time_factor < 0:
+            raise GurdyError('real_time_factor must be >= 0, got %g' % self.real_time_factor)
+        bounds.check_time_step('time_step', self.time_step)
         if rospy.get_param('/use_sim_time', None) is None:
             rospy.set_param('/use_sim_time', True)
         # numba loads the compiled controller kernels in the background once the first
@@ -243,6 +245,9 @@ class GazeboServer:
         if robot is None:
             return gsrv.SetModelStateResponse(
                 False, 'SetModelState: model [%s] does not exist' % st.model_name)
+        if robot.static:    # a static model does not move (Gazebo: it has no dynamics)
+            return gsrv.SetModelStateResponse(
+                False, 'SetModelState: model [%s] is static: it cannot be moved' % st.model_name)
         pos, q = conv.pose_from_msg(st.pose)
         lin, ang = conv.twist_from_msg(st.twist)
         if not conv.is_finite(*pos, *q, *lin, *ang):

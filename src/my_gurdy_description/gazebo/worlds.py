@@ -10,6 +10,7 @@ from gazebo_msgs import srv as gsrv
 
 from .. import sim_math
 from ..errors import GurdyError
+from ..ros_util import check_model_name
 from ..sim import sdf, sdf_world
 from ..sim.sdf import SdfError
 from . import conversions as conv
@@ -35,9 +36,12 @@ def world_search_paths():
 def load_spec(world_name):
     """The WorldSpec of `world_name` (SdfError with one line when it cannot be loaded)."""
     try:
-        return sdf_world.load_world(str(world_name), world_search_paths())
-    except SdfError as exc:
+        spec = sdf_world.load_world(str(world_name), world_search_paths())
+        for item in spec.grounds + spec.models:   # each becomes a model with a ROS interface
+            check_model_name(item.name)
+    except (SdfError, GurdyError) as exc:
         raise SdfError('cannot load world %r: %s' % (world_name, exc)) from None
+    return spec
 
 
 def populate(server, spec, lights):
@@ -89,8 +93,10 @@ class SdfSpawner:
         children = [c for c in root if isinstance(c.tag, str)]
         if children and children[0].tag == 'light':
             return self._light(children[0], name, outer)
-        if not name:
-            return fail(False, 'SpawnModel: Failure - model name is empty.')
+        try:
+            check_model_name(name)
+        except GurdyError as exc:
+            return fail(False, 'SpawnModel: Failure - %s.' % exc)
         if name in server.world.models:
             rospy.logerr('SpawnModel: Failure - model name %s already exist.', name)
             return fail(False, EXISTS)
