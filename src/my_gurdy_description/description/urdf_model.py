@@ -203,6 +203,22 @@ def _check_tree(links, joints):
         raise GurdyError('expected one root link, found %d (%s)' % (len(roots), ', '.join(roots)))
 
 
+# Elements nested deeper than this are refused (a URDF's deepest, a <gazebo> plugin's or sensor's
+# settings, is ~8 levels): the readers and writers of the tree recurse once per level, and
+# 100 000 levels ended in a RecursionError.
+MAX_DEPTH = 100
+
+
+def _check_depth(root):
+    stack = [(root, 1)]
+    while stack:
+        elem, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            raise GurdyError('<%s> is nested %d elements deep: at most %d' % (
+                elem.tag, depth, MAX_DEPTH))
+        stack.extend((child, depth + 1) for child in elem)
+
+
 def parse_urdf(text, source='<string>'):
     """Parse URDF XML text (str or bytes) into a Model; GurdyError (prefixed with `source`) on
     bad input."""
@@ -217,6 +233,7 @@ def parse_urdf_tree(text, source='<string>'):
     except ET.ParseError as exc:
         raise GurdyError('%s: not well-formed XML: %s' % (source, exc)) from None
     try:
+        _check_depth(root)
         if root.tag != 'robot':
             raise GurdyError('root element is <%s>, not <robot>' % root.tag)
         links = _unique((_link(e) for e in root.findall('link')), 'link')

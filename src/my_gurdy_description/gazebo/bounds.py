@@ -38,8 +38,7 @@ def check(field, value, bound, low=None):
 
 def check_norm(field, vector, bound):
     """GurdyError unless the vector's length is finite and at most `bound`."""
-    length = math.sqrt(sum(v * v for v in vector)) if all(map(math.isfinite, vector)) else math.nan
-    if not length <= bound:
+    if not math.hypot(*vector) <= bound:      # NaN compares false
         raise GurdyError('|%s| must be <= %g, got %s' % (field, bound,
                                                         ' '.join('%g' % v for v in vector)))
 

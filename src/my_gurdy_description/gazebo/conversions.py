@@ -1,4 +1,6 @@
 """geometry_msgs <-> plain tuples (the simulator core speaks tuples)."""
+import math
+
 from geometry_msgs.msg import Pose, Twist
 
 
@@ -17,10 +19,11 @@ def twist_to_msg(linear, angular, msg=None):
 
 
 def pose_from_msg(msg):
-    """(position, orientation) tuples; a zero quaternion (an unset Pose) becomes identity."""
+    """(position, orientation) tuples; a zero quaternion (an unset Pose) becomes identity. The
+    length is hypot's, which does not overflow: (1e200, 1e200, 1e200, 1e200) is (0.5, ...)."""
     p, o = msg.position, msg.orientation
     q = (o.x, o.y, o.z, o.w)
-    norm = sum(c * c for c in q) ** 0.5
+    norm = math.hypot(*q)
     q = (0.0, 0.0, 0.0, 1.0) if norm < 1e-9 else tuple(c / norm for c in q)
     return (p.x, p.y, p.z), q
 

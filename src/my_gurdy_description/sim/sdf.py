@@ -194,7 +194,7 @@ def parse_pose(element, what):
                        'supported' % (what, pose.get('relative_to')))
     if pose.get('rotation_format', 'euler_rpy') == 'quat_xyzw':
         v = numbers(pose.text, 7, '%s <pose>' % what)
-        n = math.sqrt(sum(c * c for c in v[3:]))
+        n = math.hypot(*v[3:])      # no overflow for huge components
         if n < 1e-9:
             raise SdfError('%s <pose>: zero quaternion' % what)
         return v[:3], tuple(c / n for c in v[3:])

@@ -21,6 +21,7 @@ import hashlib
 import logging
 import math
 import os
+import re
 import tempfile
 import threading
 import xml.etree.ElementTree as ET
@@ -31,9 +32,14 @@ from ..control.hardware import INTERFACES, JointData
 from ..description.urdf_model import MOVING_JOINT_TYPES, Model, parse_urdf_tree
 from ..errors import GurdyError
 from .gazebo_tags import GazeboTags, parse_gazebo_tags
+from .mesh_check import check_mesh
 from .params import sim_params
 
 LOG = logging.getLogger(__name__)
+# Links of one model, the base included: pybullet's getJointState and getLinkState fail for every
+# link of a body with more (MAX_DEGREE_OF_FREEDOM = MAX_NUM_LINKS = 128 in bullet3's
+# SharedMemoryPublic.h; measured: 128 links load and answer, 129 do not)
+PYBULLET_MAX_LINKS = 128
 
 
 @dataclass
@@ -151,6 +157,9 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
     """Parse and prepare a URDF (see the module docstring). `model_name` (default the robot's
     name) is gazebo_ros_control's default namespace; `robot_namespace` overrides every plugin's."""
     model, robot = parse_urdf_tree(xml_text, 'unparsable URDF')
+    if len(model.links) > PYBULLET_MAX_LINKS:
+        raise GurdyError('%d links: pybullet takes at most %d in one model (its state requests '
+                         'fail for a larger body)' % (len(model.links), PYBULLET_MAX_LINKS))
     resolver = resolver or _DEFAULT_RESOLVER
     params = sim_params()['massless_link']
     warnings = []
@@ -192,18 +201,46 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             if not os.path.isfile(path):    # pybullet would only say "Cannot load URDF file."
                 raise GurdyError('%s: mesh file not found: %s%s' % (
                     owners.get(mesh, 'a <mesh>'), uri, '' if path == uri else ' (%s)' % path))
+            try:                            # pybullet would load it and give the link nothing
+                check_mesh(path)
+            except GurdyError as exc:
+                raise GurdyError('%s: %s' % (owners.get(mesh, 'a <mesh>'), exc)) from None
             mesh.set('filename', path)
     for tag in ('gazebo', 'transmission'):
         for element in robot.findall(tag):
             robot.remove(element)
 
     return ParsedUrdf(
-        name=model.name, xml=ET.tostring(robot, encoding='unicode'), joints=joints,
+        name=model.name, xml=pybullet_lines(ET.tostring(robot, encoding='unicode')),
+        joints=joints,
         gazebo=gazebo, links=list(model.links), root_link=model.root_link,
         parents={j.child: j.parent for j in model.joints.values()},
         joint_children={j.name: j.child for j in model.joints.values()},
         joint_dynamics=dynamics, urdf_mass=urdf_mass, massless_links=massless, model=model,
         warnings=warnings + gazebo.warnings)
+
+
+# pybullet reads a URDF file in lines of at most this many characters and puts a line break
+# after each piece (bullet3 BulletUrdfImporter::loadURDF: readLine into char destBuffer[8192]),
+# so a longer line is cut wherever the piece ends: inside a name, a number or a tag ("fixe" +
+# "d"), and a one-line URDF of ~150 links failed to load with "Cannot load URDF file.".
+PYBULLET_LINE = 8191
+_BETWEEN_TAGS = re.compile(r'>[ \t]*<')
+
+
+def pybullet_lines(xml):
+    """The serialised URDF with a line break between any two tags (ElementTree escapes every
+    '>' in text and attributes, so each one ends a tag); GurdyError naming the element when one
+    line is still longer than pybullet reads."""
+    xml = _BETWEEN_TAGS.sub('>\n<', xml)
+    if len(xml) <= PYBULLET_LINE:
+        return xml
+    for line in xml.split('\n'):
+        if len(line) > PYBULLET_LINE:
+            raise GurdyError('%s... is %d characters on one line: pybullet reads a URDF in lines '
+                             'of at most %d (shorten its names or text)'
+                             % (line[:60], len(line), PYBULLET_LINE))
+    return xml
 
 
 _WRITTEN_LOCK = threading.RLock()
