@@ -64,3 +64,39 @@ def test_one_file_name_per_urdf_text():
         assert pb == first
     with written(other) as po:
         assert po != first
+
+
+def test_a_large_model_gives_its_memory_back_when_deleted():
+    """A URDF carrying a 20 MB element nothing reads: the model holds none of it (nor does what
+    the web view draws), and once deleted the process is back within 10 MiB of before."""
+    import psutil
+    from my_gurdy_description.gazebo.properties import link_table
+    from my_gurdy_description.sim.world import give_back_memory
+    from my_gurdy_description.web import messages
+    process = psutil.Process()
+    world = World()
+    try:
+        sim = Simulation(world)
+
+        def cycle(name, text):
+            robot = world.spawn(name, text, pose=POSE)
+            sim.add_robot(robot)
+            sim.step(10)
+            link_table(robot)
+            drawn = messages.visual_urdf(robot.parsed.xml, lambda filename: None)[0]
+            sizes = len(robot.parsed.xml), len(drawn)
+            sim.remove_robot(robot)
+            world.delete(name)
+            give_back_memory()
+            return sizes
+        small = cycle('warm', GURDY)
+        cycle('warm2', GURDY)
+        before = process.memory_info().rss
+        big = GURDY.replace('</robot>', '<notes>%s</notes></robot>' % ('x' * 20000000))
+        assert cycle('big', big) == small
+        del big
+        give_back_memory()
+        grown = (process.memory_info().rss - before) / 2 ** 20
+        assert grown < 10, '%.1f MiB more after the model was deleted' % grown
+    finally:
+        world.close()

@@ -91,3 +91,21 @@ def test_bad_controls_say_why_in_one_line(body, why):
     with pytest.raises(ValueError) as e:
         messages.parse_control(body)
     assert why in str(e.value) and '\n' not in str(e.value)
+
+
+def test_visual_urdf_sends_only_what_the_page_draws_and_is_bounded():
+    xml = ('<robot name="r" secret="s"><notes>%s</notes><link name="a" x="1"><visual>'
+           '<geometry><box size="1 1 1"/></geometry><blob>%s</blob></visual></link>'
+           '<joint name="j" type="revolute"><parent link="a"/><child link="b"/><dynamics '
+           'damping="1"/><limit lower="-1" upper="1" effort="5"/></joint><link name="b"/></robot>'
+           % ('n' * 100000, 'b' * 100000))
+    text, hidden = messages.visual_urdf(xml, site().mesh_url)
+    assert hidden == [] and len(text) < 1000
+    for gone in ('notes', 'blob', 'secret', 'x="1"', 'dynamics', 'effort'):
+        assert gone not in text
+    assert '<box size="1 1 1"' in text and '<limit lower="-1" upper="1"' in text
+    many = '<robot name="m"><link name="a">%s</link></robot>' % (
+        '<visual><geometry><box size="1 1 1"/></geometry></visual>' * 30000)
+    text, hidden = messages.visual_urdf(many, site().mesh_url)
+    assert len(text) <= messages.MAX_URDF and '<visual' not in text and '<link name="a"' in text
+    assert len(hidden) == 1 and hidden[0].startswith('(visuals: ')

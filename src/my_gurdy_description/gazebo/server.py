@@ -34,7 +34,7 @@ from gurdy_msgs.srv import StepPhysics, StepPhysicsResponse
 
 from ..control import bank as control_bank
 from ..errors import GurdyError
-from ..sim.world import World
+from ..sim.world import World, give_back_memory
 from ..sim.simulation import Simulation
 from .. import sim_math
 from ..ros_util import (check_model_name, check_ros_name, drop_clock_subscription, init_node,
@@ -189,6 +189,7 @@ class GazeboServer:
     def _spawn_failed(self, name, why):
         if name in self.world.models:
             self._remove(name)
+        give_back_memory()
         rospy.logerr('SpawnModel: Failure - %s', why)
         return gsrv.SpawnModelResponse(False, 'SpawnModel: Failure - %s' % why)
 
@@ -203,6 +204,7 @@ class GazeboServer:
         if req.model_name not in self.world.models:
             return gsrv.DeleteModelResponse(False, 'DeleteModel: model [%s] does not exist' % req.model_name)
         self._remove(req.model_name)
+        give_back_memory()
         rospy.loginfo('Deleted model [%s]', req.model_name)
         return gsrv.DeleteModelResponse(True, 'DeleteModel: successfully deleted model')
 

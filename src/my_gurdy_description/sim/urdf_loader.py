@@ -6,8 +6,8 @@
   text -> GurdyError "unparsable URDF: ...";
 * resolves every `package://pkg/path` with rospkg (unknown package -> GurdyError
   "package 'pkg' not found (package://pkg/path)") and `file://` URIs;
-* interprets the `<gazebo>` records (`gazebo_tags.parse_gazebo_tags`) and strips the
-  `<gazebo>` and `<transmission>` elements from the text pybullet gets;
+* interprets the `<gazebo>` records (`gazebo_tags.parse_gazebo_tags`) and keeps only the
+  `<link>`, `<joint>` and `<material>` elements in the text pybullet gets;
 * gives every link without `<inertial>` a tiny mass and inertia (config/sim.yaml massless_link):
   pybullet would make it 1 kg with unit inertia, Gazebo lumps it into its fixed-joint child;
 * builds the joint table: one `JointData` per non-fixed joint (URDF order) with the URDF limits
@@ -40,6 +40,10 @@ LOG = logging.getLogger(__name__)
 # link of a body with more (MAX_DEGREE_OF_FREEDOM = MAX_NUM_LINKS = 128 in bullet3's
 # SharedMemoryPublic.h; measured: 128 links load and answer, 129 do not)
 PYBULLET_MAX_LINKS = 128
+# The <robot> children pybullet, the properties services and the web view read; the others
+# (<gazebo> and <transmission>, read above, and unknown ones, which urdfdom ignores) are not
+# kept: a 20 MB unknown element stayed in the server's memory and went to every web page
+KEPT_ELEMENTS = ('link', 'joint', 'material')
 
 
 @dataclass
@@ -206,8 +210,8 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             except GurdyError as exc:
                 raise GurdyError('%s: %s' % (owners.get(mesh, 'a <mesh>'), exc)) from None
             mesh.set('filename', path)
-    for tag in ('gazebo', 'transmission'):
-        for element in robot.findall(tag):
+    for element in list(robot):     # <gazebo>, <transmission> and what nothing reads here
+        if element.tag not in KEPT_ELEMENTS:
             robot.remove(element)
 
     return ParsedUrdf(

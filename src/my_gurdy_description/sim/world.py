@@ -13,6 +13,8 @@ whose state went non-finite back to its last finite state; see sim/guard.py) (ro
 import logging
 import math
 import os
+import ctypes
+import ctypes.util
 from collections import OrderedDict
 
 import pybullet as p
@@ -226,3 +228,21 @@ class World:
 
     def __exit__(self, *exc):
         self.close()
+
+
+def _libc_trim():
+    try:
+        return ctypes.CDLL(ctypes.util.find_library('c') or 'libc.so.6').malloc_trim
+    except (OSError, AttributeError):       # not glibc: nothing to ask
+        return None
+
+
+_MALLOC_TRIM = _libc_trim()
+
+
+def give_back_memory():
+    """After a model is deleted: hand the freed heap back to the system. glibc keeps freed memory
+    in its heap (a 20 MB URDF left the process +17 MiB after its model was deleted, +0 after
+    this: test_sim_leaks.py); malloc_trim costs ~1 ms here."""
+    if _MALLOC_TRIM is not None:
+        _MALLOC_TRIM(0)

@@ -4,9 +4,9 @@ Server-sent events on /api/stream:
   event `scene`  {"version": n, "step": bool, "models": [{"name", "root", "joints": [...],
                   "urdf": text, "hidden_meshes": [...]}, ...]}
                  sent first and whenever a model is spawned or deleted; `urdf` is the model's
-                 visual URDF (collision and inertial dropped) with each mesh at the URL the view
-                 serves it; a visual whose mesh the view does not serve is dropped and named in
-                 hidden_meshes. `step`: whether the simulator has the stepping service.
+                 visual URDF (only what the page draws: DRAWN) with each mesh at the URL the view
+                 serves it, at most MAX_URDF characters; a visual whose mesh the view does not
+                 serve is dropped and named in hidden_meshes. `step`: whether the simulator has the stepping service.
   event `state`  {"v": scene version, "t": sim time, "w": wall time (s since the epoch) when the
                   state was read, "paused": bool,
                   "m": [[x, y, z, qx, qy, qz, qw, joint..., ] per model in scene order]}
@@ -26,15 +26,41 @@ DIGITS = 6          # metres and radians to 1e-6 in the stream
 Control = namedtuple('Control', 'action steps')
 
 
+# What the page draws, element by element with its attributes (urdf-loader reads these): every
+# other element and attribute (collision, inertial, gazebo, transmission, unknown ones) stays on
+# the server. A URDF carrying a 20 MB unknown element went whole to every page.
+DRAWN = {'robot': ('name',), 'link': ('name',), 'visual': ('name',),
+         'origin': ('xyz', 'rpy'), 'geometry': (), 'box': ('size',),
+         'cylinder': ('radius', 'length'), 'sphere': ('radius',), 'mesh': ('filename', 'scale'),
+         'material': ('name',), 'color': ('rgba',), 'joint': ('name', 'type'),
+         'parent': ('link',), 'child': ('link',), 'axis': ('xyz',),
+         'limit': ('lower', 'upper')}
+CHILDREN = {'robot': ('link', 'joint', 'material'), 'link': ('visual',),
+            'visual': ('origin', 'geometry', 'material'),
+            'geometry': ('box', 'cylinder', 'sphere', 'mesh'), 'material': ('color',),
+            'joint': ('origin', 'parent', 'child', 'axis', 'limit')}
+# characters of one model's visual URDF on a page: Gurdy's is ~6 000; a larger one goes as its
+# links and joints only (nothing drawn), named in `hidden_meshes` as "(visuals: N characters)"
+MAX_URDF = 1000000
+
+
+def _copy(element):
+    out = ElementTree.Element(element.tag, {k: v for k, v in element.attrib.items()
+                                            if k in DRAWN[element.tag]})
+    out.text = '\n' if len(element) else None
+    for child in element:
+        if child.tag in CHILDREN.get(element.tag, ()):
+            out.append(_copy(child))
+            out[-1].tail = '\n'
+    return out
+
+
 def visual_urdf(xml_text, mesh_url):
-    """(URDF text with only what a viewer needs, meshes named by URL; hidden mesh filenames).
-    mesh_url(filename) gives the served URL or None."""
-    robot = ElementTree.fromstring(xml_text)
+    """(URDF text with only what a viewer draws (DRAWN), meshes named by URL; hidden mesh
+    filenames). mesh_url(filename) gives the served URL or None."""
+    robot = _copy(ElementTree.fromstring(xml_text))
     hidden = []
     for link in robot.findall('link'):
-        for tag in ('collision', 'inertial'):
-            for element in link.findall(tag):
-                link.remove(element)
         for visual in link.findall('visual'):
             mesh = visual.find('geometry/mesh')
             if mesh is None:
@@ -45,10 +71,17 @@ def visual_urdf(xml_text, mesh_url):
                 link.remove(visual)
             else:
                 mesh.set('filename', url)
-    for tag in ('gazebo', 'transmission'):
-        for element in robot.findall(tag):
-            robot.remove(element)
-    return ElementTree.tostring(robot, encoding='unicode'), hidden
+    text = ElementTree.tostring(robot, encoding='unicode')
+    if len(text) > MAX_URDF:
+        hidden.append('(visuals: %d characters)' % len(text))
+        for link in robot.findall('link'):
+            for visual in link.findall('visual'):
+                link.remove(visual)
+        text = ElementTree.tostring(robot, encoding='unicode')
+        if len(text) > MAX_URDF:
+            text = ElementTree.tostring(ElementTree.Element('robot', robot.attrib),
+                                        encoding='unicode')
+    return text, hidden
 
 
 def scene_message(version, models, step_available):

@@ -103,17 +103,24 @@ class WebView:
             self._scene = None
 
     def scene(self):
-        """The scene message (models' visual URDFs), rebuilt after a spawn or delete."""
+        """The scene message (models' visual URDFs), rebuilt after a spawn or delete. Only the
+        models are read under the server's lock: the URDFs are made and the master asked about
+        the stepping service outside it, so the loop never waits for either."""
+        scene = self._scene
+        if scene is not None and scene['version'] == self.version:
+            return scene
         with self.server.lock:
-            if self._scene is None or self._scene['version'] != self.version:
-                models = []
-                for name, robot in self.world.models.items():
-                    urdf, hidden = messages.visual_urdf(robot.parsed.xml, self.site.mesh_url)
-                    models.append({'name': name, 'root': robot.parsed.root_link,
-                                   'joints': list(robot.moving_joints), 'urdf': urdf,
-                                   'hidden_meshes': hidden})
-                self._scene = messages.scene_message(self.version, models, self._step_available())
-            return self._scene
+            version = self.version
+            held = [(name, robot.parsed.root_link, list(robot.moving_joints), robot.parsed.xml)
+                    for name, robot in self.world.models.items()]
+        models = []
+        for name, root, joints, xml in held:
+            urdf, hidden = messages.visual_urdf(xml, self.site.mesh_url)
+            models.append({'name': name, 'root': root, 'joints': joints, 'urdf': urdf,
+                           'hidden_meshes': hidden})
+        scene = messages.scene_message(version, models, self._step_available())
+        self._scene = scene
+        return scene
 
     def sample(self):
         """The state message now: every model's root pose and joints, read under the lock."""
