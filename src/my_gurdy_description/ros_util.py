@@ -89,6 +89,24 @@ def init_node(name, **kwargs):
     logger = logging.getLogger('rospy.internal')
     if not any(isinstance(f, _ShutdownRace) for f in logger.filters):
         logger.addFilter(_ShutdownRace())
+    _cache_rosout_flag()
+
+
+# rospy reads this parameter for every log line it sends to /rosout (rospy/impl/rosout.py) through
+# its parameter cache, but an unset parameter is never cached (paramserver.py: an empty value
+# raises KeyError), so each rospy.loginfo asked the master: with the master stopped, a log line
+# in the simulation loop's lock (a spawn's "Spawned model") stopped the loop.
+ROSOUT_FLAG = '/rosout_disable_topics_generation'
+
+
+def _cache_rosout_flag():
+    """Subscribe to ROSOUT_FLAG once (at start, one master call); unset, it is cached as
+    rosout's default (false), and a later value set on the master still reaches the cache."""
+    from rospy.impl.paramserver import get_param_server_cache
+    try:
+        rospy.get_param_cached(ROSOUT_FLAG)
+    except KeyError:
+        get_param_server_cache().set(ROSOUT_FLAG, False)
 
 
 def sim_publisher(topic, msg_type, latch=False):

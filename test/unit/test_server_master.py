@@ -1,0 +1,87 @@
+"""The simulation loop never waits on the ROS master: with a real master stopped (SIGSTOP),
+spawning and deleting a model through connections made before keep the sim time advancing at
+real time (a real server process; the rospy log line of a spawn asked the master each time)."""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+BOX = ('<robot name="box"><link name="b"><inertial><mass value="1"/><inertia ixx="0.01" '
+       'iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial><collision><geometry><box '
+       'size="0.1 0.1 0.1"/></geometry></collision></link></robot>')
+SERVER = 'import sys; from my_gurdy_description.gazebo import server; sys.exit(server.main())'
+
+
+@pytest.fixture
+def master_and_server(monkeypatch):
+    from my_gurdy_description.tools import ros_master
+    port = ros_master.free_port()
+    uri = 'http://127.0.0.1:%d' % port
+    for key, value in (('ROS_MASTER_URI', uri), ('ROS_IP', '127.0.0.1')):
+        monkeypatch.setenv(key, value)
+    monkeypatch.delenv('ROS_HOSTNAME', raising=False)
+    master = subprocess.Popen(['rosmaster', '--core', '-p', str(port)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    server = None
+    try:
+        deadline = time.time() + 30
+        while not ros_master.answers(uri):
+            assert time.time() < deadline, 'the master did not start'
+            time.sleep(0.1)
+        server = subprocess.Popen([sys.executable, '-c', SERVER, '__name:=gazebo',
+                                   '_real_time_factor:=1'], stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL)
+        yield master, uri
+    finally:
+        master.send_signal(signal.SIGCONT)
+        for process in (server, master):
+            if process is not None:
+                process.terminate()
+                try:
+                    process.wait(10)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+                    process.wait()
+
+
+def answer(call, timeout=5.0):
+    """call()'s reply, failing when none comes within `timeout` s (the server is stuck)."""
+    replies = []
+    thread = threading.Thread(target=lambda: replies.append(call()), daemon=True)
+    thread.start()
+    thread.join(timeout)
+    assert replies, 'no answer within %g s' % timeout
+    return replies[0]
+
+
+def test_spawn_and_delete_with_the_master_stopped(master_and_server):
+    import rospy
+    import rospy.core
+    from gazebo_msgs import srv as gsrv
+    from geometry_msgs.msg import Pose
+    master, uri = master_and_server
+    rospy.core.set_node_uri('http://127.0.0.1:0/')     # a client only (no node of its own)
+    rospy.wait_for_service('/gazebo/delete_model', 60)
+
+    def proxy(name, kind):
+        return rospy.ServiceProxy('/gazebo/' + name, kind, persistent=True)
+    world = proxy('get_world_properties', gsrv.GetWorldProperties)
+    spawn, delete = proxy('spawn_urdf_model', gsrv.SpawnModel), proxy('delete_model',
+                                                                      gsrv.DeleteModel)
+    assert world().success                                   # every connection made
+    assert spawn('before', BOX, '', Pose(), '').success
+    assert delete('before').success
+    master.send_signal(signal.SIGSTOP)
+    try:
+        start, wall = answer(world).sim_time, time.monotonic()
+        assert answer(lambda: spawn('box', BOX, '', Pose(), '')).success
+        assert answer(lambda: delete('box')).success
+        time.sleep(1.0)
+        advanced, elapsed = answer(world).sim_time - start, time.monotonic() - wall
+    finally:
+        master.send_signal(signal.SIGCONT)
+    assert advanced > 0.8 * elapsed, 'sim time %.2f s in %.2f s wall' % (advanced, elapsed)
