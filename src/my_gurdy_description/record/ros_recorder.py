@@ -43,7 +43,8 @@ class BagRecorder:
         deadline = time.monotonic() + timeout
         while True:
             if self.proc.poll() is not None:
-                raise GurdyError('rosbag record exited (%d) before recording' % self.proc.returncode)
+                raise GurdyError('rosbag record exited (%d) before recording%s' % (
+                    self.proc.returncode, self._last_words()))
             _, subscribers, _ = master.getSystemState()
             subscribed = {topic for topic, nodes in subscribers if self.node in nodes}
             opened = os.path.exists(self.path + '.active')
@@ -56,6 +57,19 @@ class BagRecorder:
                     'subscribe to ' + ', '.join(missing) if missing else 'open ' + self.path
                     + '.active', timeout))
             time.sleep(0.05)
+
+    def _last_words(self):
+        """': <the last line rosbag wrote to its log>', or '' (no log, or nothing in it)."""
+        name = getattr(self.log, 'name', None)
+        if not isinstance(name, str):
+            return ''
+        try:
+            self.log.flush()
+            with open(name, errors='replace') as f:
+                lines = [line.strip() for line in f if line.strip()]
+        except OSError:
+            return ''
+        return ': %s (%s)' % (lines[-1], name) if lines else ''
 
     def stop(self, timeout=30.0):
         """End the recording; the path of the closed bag."""

@@ -16,6 +16,7 @@ e.g. one a user recorded with `rosbag record` (see record/bag.py).
 Exit 1 when a move did not arrive, Gurdy ended upside down, or anything failed.
 """
 import argparse
+import contextlib
 import copy
 import os
 import sys
@@ -35,6 +36,9 @@ TAIL = 0.5                  # sim s recorded after the last move (the robot sett
 FILES = {'gif': 'demo_hop.gif', 'still': 'demo_still.png', 'plot': 'demo_joints.png',
          'bag': 'demo.bag', 'sim_log': 'demo_sim.log'}
 RECORD_LOG = 'demo_record.log'     # rosbag record's output
+# bytes free in OUT before a run starts: several times what one writes (its pictures are
+# ~1.2 MB, docs/images/; the bag and the logs a few MB), so a disk that fills up is said at once
+FREE_SPACE = 50e6
 
 
 class _Parser(argparse.ArgumentParser):
@@ -193,24 +197,54 @@ def _let_sim_run(seconds, wall_cap=10.0):
 
 
 # ----------------------------------------------------------------------------------- output
+def check_free_space(out, needed=FREE_SPACE):
+    """GurdyError (one line) unless the file system of `out` has `needed` bytes free."""
+    try:
+        st = os.statvfs(out)
+    except OSError as exc:
+        raise GurdyError('cannot use %s: %s' % (out, exc.strerror)) from None
+    free = st.f_bavail * st.f_frsize
+    if free < needed:
+        raise GurdyError('%s has %.1f MB free: the demo needs %.0f MB (its bag, pictures and '
+                         'logs); free some space or give --out DIR elsewhere'
+                         % (out, free / 1e6, needed / 1e6))
+
+
+def writing(path, write):
+    """write() (which writes `path`), a failure said in one line naming the file; a partial
+    file is removed."""
+    try:
+        return write()
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            if os.path.isfile(path):
+                os.remove(path)
+        raise GurdyError('cannot write %s: %s' % (path, exc.strerror or exc)) from None
+
+
 def make_pictures(recording, args):
     from my_gurdy_description.record import plot, render
     paths = {k: os.path.join(args.out, v) for k, v in FILES.items()}
     started = time.monotonic()
     frames = render.render_frames(recording, args.urdf, fps=args.fps, speed=args.speed,
                                   size=args.size)
-    render.write_gif(frames, paths['gif'], fps=args.fps)
+    writing(paths['gif'], lambda: render.write_gif(frames, paths['gif'], fps=args.fps))
     say('wrote %s (%d frames, %dx%d, %g fps, x%g speed) in %.1f s'
         % (paths['gif'], len(frames), args.size[0], args.size[1], args.fps, args.speed,
            time.monotonic() - started))
-    say('wrote %s' % render.write_still(recording, args.urdf, paths['still']))
-    say('wrote %s' % plot.write_plot(recording, paths['plot']))
+    say('wrote %s' % writing(paths['still'], lambda: render.write_still(
+        recording, args.urdf, paths['still'])))
+    say('wrote %s' % writing(paths['plot'], lambda: plot.write_plot(recording, paths['plot'])))
 
 
 def _main(argv):
     from my_gurdy_description.record.bag import recording_from_bag
     args, mover_argv = parse_args(argv)
-    os.makedirs(args.out, exist_ok=True)
+    try:
+        os.makedirs(args.out, exist_ok=True)
+    except OSError as exc:
+        raise GurdyError('cannot make %s: %s' % (args.out, exc.strerror)) from None
+    check_free_space(args.out)
     started = time.monotonic()
     error = None
     if args.from_bag:
@@ -244,6 +278,10 @@ def main(argv=None):
         _main(sys.argv[1:] if argv is None else list(argv))
     except GurdyError as exc:
         print('demo: error: %s' % exc, file=sys.stderr)
+        return 1
+    except OSError as exc:      # a file the steps above did not name (a log, the output dir)
+        print('demo: error: %s%s' % (exc.strerror or exc, ': %s' % exc.filename
+                                     if exc.filename else ''), file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print('demo: interrupted', file=sys.stderr)
