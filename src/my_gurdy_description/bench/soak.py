@@ -36,6 +36,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from typing import NamedTuple
 
@@ -187,12 +188,13 @@ def part_bad(session, quick):
     xml = rospy.get_param('/robot_description')
     pids = sorted(n for n, _ in services if n.startswith(NS + '/') and
                   n.endswith('/pid/set_parameters'))
-    cases = (soak_input.named_cases(world, xml) + soak_input.generic_cases(typed, world)
-             + soak_input.reconfigure_cases(pids))
     accepted, harmless = [], []
-    for what, call in cases:
-        if call() is not False:
-            (harmless if what.endswith('=' + soak_input.HUGE) else accepted).append(what)
+    with tempfile.TemporaryDirectory(prefix='soak_meshes_') as tmpdir:
+        cases = (soak_input.named_cases(world, xml) + soak_input.generic_cases(typed, world)
+                 + soak_input.physics_cases(world, tmpdir) + soak_input.reconfigure_cases(pids))
+        for what, call in cases:
+            if call() is not False:
+                (harmless if what.endswith('=' + soak_input.HUGE) else accepted).append(what)
     rows = [Row('bad', 'service calls refused', '%d of %d' % (
         len(cases) - len(accepted) - len(harmless), len(cases)), 'all but harmless huge values',
         not accepted)]

@@ -217,6 +217,100 @@ def named_cases(world, xml):
     return cases
 
 
+def physics_cases(world, tmpdir):
+    """Finite values that broke the physics when taken, static models moved, names and files
+    the loader cannot take: each must be refused (README "Bounds of the services' values")."""
+    import os
+    import rospy
+    from controller_manager_msgs import srv as cm
+    from gazebo_msgs import msg as gmsg, srv as gsrv
+    g, ns, joint = world['model'], world['namespace'], world['joints'][0]
+    cases = []
+
+    def gz(name, cls):
+        return rospy.ServiceProxy('/gazebo/' + name, cls)
+    joint_props = gz('set_joint_properties', gsrv.SetJointProperties)
+    for field, value in (('damping', 1e300), ('damping', 200.0), ('fmax', 1e300), ('vel', 1e300),
+                         ('hiStop', 1e300)):
+        req = gsrv.SetJointPropertiesRequest(joint_name=joint)
+        setattr(req.ode_joint_config, field, [value])
+        cases.append(('set_joint_properties %s=[%g]' % (field, value),
+                      lambda req=req: _call(joint_props, req)))
+    get_physics = gz('get_physics_properties', gsrv.GetPhysicsProperties)
+    set_physics = gz('set_physics_properties', gsrv.SetPhysicsProperties)
+
+    def physics(**change):
+        now = get_physics()
+        req = gsrv.SetPhysicsPropertiesRequest(now.time_step, now.max_update_rate, now.gravity,
+                                               now.ode_config)
+        for name, value in change.items():
+            if name == 'gravity_z':
+                req.gravity.z = value
+            else:
+                setattr(req, name, value)
+        return _call(set_physics, req)
+    cases.append(('set_physics_properties gravity.z=-1e300', lambda: physics(gravity_z=-1e300)))
+    cases.append(('set_physics_properties time_step=1e-9', lambda: physics(time_step=1e-9)))
+    wrench = gz('apply_body_wrench', gsrv.ApplyBodyWrench)
+
+    def push(force, point=0.0):
+        req = gsrv.ApplyBodyWrenchRequest(body_name='%s::%s' % (g, world['root_link']))
+        req.wrench.force.z, req.reference_point.y = force, point
+        req.duration.secs = 1
+        return _call(wrench, req)
+    cases.append(('apply_body_wrench force.z=1e300 for 1 s', lambda: push(1e300)))
+    cases.append(('apply_body_wrench force.z=1e200 at reference_point.y=1e200 for 1 s',
+                  lambda: push(1e200, 1e200)))
+    effort = gz('apply_joint_effort', gsrv.ApplyJointEffort)
+    req = gsrv.ApplyJointEffortRequest(joint_name=joint, effort=1e300)
+    req.duration.secs = 1
+    cases.append(('apply_joint_effort effort=1e300 for 1 s', lambda req=req: _call(effort, req)))
+    set_state = gz('set_model_state', gsrv.SetModelState)
+    ground = gmsg.ModelState(model_name='ground_plane')
+    ground.pose.position.z, ground.pose.orientation.w = 1.0, 1.0
+    cases.append(('set_model_state ground_plane z=1', lambda: _call(set_state, ground)))
+    spawn = gz('spawn_urdf_model', gsrv.SpawnModel)
+    pose = gmsg.ModelState().pose
+    pose.orientation.w, pose.position.x, pose.position.z = 1.0, 3.0, 1.0
+
+    def spawned(name, text):
+        return lambda: _call(spawn, gsrv.SpawnModelRequest(name, text, '', pose, ''))
+    cases.append(('spawn_urdf_model model_name of 10000 characters',
+                  spawned('g' * 10000, '<robot name="r"><link name="a"/></robot>')))
+    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" '
+                'ixz="0" iyz="0"/></inertial>')
+    for name, content in (('empty.dae', b''), ('junk.dae', b'junk'),
+                          ('none.stl', bytes(80) + bytes(4))):
+        path = os.path.join(tmpdir, name)
+        with open(path, 'wb') as f:
+            f.write(content)
+        cases.append(('spawn_urdf_model collision mesh %s' % name, spawned(
+            'soak_mesh', '<robot name="m"><link name="a">%s<collision><geometry><mesh '
+            'filename="%s"/></geometry></collision></link></robot>' % (inertial, path))))
+    cases.append(('spawn_urdf_model of 10000 links', spawned('soak_links', '<robot name="l">%s%s'
+                  '</robot>' % (''.join('<link name="l%d"/>' % i for i in range(10000)), ''.join(
+                      '<joint name="j%d" type="fixed"><parent link="l0"/><child link="l%d"/>'
+                      '</joint>' % (i, i) for i in range(1, 10000))))))
+    cases.append(('spawn_urdf_model nested 100000 deep', spawned(
+        'soak_deep', '<robot name="d"><link name="a"/>%s%s</robot>' % ('<x>' * 100000,
+                                                                        '</x>' * 100000))))
+    load = rospy.ServiceProxy('%s/controller_manager/load_controller' % ns, cm.LoadController)
+    for gain, value in (('p', float('nan')), ('d', 1e300)):
+        name = 'soak_pid_%s' % gain
+
+        def nan_gain(name=name, gain=gain, value=value):
+            rospy.set_param('%s/%s' % (ns, name), {
+                'type': 'effort_controllers/JointPositionController', 'joint': joint,
+                'pid': {'p': 1.0, gain: value}})
+            try:
+                return _call(load, cm.LoadControllerRequest(name))
+            finally:
+                rospy.delete_param('%s/%s' % (ns, name))
+        cases.append(('load_controller with pid/%s: %r on the parameter server' % (gain, value),
+                      nan_gain))
+    return cases
+
+
 def reconfigure_cases(services):
     """dynamic_reconfigure set_parameters of every controller's pid with NaN / inf gains: refused
     when the gain the server answers with is still the one it had."""
