@@ -239,18 +239,17 @@ def physics_cases(world, tmpdir):
     get_physics = gz('get_physics_properties', gsrv.GetPhysicsProperties)
     set_physics = gz('set_physics_properties', gsrv.SetPhysicsProperties)
 
-    def physics(**change):
+    def physics(target, field, value):
+        """What get_physics_properties returns with one field changed."""
         now = get_physics()
-        req = gsrv.SetPhysicsPropertiesRequest(now.time_step, now.max_update_rate, now.gravity,
-                                               now.ode_config)
-        for name, value in change.items():
-            if name == 'gravity_z':
-                req.gravity.z = value
-            else:
-                setattr(req, name, value)
+        req = gsrv.SetPhysicsPropertiesRequest(*(getattr(now, f) for f in (
+            'time_step', 'max_update_rate', 'gravity', 'ode_config')))
+        setattr(target(req), field, value)
         return _call(set_physics, req)
-    cases.append(('set_physics_properties gravity.z=-1e300', lambda: physics(gravity_z=-1e300)))
-    cases.append(('set_physics_properties time_step=1e-9', lambda: physics(time_step=1e-9)))
+    cases.append(('set_physics_properties gravity.z=-1e300',
+                  lambda: physics(lambda r: r.gravity, 'z', -1e300)))
+    cases.append(('set_physics_properties time_step=1e-9',
+                  lambda: physics(lambda r: r, 'time_step', 1e-9)))
     wrench = gz('apply_body_wrench', gsrv.ApplyBodyWrench)
 
     def push(force, point=0.0):
