@@ -1,6 +1,9 @@
 """Small rospy helpers shared by the simulator's ROS adapters."""
+import contextlib
 import logging
+import queue
 import re
+import threading
 import time
 import warnings
 
@@ -158,3 +161,63 @@ def wait_for_service(service, timeout=None, poll=0.02):
             raise rospy.ROSException('timeout exceeded while waiting for service %s' % resolved)
         time.sleep(poll)
     raise rospy.ROSInterruptException('rospy shutdown')
+
+
+# ------------------------------------------------------------ registrations after a lock
+_DEFERRED = threading.local()
+_BATCHES = queue.Queue()        # (master calls, done event), in the order their locks ended
+_WORKER = []
+
+
+def _deferrable_registrations():
+    """rospy's registration manager (the one that tells the master about every publisher,
+    subscriber and service, synchronously, retrying while the master does not answer), made to
+    collect the calls of a thread inside registrations_deferred() instead of making them."""
+    from rospy.impl.registration import RegManager, get_registration_listeners
+    for listener in list(get_registration_listeners().listeners):
+        if not isinstance(listener, RegManager) or getattr(listener, '_deferrable', False):
+            continue
+        for attr in ('reg_added', 'reg_removed'):
+            def call(*args, direct=getattr(listener, attr)):
+                pending = getattr(_DEFERRED, 'calls', None)
+                if pending is None:
+                    return direct(*args)
+                pending.append((direct, args))
+            setattr(listener, attr, call)
+        listener._deferrable = True
+    if not _WORKER:
+        _WORKER.append(threading.Thread(target=_make_calls, name='master_calls', daemon=True))
+        _WORKER[0].start()
+
+
+def _make_calls():
+    while True:
+        calls, done = _BATCHES.get()
+        for direct, args in calls:
+            try:
+                direct(*args)
+            except Exception as exc:        # rospy's own handler logs and goes on, as here
+                rospy.logerr('master call %s%r failed: %s', direct.__name__, args, exc)
+        done.set()
+
+
+@contextlib.contextmanager
+def registrations_deferred(lock):
+    """Hold `lock` for the body; the master calls of the ROS interfaces the body makes or removes
+    (this thread's) are made after it is released, by one thread in the order the locks ended,
+    and waited for before the block ends. So a spawn or delete holds the simulation's lock only
+    for the simulation's part: a master that does not answer (stopped, busy) delays that call's
+    reply, never the loop nor the other services."""
+    _deferrable_registrations()
+    done = None
+    with lock:
+        _DEFERRED.calls = []
+        try:
+            yield
+        finally:
+            calls, _DEFERRED.calls = _DEFERRED.calls, None
+            if calls:
+                done = threading.Event()
+                _BATCHES.put((calls, done))
+    while done is not None and not done.wait(0.1) and not rospy.is_shutdown():
+        pass

@@ -14,6 +14,7 @@ from gazebo_msgs.srv import (GetLinkState, GetModelProperties, GetModelState,
                              GetPhysicsProperties, GetWorldProperties)
 from gurdy_msgs.srv import StepPhysics
 from sensor_msgs.msg import JointState
+from std_srvs.srv import Empty
 
 import sim_testing as st
 
@@ -82,21 +83,28 @@ class StepPhysicsSim(unittest.TestCase):
                      ('get_model_properties', GetModelProperties, ('gurdy',)),
                      ('get_link_state', GetLinkState, ('gurdy::head_link', 'world')),
                      ('get_physics_properties', GetPhysicsProperties, ())]
-            proxies = [(name, st.gazebo(name, srv), args) for name, srv, args in calls]
+            # persistent connections: the time is the server's answer, not a master lookup; the
+            # best of three calls, so a busy machine's scheduling is not counted (a service held
+            # by the stepping would take the whole request, ~100 s, every time)
+            proxies = [(name, rospy.ServiceProxy('/gazebo/' + name, srv, persistent=True), args)
+                       for name, srv, args in calls]
+            pause = rospy.ServiceProxy('/gazebo/pause_physics', Empty, persistent=True)
             times = {}
             for name, proxy, args in proxies * 3:
                 start = time.perf_counter()
                 proxy(*args)
-                times[name] = max(times.get(name, 0.0), time.perf_counter() - start)
+                times[name] = min(times.get(name, 1e9), time.perf_counter() - start)
             self.assertNotIn('long', replies, 'the long request is still running')
-            pause = st.gazebo('pause_physics')
             start = time.perf_counter()
             pause()
-            times['pause_physics'] = time.perf_counter() - start
+            cancelled = time.perf_counter() - start
             for t in threads:
                 t.join(5.0)
+            for proxy in [p for _, p, _ in proxies] + [pause]:
+                proxy.close()
             slow = {name: round(t, 3) for name, t in times.items() if t >= 0.1}
             self.assertEqual(slow, {}, 'services slower than 0.1 s wall: %s' % slow)
+            self.assertLess(cancelled, 1.0, 'pause_physics answered in %.3f s' % cancelled)
             long, queued = replies['long'], replies['queued']
             self.assertFalse(long.success)
             self.assertTrue(0 < long.steps_done < 1000000, long.steps_done)

@@ -1,6 +1,8 @@
 """The simulation loop never waits on the ROS master: with a real master stopped (SIGSTOP),
 spawning and deleting a model through connections made before keep the sim time advancing at
-real time (a real server process; the rospy log line of a spawn asked the master each time)."""
+real time (a real server process; the rospy log line of a spawn asked the master each time), and
+so does spawning and deleting a model whose plugin registers a topic: its reply waits for the
+master, the loop does not."""
 import os
 import signal
 import subprocess
@@ -13,6 +15,9 @@ import pytest
 BOX = ('<robot name="box"><link name="b"><inertial><mass value="1"/><inertia ixx="0.01" '
        'iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial><collision><geometry><box '
        'size="0.1 0.1 0.1"/></geometry></collision></link></robot>')
+ODOM_BOX = BOX.replace('</robot>', '<gazebo><plugin name="p3d" filename="libgazebo_ros_p3d.so">'
+                       '<bodyName>b</bodyName><topicName>odom</topicName><updateRate>50'
+                       '</updateRate></plugin></gazebo></robot>')
 SERVER = 'import sys; from my_gurdy_description.gazebo import server; sys.exit(server.main())'
 
 
@@ -85,3 +90,35 @@ def test_spawn_and_delete_with_the_master_stopped(master_and_server):
     finally:
         master.send_signal(signal.SIGCONT)
     assert advanced > 0.8 * elapsed, 'sim time %.2f s in %.2f s wall' % (advanced, elapsed)
+
+
+def test_a_plugins_registration_waits_for_the_master_not_the_loop(master_and_server):
+    import rospy
+    from gazebo_msgs import srv as gsrv
+    from geometry_msgs.msg import Pose
+    master, _ = master_and_server
+    rospy.wait_for_service('/gazebo/delete_model', 60)
+
+    def proxy(name, kind):
+        return rospy.ServiceProxy('/gazebo/' + name, kind, persistent=True)
+    world = proxy('get_world_properties', gsrv.GetWorldProperties)
+    spawn, delete = proxy('spawn_urdf_model', gsrv.SpawnModel), proxy('delete_model',
+                                                                      gsrv.DeleteModel)
+    assert world().success and spawn('before', BOX, '', Pose(), '').success
+    assert delete('before').success
+    for call in (lambda: spawn('odom_box', ODOM_BOX, '/odom_box', Pose(), ''),
+                 lambda: delete('odom_box')):
+        replies = []
+        thread = threading.Thread(target=lambda call=call: replies.append(call()), daemon=True)
+        master.send_signal(signal.SIGSTOP)
+        try:
+            start, wall = answer(world).sim_time, time.monotonic()
+            thread.start()
+            time.sleep(1.0)
+            advanced = answer(world).sim_time - start
+            elapsed = time.monotonic() - wall
+        finally:
+            master.send_signal(signal.SIGCONT)
+        thread.join(10)
+        assert replies and replies[0].success, replies
+        assert advanced > 0.8 * elapsed, 'sim time %.2f s in %.2f s wall' % (advanced, elapsed)

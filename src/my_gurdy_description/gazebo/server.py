@@ -38,7 +38,7 @@ from ..sim.world import World, give_back_memory
 from ..sim.simulation import Simulation
 from .. import sim_math
 from ..ros_util import (check_model_name, check_ros_name, drop_clock_subscription, init_node,
-                        sim_publisher)
+                        registrations_deferred, sim_publisher)
 from . import conversions as conv
 from .plugins import attach_plugins
 from . import bounds
@@ -149,8 +149,10 @@ class GazeboServer:
         ]
 
     def _locked(self, handler):
+        """handler under the lock; the master calls of the ROS interfaces it makes or removes
+        (a spawned model's plugins, a deleted one's) are made after the lock is released."""
         def call(req):
-            with self.lock:
+            with registrations_deferred(self.lock):
                 if self.verbose:
                     rospy.loginfo('service %s', handler.__name__)
                 return handler(req)
