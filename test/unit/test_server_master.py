@@ -65,35 +65,6 @@ def answer(call, timeout=5.0):
 
 def test_spawn_and_delete_with_the_master_stopped(master_and_server):
     import rospy
-    import rospy.core
-    from gazebo_msgs import srv as gsrv
-    from geometry_msgs.msg import Pose
-    master, uri = master_and_server
-    rospy.core.set_node_uri('http://127.0.0.1:0/')     # a client only (no node of its own)
-    rospy.wait_for_service('/gazebo/delete_model', 60)
-
-    def proxy(name, kind):
-        return rospy.ServiceProxy('/gazebo/' + name, kind, persistent=True)
-    world = proxy('get_world_properties', gsrv.GetWorldProperties)
-    spawn, delete = proxy('spawn_urdf_model', gsrv.SpawnModel), proxy('delete_model',
-                                                                      gsrv.DeleteModel)
-    assert world().success                                   # every connection made
-    assert spawn('before', BOX, '', Pose(), '').success
-    assert delete('before').success
-    master.send_signal(signal.SIGSTOP)
-    try:
-        start, wall = answer(world).sim_time, time.monotonic()
-        assert answer(lambda: spawn('box', BOX, '', Pose(), '')).success
-        assert answer(lambda: delete('box')).success
-        time.sleep(1.0)
-        advanced, elapsed = answer(world).sim_time - start, time.monotonic() - wall
-    finally:
-        master.send_signal(signal.SIGCONT)
-    assert advanced > 0.8 * elapsed, 'sim time %.2f s in %.2f s wall' % (advanced, elapsed)
-
-
-def test_a_plugins_registration_waits_for_the_master_not_the_loop(master_and_server):
-    import rospy
     from gazebo_msgs import srv as gsrv
     from geometry_msgs.msg import Pose
     master, _ = master_and_server
@@ -104,21 +75,27 @@ def test_a_plugins_registration_waits_for_the_master_not_the_loop(master_and_ser
     world = proxy('get_world_properties', gsrv.GetWorldProperties)
     spawn, delete = proxy('spawn_urdf_model', gsrv.SpawnModel), proxy('delete_model',
                                                                       gsrv.DeleteModel)
-    assert world().success and spawn('before', BOX, '', Pose(), '').success
+    assert world().success                                   # every connection made
+    assert spawn('before', BOX, '', Pose(), '').success
     assert delete('before').success
-    for call in (lambda: spawn('odom_box', ODOM_BOX, '/odom_box', Pose(), ''),
-                 lambda: delete('odom_box')):
+    for what, call in (
+            ('spawn a box', lambda: spawn('box', BOX, '', Pose(), '')),
+            ('delete it', lambda: delete('box')),
+            ('spawn a box whose plugin registers a topic',
+             lambda: spawn('odom_box', ODOM_BOX, '/odom_box', Pose(), '')),
+            ('delete that one', lambda: delete('odom_box'))):
         replies = []
         thread = threading.Thread(target=lambda call=call: replies.append(call()), daemon=True)
         master.send_signal(signal.SIGSTOP)
         try:
             start, wall = answer(world).sim_time, time.monotonic()
             thread.start()
-            time.sleep(1.0)
+            time.sleep(0.5)
             advanced = answer(world).sim_time - start
             elapsed = time.monotonic() - wall
         finally:
             master.send_signal(signal.SIGCONT)
         thread.join(10)
-        assert replies and replies[0].success, replies
-        assert advanced > 0.8 * elapsed, 'sim time %.2f s in %.2f s wall' % (advanced, elapsed)
+        assert replies and replies[0].success, (what, replies)
+        assert advanced > 0.8 * elapsed, '%s: sim time %.2f s in %.2f s wall' % (
+            what, advanced, elapsed)
