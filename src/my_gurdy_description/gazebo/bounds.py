@@ -22,9 +22,11 @@ JOINT_FMAX_MAX = 1e6     # N m (N): set_joint_properties fmax, the motor's most 
 JOINT_DAMPING_MAX = 100.0
 JOINT_STOP_MAX = 1e6     # rad (m): set_joint_properties hiStop, loStop
 GRAVITY_MAX = 1000.0     # m/s^2 per axis: set_physics_properties gravity (100 g)
-# s: set_physics_properties time_step (and ~time_step, the world file's). A Gurdy step costs
-# ~0.12 ms here (bench.stepping), so at 0.2 ms (5 kHz) the loop still keeps real time; 1e-9 ran at
-# a real-time factor of 1e-6.
+# s: set_physics_properties time_step (and ~time_step, the world file's). The loop steps Gurdy
+# with its controllers at ~15 000 steps/s here (python3 -m my_gurdy_description.bench.stepping:
+# 14 925, 67 us a step; 123 us with the harness on a loaded machine), so at 0.2 ms (5 000 steps
+# per sim second) it keeps real time with room for the server's topics; 1e-9 ran at a real-time
+# factor of 1e-6.
 MIN_TIME_STEP = 0.0002
 MAX_TIME_STEP = 0.1      # s: beyond this nothing here stays stable (Gazebo has no bound)
 
