@@ -19,7 +19,9 @@ their own ROS interfaces (see gazebo/plugins.py).
 
 Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
 the services answer. Services and the stepping loop share one lock, so a service sees a whole step;
-the loop holds it for one batch of steps at most (FAST_BATCH), a step request too.
+the loop holds it for one batch of steps at most (FAST_BATCH), a step request too. The master
+calls of the ROS interfaces a service makes or removes (a spawned model's plugins) are made after
+the lock is released (ros_util.registrations_deferred): the loop never waits on the master.
 """
 import logging
 import os
