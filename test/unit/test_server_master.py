@@ -2,7 +2,8 @@
 spawning and deleting a model through connections made before keep the sim time advancing at
 real time (a real server process; the rospy log line of a spawn asked the master each time), and
 so does spawning and deleting a model whose plugin registers a topic: its reply waits for the
-master, the loop does not."""
+master, the loop does not. A time step below the floor the loop keeps up with: the server exits 1
+in one line."""
 import os
 import signal
 import subprocess
@@ -37,10 +38,12 @@ def master_and_server(monkeypatch):
         while not ros_master.answers(uri):
             assert time.time() < deadline, 'the master did not start'
             time.sleep(0.1)
+        bad = subprocess.run([sys.executable, '-c', SERVER, '__name:=gazebo_bad',
+                              '_time_step:=1e-9'], capture_output=True, text=True, timeout=60)
         server = subprocess.Popen([sys.executable, '-c', SERVER, '__name:=gazebo',
                                    '_real_time_factor:=1'], stdout=subprocess.DEVNULL,
                                   stderr=subprocess.DEVNULL)
-        yield master, uri
+        yield master, bad
     finally:
         master.send_signal(signal.SIGCONT)
         for process in (server, master):
@@ -67,7 +70,12 @@ def test_spawn_and_delete_with_the_master_stopped(master_and_server):
     import rospy
     from gazebo_msgs import srv as gsrv
     from geometry_msgs.msg import Pose
-    master, _ = master_and_server
+    master, bad = master_and_server
+    # a time step below the floor: the server exits 1 in one line (bounds.MIN_TIME_STEP)
+    assert bad.returncode == 1
+    said = [line for line in bad.stderr.splitlines() if not line.startswith('pybullet build')]
+    assert len(said) == 1 and said[0].startswith('[FATAL] ['), bad.stderr
+    assert said[0].endswith(']: gazebo: time_step must be in [0.0002, 0.1], got 1e-09')
     rospy.wait_for_service('/gazebo/delete_model', 60)
 
     def proxy(name, kind):
