@@ -36,12 +36,14 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from typing import NamedTuple
 
 from ..errors import GurdyError
 from ..resources import artifacts_dir
 from ..tools import ros_master
+from . import markdown
 from . import soak_graph as sg
 
 KIB, MIB = 1024.0, 1024.0 * 1024.0
@@ -187,12 +189,13 @@ def part_bad(session, quick):
     xml = rospy.get_param('/robot_description')
     pids = sorted(n for n, _ in services if n.startswith(NS + '/') and
                   n.endswith('/pid/set_parameters'))
-    cases = (soak_input.named_cases(world, xml) + soak_input.generic_cases(typed, world)
-             + soak_input.reconfigure_cases(pids))
     accepted, harmless = [], []
-    for what, call in cases:
-        if call() is not False:
-            (harmless if what.endswith('=' + soak_input.HUGE) else accepted).append(what)
+    with tempfile.TemporaryDirectory(prefix='soak_meshes_') as tmpdir:
+        cases = (soak_input.named_cases(world, xml) + soak_input.generic_cases(typed, world)
+                 + soak_input.physics_cases(world, tmpdir) + soak_input.reconfigure_cases(pids))
+        for what, call in cases:
+            if call() is not False:
+                (harmless if what.endswith('=' + soak_input.HUGE) else accepted).append(what)
     rows = [Row('bad', 'service calls refused', '%d of %d' % (
         len(cases) - len(accepted) - len(harmless), len(cases)), 'all but harmless huge values',
         not accepted)]
@@ -520,6 +523,8 @@ def build_parser():
                    'a 20 s standing soak, 10 cycles, 2 s of flood, the faults without the '
                    "mover's and without starting the server again; the memory-per-cycle and "
                    'real-time figures are printed but not judged')
+    p.add_argument('--write', metavar='FILE',
+                   help='also write the table as a Markdown page (docs/reliability.md)')
     p.add_argument('--parts', default=','.join(PARTS), help='comma-separated: %s' % ', '.join(PARTS))
     p.add_argument('--soak-seconds', type=float, default=None, help='sim s per soak (3600)')
     p.add_argument('--cycles', type=int, default=None, help='spawn/delete cycles (1000)')
@@ -551,7 +556,10 @@ def main(argv=None):
     except GurdyError as exc:
         print('soak: error: %s' % exc, file=sys.stderr)
         return 1
-    print('\n'.join(table(rows)))
+    command = ' '.join(['python3 -m my_gurdy_description.bench.soak'] + list(
+        sys.argv[1:] if argv is None else argv))
+    with markdown.written(args.write, 'Reliability: a run of make soak', command):
+        print('\n'.join(table(rows)))
     return 0 if all(r.ok for r in rows) else 1
 
 

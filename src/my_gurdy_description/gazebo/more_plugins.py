@@ -40,9 +40,10 @@ from ..timing import period_of_rate
 from .forces import _centre_of_mass, rigid_cluster
 
 
-def noise_rng(model, plugin_name):
-    """The plugin's random stream (see the module docstring)."""
-    seed = rospy.get_param('/gazebo/noise_seed', 0)
+def noise_rng(server, model, plugin_name):
+    """The plugin's random stream (see the module docstring); the seed is the server's, read
+    when it started (a spawn asks the master nothing while it holds the simulation)."""
+    seed = server.noise_seed
     return random.Random(zlib.crc32(('%s/%s/%s' % (seed, model, plugin_name)).encode()))
 
 
@@ -157,7 +158,7 @@ class FtSensorPlugin(_Plugin):
         self.spec = spec
         self.joint = robot.joint_index[spec.joint_name]
         enable_joint_wrench(robot, self.joint)
-        self.gauss = noise_rng(robot.name, spec.name).gauss
+        self.gauss = noise_rng(server, robot.name, spec.name).gauss
         self.msg = WrenchStamped()
         self.msg.header.frame_id = robot.parsed.joint_children.get(spec.joint_name, '')
         self.pub = sim_publisher(ns_join(spec.robot_namespace, spec.topic_name), WrenchStamped)

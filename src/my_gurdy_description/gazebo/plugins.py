@@ -76,7 +76,7 @@ class ImuPlugin(_Plugin):
         world = server.world
         self.sim = server.sim
         self.imu = Imu.from_plugin(spec, world.time_step, gravity=world.gravity,
-                                   seed=noise_rng(robot.name, spec.name).getrandbits(32))
+                                   seed=noise_rng(server, robot.name, spec.name).getrandbits(32))
         ns = spec.robot_namespace      # resolved by its parser (sim/gazebo_plugins.py)
         service = check_ros_name(ns_join(ns, spec.service_name), 'IMU service')
         # gazebo_ros_imu_sensor.cpp: topic_name = robot_namespace + topicName (string joined)
@@ -123,7 +123,7 @@ class P3dPlugin(_Plugin):
                                  Odometry)
         self.offset_q = sim_math.quaternion_from_rpy(*spec.rpy_offset)
         self.multiply = sim_math.quaternion_multiply
-        self.gauss = noise_rng(robot.name, spec.name).gauss
+        self.gauss = noise_rng(server, robot.name, spec.name).gauss
         self.msg = Odometry()
         self.msg.header.frame_id = spec.frame_name or 'world'
         self.msg.child_frame_id = spec.body_name
