@@ -155,6 +155,18 @@ class _Process:
             raise WorkerError('rendering failed: unexpected reply %r' % (reply[:2],))
         return reply[2]
 
+    def exited(self):
+        """True once the process has ended (a zombie counts): os.waitid without reaping it, so
+        no other thread's wait on the same Popen can hide it (Popen.poll answers None while
+        another thread holds its wait lock)."""
+        if self.proc.returncode is not None:
+            return True
+        try:
+            return os.waitid(os.P_PID, self.proc.pid,
+                             os.WEXITED | os.WNOHANG | os.WNOWAIT) is not None
+        except ChildProcessError:
+            return True
+
     def exit_reason(self, error=None, timeout=1.0):
         """Why it is gone, in a few words (None while it runs)."""
         if isinstance(error, WorkerError):
@@ -216,9 +228,8 @@ class CameraFrames:
             if self.failed or self.closed:
                 return
             for worker in self._workers:
-                reason = worker.exit_reason(timeout=0)
-                if reason:
-                    self._fail_locked(reason)
+                if worker.exited():
+                    self._fail_locked(worker.exit_reason())
                     return
             if self._pending is not None:
                 self.skipped += 1
