@@ -35,6 +35,7 @@ import types
 import numpy as np
 
 from .pid import Gains, Pid
+from .position_law import CONTINUOUS, REVOLUTE, STATE_EVERY
 
 TWO_PI = 2.0 * math.pi
 PI = math.pi
@@ -53,8 +54,6 @@ JOINT_F = 8
 # robot rows
 R_TIME, R_DT = range(2)
 
-KINDS = {'revolute': 0, 'continuous': 1}       # anything else (prismatic): linear error, 2
-STATE_EVERY = 10                               # a state snapshot every 10th update (upstream)
 
 
 def _slot_update(S, SI, J, k, time, dt):
@@ -64,7 +63,7 @@ def _slot_update(S, SI, J, k, time, dt):
     current = J[J_POS, j]
     position = S[TGT_POS, k]
     kind = SI[KIND, k]
-    if kind == 0:          # angles.shortest_angular_distance_with_large_limits(...)[1]
+    if kind == REVOLUTE:   # angles.shortest_angular_distance_with_large_limits(...)[1]
         lo = S[LOWER, k]
         hi = S[UPPER, k]
         delta = np.fmod(position - current + PI, TWO_PI)
@@ -86,7 +85,7 @@ def _slot_update(S, SI, J, k, time, dt):
                 error = delta
             elif lo <= current + comp <= hi:
                 error = comp
-    elif kind == 1:        # angles.shortest_angular_distance
+    elif kind == CONTINUOUS:   # angles.shortest_angular_distance
         error = np.fmod(position - current + PI, TWO_PI)
         error = error + PI if error <= 0.0 else error - PI
     else:

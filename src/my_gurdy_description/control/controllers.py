@@ -14,17 +14,15 @@ Types (upstream names):
   joint_state_controller/JointStateController   samples every joint at publish_rate (sim time)
 """
 import math
-from typing import NamedTuple
 
 from ..errors import GurdyError
-from ..angles import shortest_angular_distance, shortest_angular_distance_with_large_limits
 from .hardware import INTERFACE_NAMES
 from .bank import BankPid
 from .pid import pid_from_params
+from .position_law import STATE_EVERY, JointStateSnapshot, joint_kind, position_error
 
 BASE_CLASS = 'controller_interface::ControllerBase'
 JOINT_STATE_INTERFACE = 'hardware_interface::JointStateInterface'
-STATE_EVERY = 10   # effort JointPositionController: state snapshot every 10th update (upstream)
 
 # ControllerState.state strings of controller_manager (noetic)
 INITIALIZED, RUNNING, STOPPED = 'initialized', 'running', 'stopped'
@@ -110,22 +108,6 @@ def _command_joint(hw, name, interface):
     return joint
 
 
-class JointStateSnapshot(NamedTuple):
-    """control_msgs/JointControllerState contents (without the header)."""
-    time: float
-    set_point: float
-    process_value: float
-    process_value_dot: float
-    error: float
-    time_step: float
-    command: float
-    p: float
-    i: float
-    d: float
-    i_clamp: float
-    antiwindup: bool
-
-
 class EffortJointPositionController(Controller):
     """effort_controllers/JointPositionController.
 
@@ -149,7 +131,7 @@ class EffortJointPositionController(Controller):
         pid = pid_from_params(params.get('pid'), namespace + '/pid')
         self.joint = _command_joint(hw, joint_name, self.INTERFACE)
         self.resources = [joint_name]
-        self._kind = {'revolute': 0, 'continuous': 1}.get(self.joint.type, 2)
+        self._kind = joint_kind(self.joint.type)
         self._limited = self.joint.type in ('revolute', 'prismatic')
         self.loop_count = 0
         self._snapshot = None
@@ -234,14 +216,7 @@ class EffortJointPositionController(Controller):
         position, velocity, has_velocity = command
         joint = self.joint
         current = joint.position
-        kind = self._kind
-        if kind == 0:
-            error = shortest_angular_distance_with_large_limits(
-                current, position, joint.lower, joint.upper)[1]
-        elif kind == 1:
-            error = shortest_angular_distance(current, position)
-        else:
-            error = position - current
+        error = position_error(self._kind, current, position, joint.lower, joint.upper)
         if has_velocity:
             effort = self.pid.compute_command_with_rate(error, velocity - joint.velocity, period)
         else:
