@@ -67,19 +67,26 @@ def kernels(request, monkeypatch):
     return request.param
 
 
-def test_random_updates_are_bit_identical_to_the_scalar_controller(kernels):
-    rng = random.Random(7)
-    joints = [_random_joint(rng, n) for n in range(40)]
-    params = [{'joint': j.name, 'pid': _random_gains(rng)} for j in joints]
+class BankHW(RobotHW):
+    pass
+
+
+def _two_hardwares(joints):
+    """A plain RobotHW (the scalar backend) and one on a ControlBank's columns (the bank's)."""
     scalar_hw = RobotHW([JointData(j.name, j.type, j.lower, j.upper, j.effort_limit,
                                    j.velocity_limit, 'effort') for j in joints])
     bank = ControlBank(capacity=2)            # grows while slots are added
     cols = bank.add_robot(joints)
-
-    class BankHW(RobotHW):
-        pass
     bank_hw = BankHW([BankJoint(j, bank, cols.column[j.name]) for j in joints])
     bank_hw.bank, bank_hw.bank_columns = bank, cols
+    return scalar_hw, bank, cols, bank_hw
+
+
+def test_random_updates_are_bit_identical_to_the_scalar_controller(kernels):
+    rng = random.Random(7)
+    joints = [_random_joint(rng, n) for n in range(40)]
+    params = [{'joint': j.name, 'pid': _random_gains(rng)} for j in joints]
+    scalar_hw, bank, cols, bank_hw = _two_hardwares(joints)
     scalar, vector = [], []
     for p in params:
         a, b = EffortJointPositionController(), EffortJointPositionController()
@@ -120,6 +127,37 @@ def test_random_updates_are_bit_identical_to_the_scalar_controller(kernels):
             k = rng.randrange(len(scalar))
             scalar[k].starting(t)
             vector[k].starting(t)
+
+
+def test_group_backends_update_directly_to_the_same_bits(kernels):
+    """A group controller's update() on either backend (the bank's slots updated one by one
+    outside the stepping loop): the same efforts, targets and member snapshots."""
+    rng = random.Random(5)
+    joints = [_random_joint(rng, n) for n in range(6)]
+    params = {'joints': [j.name for j in joints], **{j.name: {'pid': _random_gains(rng)}
+                                                      for j in joints}}
+    scalar_hw, _bank, _cols, bank_hw = _two_hardwares(joints)
+    a, b = EffortJointGroupPositionController(), EffortJointGroupPositionController()
+    a.init('g', params, scalar_hw)
+    b.init('g', params, bank_hw)
+    assert b.vectorised and not a.vectorised
+    a.starting(0.0)
+    b.starting(0.0)
+    for step in range(200):
+        for j in joints:
+            pos, vel = rng.uniform(-5, 5), rng.uniform(-2, 2)
+            scalar_hw.joints[j.name].position = bank_hw.joints[j.name].position = pos
+            scalar_hw.joints[j.name].velocity = bank_hw.joints[j.name].velocity = vel
+        if step % 17 == 0:
+            targets = [rng.uniform(-6, 6) for _ in joints]
+            assert a.set_command(targets) and b.set_command(targets)
+        a.update(step * DT, DT)
+        b.update(step * DT, DT)
+        assert _bits([j.command for j in scalar_hw.joints.values()]) == _bits(
+            [j.command for j in bank_hw.joints.values()]), step
+        assert _bits(a.commands) == _bits(b.commands)
+        for ma, mb in zip(a.members, b.members):
+            assert _bits(ma.snapshot[:11]) == _bits(mb.snapshot[:11])
 
 
 def test_a_direct_update_call_computes_at_once(kernels):

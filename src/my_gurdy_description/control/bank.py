@@ -14,7 +14,8 @@ columns, `saturate_all()` to every robot's (the stepping loop calls it every ste
 
 The kernels are plain Python loops over the arrays, compiled by numba (pinned in
 requirements.txt), with the float operations of pid.Pid and angles in the same order, so their
-results are bit-identical to the scalar controllers (test_bank.py checks it on random inputs and
+results are bit-identical to the scalar reference (backends.ScalarBackend: the position
+controller's backend on a hardware without a bank; test_bank.py checks it on random inputs and
 on whole simulated trajectories) and the Python and the compiled kernels give the same bits.
 The first ControlBank compiles them (or loads numba's cache) before it returns;
 `load_compiled_kernels(background=True, delay=...)` does it in a thread instead, the Python
@@ -57,8 +58,8 @@ R_TIME, R_DT = range(2)
 
 
 def _slot_update(S, SI, J, k, time, dt):
-    """One controller update of slot k (controllers.EffortJointPositionController.update with
-    pid.Pid, operation for operation). Returns the effort; sets the joint's command."""
+    """One controller update of slot k (backends.ScalarBackend.update, operation for
+    operation): sets the joint's command; returns whether it was a state snapshot update."""
     j = SI[JOINT, k]
     current = J[J_POS, j]
     position = S[TGT_POS, k]

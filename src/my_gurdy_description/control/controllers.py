@@ -17,9 +17,9 @@ import math
 
 from ..errors import GurdyError
 from .hardware import INTERFACE_NAMES
-from .bank import BankPid
+from .backends import group_backend, position_backend
 from .pid import pid_from_params
-from .position_law import STATE_EVERY, JointStateSnapshot, joint_kind, position_error
+from .position_law import joint_kind
 
 BASE_CLASS = 'controller_interface::ControllerBase'
 JOINT_STATE_INTERFACE = 'hardware_interface::JointStateInterface'
@@ -119,10 +119,11 @@ class EffortJointPositionController(Controller):
     resets the PID. Every 10th update a JointStateSnapshot goes to `on_state` (when
     `state_wanted` is None or returns true).
 
-    On a simulated robot (a hardware whose `bank` is a control.bank.ControlBank) the target, the
-    gains and the PID state live in the bank, which updates every such controller of every robot
-    in one call per step (`vectorised`); `pid` is then a bank.BankPid. Elsewhere (any other
-    RobotHW) update() computes here, with pid.Pid: the same operations, bit for bit."""
+    The target, the gains and the PID state live in a backend chosen at init
+    (control/backends.py): on a simulated robot (a hardware whose `bank` is a
+    control.bank.ControlBank) a slot of the bank, which updates every such controller of every
+    robot in one call per step (`vectorised`; `pid` is a bank.BankPid); on any other RobotHW
+    pid.Pid, computed in update(): the same operations, bit for bit."""
     TYPE = 'effort_controllers/JointPositionController'
     INTERFACE = INTERFACE_NAMES['effort']
 
@@ -131,22 +132,13 @@ class EffortJointPositionController(Controller):
         pid = pid_from_params(params.get('pid'), namespace + '/pid')
         self.joint = _command_joint(hw, joint_name, self.INTERFACE)
         self.resources = [joint_name]
-        self._kind = joint_kind(self.joint.type)
         self._limited = self.joint.type in ('revolute', 'prismatic')
-        self.loop_count = 0
-        self._snapshot = None
         self.on_state = None
         self.state_wanted = None
-        bank = getattr(hw, 'bank', None)
-        self._bank = bank
-        if bank is not None:
-            self._slot = bank.add_slot(self, hw.bank_columns, self.joint, self._kind, pid.gains)
-            self.pid = BankPid(bank, self._slot)
-            self.vectorised = True
-            bank.set_target(self._slot, self.enforce_joint_limits(self.joint.position))
-        else:
-            self.pid = pid
-            self._command = (self.enforce_joint_limits(self.joint.position), 0.0, False)
+        hold = (self.enforce_joint_limits(self.joint.position), 0.0, False)
+        self.backend = position_backend(self, hw, joint_kind(self.joint.type), pid, hold)
+        self.pid = self.backend.pid
+        self.vectorised = self.backend.vectorised
 
     def enforce_joint_limits(self, command):
         j = self.joint
@@ -162,10 +154,7 @@ class EffortJointPositionController(Controller):
         command = self.make_command(position, velocity)
         if command is None:
             return False
-        if self._bank is not None:
-            self._bank.set_target(self._slot, command[0], command[1] if command[2] else None)
-        else:
-            self._command = command     # one swap: position and velocity target together
+        self.backend.set_target(command)     # one swap: position and velocity target together
         return True
 
     def make_command(self, position, velocity=None):
@@ -179,71 +168,39 @@ class EffortJointPositionController(Controller):
 
     @property
     def command(self):
-        if self._bank is not None:
-            return self._bank.target(self._slot)
-        return self._command[0]
+        return self.backend.target()
 
     def starting(self, time):
-        hold = self.enforce_joint_limits(self.joint.take_hold_position())
-        if self._bank is not None:
-            self._bank.set_target(self._slot, hold)
-            self.pid.reset()
-            self._bank.set_active(self._slot, True)
-        else:
-            self._command = (hold, 0.0, False)
-            self.pid.reset()
+        self.backend.start(self.enforce_joint_limits(self.joint.take_hold_position()))
 
     def stopping(self, time):
-        if self._bank is not None:
-            self._bank.set_active(self._slot, False)
+        self.backend.stop()
 
     def release(self):
-        if self._bank is not None:
-            self._bank.remove_slot(self._slot)
+        self.backend.release()
 
     def update(self, time, period):
-        if self._bank is not None:        # called directly (the loop uses bank.compute())
-            if self._bank.update_slot(self._slot, time, period):
-                self.state_updated()
-            return
-        self.update_with(self._command, time, period)
+        """One update now (on a bank, the stepping loop uses bank.compute() instead)."""
+        if self.backend.update(time, period) is not None:
+            self._publish()
 
     def update_with(self, command, time, period):
-        """update() with `command` (a (position, velocity, has_velocity) tuple), which becomes
-        this controller's command: a group controller hands each member its share this way
-        (not vectorised; the bank keeps its targets itself)."""
-        self._command = command
-        position, velocity, has_velocity = command
-        joint = self.joint
-        current = joint.position
-        error = position_error(self._kind, current, position, joint.lower, joint.upper)
-        if has_velocity:
-            effort = self.pid.compute_command_with_rate(error, velocity - joint.velocity, period)
-        else:
-            effort = self.pid.compute_command(error, period)
-        joint.command = effort
-        if self.loop_count % STATE_EVERY == 0:
-            g = self.pid.gains
-            self._snapshot = JointStateSnapshot(time, position, current, joint.velocity, error,
-                                                period, effort, g.p, g.i, g.d, g.i_max,
-                                                g.antiwindup)
-            if self.on_state is not None and (self.state_wanted is None or self.state_wanted()):
-                self.on_state(self._snapshot)
-        self.loop_count += 1
+        """update() with `command` (a make_command tuple), which becomes this controller's
+        command: a group controller hands each member its share of one group command this way."""
+        self.backend.set_target(command)
+        self.update(time, period)
 
     @property
     def snapshot(self):
         """The JointStateSnapshot of the last 10th update (None before the first update)."""
-        if self._bank is not None and self._snapshot is None and self._bank_snapped:
-            self._snapshot = JointStateSnapshot(*self._bank.snapshot_values(self._slot))
-        return self._snapshot
-
-    _bank_snapped = False
+        return self.backend.snapshot
 
     def state_updated(self):
         """The bank made a snapshot update: the state callback, if wanted."""
-        self._snapshot = None
-        self._bank_snapped = True
+        self.backend.snapped()
+        self._publish()
+
+    def _publish(self):
         if self.on_state is not None and (self.state_wanted is None or self.state_wanted()):
             self.on_state(self.snapshot)
 
@@ -334,7 +291,8 @@ class EffortJointGroupPositionController(Controller):
     a position per joint, in `joints` order) sets every target at once; a command of the wrong
     length is refused ("Dimension of command does not match number of joints! Not
     executing!"). Targets are clamped to the URDF limits; the error and PID are those of
-    effort_controllers/JointPositionController; starting() holds the current positions."""
+    effort_controllers/JointPositionController (one member per joint, with its backend);
+    starting() holds the current positions."""
     TYPE = 'effort_controllers/JointGroupPositionController'
     INTERFACE = INTERFACE_NAMES['effort']
     WRONG_SIZE = 'Dimension of command does not match number of joints! Not executing!'
@@ -351,39 +309,30 @@ class EffortJointGroupPositionController(Controller):
             self.members.append(member)
         self.resources = list(names)
         self.wrong_size = 0
-        self.vectorised = all(m.vectorised for m in self.members)
-        self._bank = self.members[0]._bank if self.vectorised else None
-        self._commands = None if self.vectorised else tuple(m._command for m in self.members)
+        self.backend = group_backend(self.members)
+        self.vectorised = self.backend.vectorised
 
     def set_command(self, positions):
         """All targets at once; False (nothing changed) for a wrong length or a non-finite value.
-        The whole command is one tuple, swapped in with one assignment (upstream's realtime
-        buffer): an update running meanwhile sees either the previous command or this one."""
+        The whole command is swapped in at once (upstream's realtime buffer): an update running
+        meanwhile sees either the previous command or this one."""
         if len(positions) != len(self.members):
             self.wrong_size += 1
             return False
         if any(self._reject(v) for v in positions):
             return False
-        if self._bank is not None:       # one swap: the loop sees all targets or none
-            self._bank.set_targets([m._slot for m in self.members],
-                                   [m.enforce_joint_limits(float(v))
-                                    for m, v in zip(self.members, positions)])
-            return True
-        self._commands = tuple(m.make_command(v) for m, v in zip(self.members, positions))
+        self.backend.set_targets([m.make_command(v) for m, v in zip(self.members, positions)])
         return True
 
     @property
     def commands(self):
         """The current targets, in `joints` order."""
-        if self._bank is not None:
-            return [m.command for m in self.members]
-        return [c[0] for c in self._commands]
+        return self.backend.targets()
 
     def starting(self, time):
         for member in self.members:
             member.starting(time)
-        if self._bank is None:
-            self._commands = tuple(m._command for m in self.members)
+        self.backend.start()
 
     def stopping(self, time):
         for member in self.members:
@@ -394,13 +343,7 @@ class EffortJointGroupPositionController(Controller):
             member.release()
 
     def update(self, time, period):
-        if self._bank is not None:
-            for member in self.members:
-                member.update(time, period)
-            return
-        commands = self._commands
-        for member, command in zip(self.members, commands):
-            member.update_with(command, time, period)
+        self.backend.update(time, period)
 
 
 CONTROLLER_TYPES = {c.TYPE: c for c in (

@@ -1,5 +1,6 @@
-"""What effort_controllers/JointPositionController computes, shared by the scalar reference
-(controllers.py, with pid.Pid) and the vectorised kernel (control/bank.py).
+"""What effort_controllers/JointPositionController computes, shared by its two backends
+(control/backends.py: the scalar reference, with pid.Pid, and a slot of control/bank.py's
+vectorised kernel).
 
 The error on a joint of each kind (ros_controllers noetic, joint_position_controller.cpp):
   REVOLUTE    angles::shortest_angular_distance_with_large_limits(current, target, lower, upper)
