@@ -338,6 +338,31 @@ def test_group_command_is_one_swap():
         world.close()
 
 
+def test_a_bank_per_physics_client_made_by_its_robots_hardware():
+    """Every robot of a physics client shares one bank, another client has its own, and a world
+    opened after one was closed (pybullet hands out the same client id) starts with an empty one."""
+    first, other = World(ground=False), World(ground=False)
+    try:
+        a = first.spawn('a', GURDY, pose=((0, 0, DEFAULT_SPAWN_Z), (0, 0, 0)))
+        b = first.spawn('b', GURDY, pose=((0.5, 0, DEFAULT_SPAWN_Z), (0, 0, 0)))
+        c = other.spawn('c', GURDY, pose=((0, 0, DEFAULT_SPAWN_Z), (0, 0, 0)))
+        assert a.hw.bank is b.hw.bank is first.bank and c.hw.bank is other.bank
+        assert first.bank is not other.bank
+        assert (first.bank.n_robots, other.bank.n_robots) == (2, 1)
+        client = first.client
+        first.close()
+        again = World(ground=False)
+        try:
+            assert again.client == client and again.bank.n_robots == 0
+            again.spawn('d', GURDY, pose=((0, 0, DEFAULT_SPAWN_Z), (0, 0, 0)))
+            assert again.bank.n_robots == 1 and again.bank is not a.hw.bank
+        finally:
+            again.close()
+    finally:
+        first.close()
+        other.close()
+
+
 def test_unload_and_delete_free_the_slots():
     world, sim, robots = _world(2)
     try:

@@ -312,7 +312,8 @@ class RobotColumns:
 
 
 class ControlBank:
-    """See the module docstring. One per World; robots join at spawn, leave at delete."""
+    """See the module docstring. One per physics client (shared_bank); robots join at spawn,
+    leave at delete."""
 
     def __init__(self, capacity=8):
         load_compiled_kernels()
@@ -497,6 +498,26 @@ class ControlBank:
         values = S[[SNAP_TIME, SNAP_SET, SNAP_POS, SNAP_VEL, SNAP_ERR, SNAP_DT, SNAP_EFFORT,
                     SNAP_P, SNAP_I, SNAP_D, SNAP_IMAX], k].tolist()
         return values + [bool(self.SI[SNAP_AW, k])]
+
+
+_shared = {}                       # key (a physics client) -> its ControlBank
+_shared_lock = threading.Lock()
+
+
+def shared_bank(key):
+    """The ControlBank of every robot hardware of `key` (a pybullet physics client: its robots'
+    controllers update together), made by the first that asks."""
+    with _shared_lock:
+        bank = _shared.get(key)
+        if bank is None:
+            bank = _shared[key] = ControlBank()
+        return bank
+
+
+def release_shared_bank(key):
+    """The physics client `key` is gone: forget its bank (pybullet reuses client ids)."""
+    with _shared_lock:
+        _shared.pop(key, None)
 
 
 class BankPid:

@@ -82,7 +82,7 @@ class Controller:
     def release(self):
         """The controller is unloaded: give back what it holds (see EffortJointPositionController)."""
 
-    # True when the world's ControlBank updates this controller (the manager then leaves its
+    # True when the hardware's ControlBank updates this controller (the manager then leaves its
     # update() out of the per-controller calls)
     vectorised = False
 

@@ -26,7 +26,7 @@ from .handles import SensorReader
 
 
 class BankJoint(JointData):
-    """An effort joint whose state and command live in the world's ControlBank columns (the
+    """An effort joint whose state and command live in its physics client's ControlBank columns (the
     JointData interface; reads and writes go to the arrays the vectorised update uses)."""
 
     def __init__(self, joint, control_bank, column):
@@ -56,11 +56,13 @@ class BankJoint(JointData):
 class PybulletHW(RobotHW):
     """The RobotHW of one pybullet body: read() and write() as gazebo_ros_control's readSim /
     writeSim (see the module docstring for the limits applied). Its effort joints are columns of
-    the world's ControlBank (`bank`, `bank_columns`): the saturation runs there, over arrays."""
+    the ControlBank shared by every robot of its physics client (`bank`, `bank_columns`; made by
+    the first robot's hardware): the saturation runs there, over arrays, and the position
+    controllers bound to these joints take the bank's slots (control/backends.py)."""
 
-    def __init__(self, robot, joints, time_step, control_bank):
+    def __init__(self, robot, joints, time_step):
         effort = [j for j in joints if j.interface == 'effort']
-        self.bank = control_bank
+        self.bank = control_bank = bank.shared_bank(robot.client)
         self.bank_columns = control_bank.add_robot(effort)
         handles = {j.name: BankJoint(j, control_bank, self.bank_columns.column[j.name])
                    for j in effort}
@@ -84,6 +86,10 @@ class PybulletHW(RobotHW):
         by_name = {j.name: joint_speed_bound(j.velocity_limit) for j in order}
         self.speed_bounds = [by_name.get(name, MIN_JOINT_SPEED) for name in robot.moving_joints]
         self._speed_bound2 = min(self.speed_bounds, default=MIN_JOINT_SPEED) ** 2
+
+    def release(self):
+        """The model is deleted: its columns and slots go back to the bank."""
+        self.bank.remove_robot(self.bank_columns)
 
     def bind(self):
         """(Re)read the pybullet body id and joint indices (after a world rebuild)."""

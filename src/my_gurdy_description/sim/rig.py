@@ -108,8 +108,8 @@ class GurdyRig:
         self.samples = []          # (time, tilt) while sampling
 
     def _update(self, time, period):
-        # as the controller manager does: the world's bank updates the six controllers
-        self.world.bank.mark_due(self.robot.hw.bank_columns.row, time, period)
+        # as the controller manager does: the hardware's bank updates the six controllers
+        self.robot.hw.bank.mark_due(self.robot.hw.bank_columns.row, time, period)
 
     def restart_controllers(self):
         for c in self._list:

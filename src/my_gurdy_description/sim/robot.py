@@ -135,7 +135,7 @@ class Robot:
         except GurdyError:
             self.remove()
             raise
-        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step, world.bank)
+        self.hw = PybulletHW(self, [j for j in parsed.joints], world.time_step)
         self.joints = self.hw.joints
         self.reset_to_spawn()
 

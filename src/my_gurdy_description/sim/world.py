@@ -17,7 +17,7 @@ from collections import OrderedDict
 
 import pybullet as p
 
-from ..control.bank import ControlBank
+from ..control.bank import release_shared_bank, shared_bank
 from ..errors import GurdyError
 from .ground import GROUND_NAME, GroundPlane
 from .params import sim_params
@@ -55,7 +55,6 @@ class World:
         if self.client < 0:
             raise GurdyError('cannot connect to pybullet')
         self.models = OrderedDict()
-        self.bank = ControlBank()      # every robot's effort joints and position-controller PIDs
         self.steps = 0
         self.time_base = (0.0, 0)        # (time, steps) at the last time-step change
         self._listeners = []
@@ -92,6 +91,12 @@ class World:
         self.models[name] = ground
         self._emit('spawn', ground)
         return ground
+
+    @property
+    def bank(self):
+        """The control.bank.ControlBank of this world's physics client: every robot's effort joints
+        and position-controller PIDs (its robots' hardware made it: sim/pybullet_hw.py)."""
+        return shared_bank(self.client)
 
     @property
     def ground_id(self):
@@ -194,7 +199,7 @@ class World:
         """Remove model `name` (GurdyError when there is none)."""
         robot = self.model(name)
         robot.remove()
-        self.bank.remove_robot(robot.hw.bank_columns)
+        robot.hw.release()
         del self.models[name]
         self._emit('delete', robot)
 
@@ -232,6 +237,7 @@ class World:
     def close(self):
         """Disconnect the pybullet client (the World is unusable afterwards)."""
         if self.client is not None and self.client >= 0:
+            release_shared_bank(self.client)
             try:
                 p.disconnect(physicsClientId=self.client)
             except p.error:
