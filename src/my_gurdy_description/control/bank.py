@@ -14,7 +14,8 @@ columns, `saturate_all()` to every robot's (the stepping loop calls it every ste
 
 The kernels are plain Python loops over the arrays, compiled by numba (pinned in
 requirements.txt), with the float operations of pid.Pid and angles in the same order, so their
-results are bit-identical to the scalar controllers (test_bank.py checks it on random inputs and
+results are bit-identical to the scalar reference (backends.ScalarBackend: the position
+controller's backend on a hardware without a bank; test_bank.py checks it on random inputs and
 on whole simulated trajectories) and the Python and the compiled kernels give the same bits.
 The first ControlBank compiles them (or loads numba's cache) before it returns;
 `load_compiled_kernels(background=True, delay=...)` does it in a thread instead, the Python
@@ -35,6 +36,7 @@ import types
 import numpy as np
 
 from .pid import Gains, Pid
+from .position_law import CONTINUOUS, REVOLUTE, STATE_EVERY
 
 TWO_PI = 2.0 * math.pi
 PI = math.pi
@@ -53,18 +55,16 @@ JOINT_F = 8
 # robot rows
 R_TIME, R_DT = range(2)
 
-KINDS = {'revolute': 0, 'continuous': 1}       # anything else (prismatic): linear error, 2
-STATE_EVERY = 10                               # a state snapshot every 10th update (upstream)
 
 
 def _slot_update(S, SI, J, k, time, dt):
-    """One controller update of slot k (controllers.EffortJointPositionController.update with
-    pid.Pid, operation for operation). Returns the effort; sets the joint's command."""
+    """One controller update of slot k (backends.ScalarBackend.update, operation for
+    operation): sets the joint's command; returns whether it was a state snapshot update."""
     j = SI[JOINT, k]
     current = J[J_POS, j]
     position = S[TGT_POS, k]
     kind = SI[KIND, k]
-    if kind == 0:          # angles.shortest_angular_distance_with_large_limits(...)[1]
+    if kind == REVOLUTE:   # angles.shortest_angular_distance_with_large_limits(...)[1]
         lo = S[LOWER, k]
         hi = S[UPPER, k]
         delta = np.fmod(position - current + PI, TWO_PI)
@@ -86,7 +86,7 @@ def _slot_update(S, SI, J, k, time, dt):
                 error = delta
             elif lo <= current + comp <= hi:
                 error = comp
-    elif kind == 1:        # angles.shortest_angular_distance
+    elif kind == CONTINUOUS:   # angles.shortest_angular_distance
         error = np.fmod(position - current + PI, TWO_PI)
         error = error + PI if error <= 0.0 else error - PI
     else:
@@ -312,7 +312,8 @@ class RobotColumns:
 
 
 class ControlBank:
-    """See the module docstring. One per World; robots join at spawn, leave at delete."""
+    """See the module docstring. One per physics client (shared_bank); robots join at spawn,
+    leave at delete."""
 
     def __init__(self, capacity=8):
         load_compiled_kernels()
@@ -497,6 +498,26 @@ class ControlBank:
         values = S[[SNAP_TIME, SNAP_SET, SNAP_POS, SNAP_VEL, SNAP_ERR, SNAP_DT, SNAP_EFFORT,
                     SNAP_P, SNAP_I, SNAP_D, SNAP_IMAX], k].tolist()
         return values + [bool(self.SI[SNAP_AW, k])]
+
+
+_shared = {}                       # key (a physics client) -> its ControlBank
+_shared_lock = threading.Lock()
+
+
+def shared_bank(key):
+    """The ControlBank of every robot hardware of `key` (a pybullet physics client: its robots'
+    controllers update together), made by the first that asks."""
+    with _shared_lock:
+        bank = _shared.get(key)
+        if bank is None:
+            bank = _shared[key] = ControlBank()
+        return bank
+
+
+def release_shared_bank(key):
+    """The physics client `key` is gone: forget its bank (pybullet reuses client ids)."""
+    with _shared_lock:
+        _shared.pop(key, None)
 
 
 class BankPid:
