@@ -32,22 +32,13 @@ fi
 # 2. The venv from Debian's python (rospy lives there), with the pinned requirements.
 VENV="$BUILD/.venv"
 [[ -x "$VENV/bin/python" ]] || { say "creating venv"; /usr/bin/python3 -m venv --system-site-packages "$VENV"; }
-# pip runs beside catkin_make and npm below (none of them needs the others' output); waited for
-# before anything imports the requirements.
+# (before catkin_make: its message generators import numpy, which the requirements pin)
 req_sum=$(sha256sum "$ROOT/requirements.txt" | cut -d' ' -f1)
-pip_pid=""
 if [[ "$(cat "$STAMPS/requirements" 2>/dev/null)" != "$req_sum" ]]; then
   say "installing requirements.txt into the venv"
-  "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/requirements.txt" \
-    >"$BUILD/.pip.log" 2>&1 &
-  pip_pid=$!
-fi
-wait_pip() {
-  [[ -n "$pip_pid" ]] || return 0
-  wait "$pip_pid" || { tail -20 "$BUILD/.pip.log"; echo "[setup] error: pip install failed (see build/.pip.log)" >&2; exit 1; }
-  pip_pid=""
+  "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/requirements.txt"
   echo "$req_sum" >"$STAMPS/requirements"
-}
+fi
 
 # xacro as ROS 1 users know it ($(find) of ROS 1 packages, one-line errors): the venv's `xacro`
 # command runs description/xacro_cli.py over the pinned PyPI xacro (written on every run, as pip
@@ -110,7 +101,6 @@ if [[ "$(cat "$STAMPS/web_bundle" 2>/dev/null)" != "$bundle_sum" || ! -f "$ROOT/
     || { echo "[setup] error: bundling the web view failed" >&2; exit 1; }
   echo "$bundle_sum" >"$STAMPS/web_bundle"
 fi
-wait_pip
 # Byte-code caches of the generated messages and of the package (unchanged files are skipped):
 # with PYTHONDONTWRITEBYTECODE set, Python reads caches but never writes them, and compiling
 # the message modules from source cost every node ~0.25 s of CPU at start.
