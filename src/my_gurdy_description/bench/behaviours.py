@@ -1,6 +1,7 @@
 """The behaviour benchmarks through ROS, in fast mode and at real time, figures side by side:
 walking (bench/walk_ros.py: 8 directions x 30 s at 0.01, 0.02, 0.03 m/s and max speed,
-turning both ways), fall recovery (bench/fall_ros.py: 20 poses) and jumping
+turning both ways), fall recovery (bench/fall_ros.py: bench/fall.py's seeded trials, the first
+20 of its 200 by default, --count 200 for all: ~35 min at real time) and jumping
 (bench/jump_ros.py: 10 jumps), each in its own process with its own master. The
 controllers run in the simulator's control loop, so the two modes should give the same figures
 within noise; fast mode is stepped with /gazebo/step_physics at real_time_factor 0, and the
@@ -66,12 +67,13 @@ def main(argv=None):
                                      'side by side.')
     parser.add_argument('--modes', nargs='+', choices=('fast', 'real'), default=['fast', 'real'])
     parser.add_argument('--quick', action='store_true',
-                        help='10 s per walking case in 4 directions, 8 fall poses, 4 jumps')
+                        help='10 s per walking case in 4 directions, 8 fall trials, 4 jumps')
     parser.add_argument('--seconds', type=float, default=30.0, help='s sim per walking case')
     parser.add_argument('--speeds', nargs='+', default=['0.01', '0.02', '0.03', 'max'],
                         help="commanded walking speeds in m/s ('max': linear/x/max_velocity)")
     parser.add_argument('--directions', type=int, default=8, help='walking directions')
-    parser.add_argument('--count', type=int, default=20, help='fall poses')
+    parser.add_argument('--count', type=int, default=20,
+                        help='fall trials (seeds 0 .. count - 1 of bench_fall; 200: all)')
     parser.add_argument('--jumps', type=int, default=10, help='jumps in a row')
     args = parser.parse_args(argv)
     if args.quick:
