@@ -27,12 +27,15 @@ recovery:
       odd: {upper: 0.0, lower: 0.0}
       pushers: {upper: -1.55, lower: 1.57}
     - name: curl              # knees fully in: a body left on its rim rolls onto its feet
-      duration: 0.6
+      # 0.9 s: a body still rolling when the stand starts is often thrown back onto its side
+      # (bench_fall --count 50 --verbose, the attempts column: 39 of 50 trials up at the
+      # first attempt after a 0.6 s curl, 42 after 0.9 s)
+      duration: 0.9
       odd: {upper: -0.8, lower: -2.9}
       pushers: {upper: -0.8, lower: -2.9}
     - name: stand             # the course's standing pose (end of the init sequence)
       duration: 1.0
       odd: {upper: -1.55, lower: -1.55}
       pushers: {upper: -1.55, lower: -1.55}
-  max_attempts: 3             # attempts (2.8 s each) before giving up (then cooldown, then again if fallen)
+  max_attempts: 3             # attempts (3.1 s each) before giving up (then cooldown, then again if fallen)
   cooldown: 2.0               # s

@@ -151,3 +151,11 @@ def test_unknown_state_is_an_error():
 def test_config_errors_name_the_key(path, value, message):
     with pytest.raises(GurdyError, match=message):
         fall.parse_fall_config(with_value(DATA, path, value), 'fall.yaml')
+
+
+# ------------------------------------------------------------------------------ yaw joints
+def test_yaw_joints_are_centred_while_recovering():
+    legs = model_legs(yaw_joints=True)
+    targets = fall.RecoveryMachine(CONFIG.recovery, legs).targets(0, attempt=1)
+    assert len(targets) == 9
+    assert all(targets[leg.yaw.name] == 0.0 for leg in legs)

@@ -5,7 +5,11 @@ from the tilt of the body's Z axis, with hysteresis (a bound must be crossed by 
 the current state) and a hold time (a new state must persist before it is reported).
 
 RecoveryMachine: idle -> recovering (attempts of timed joint-target steps, the odd leg rotating
-between attempts) -> idle once upright after an attempt, or -> cooldown after max_attempts.
+between attempts) -> idle once upright after an attempt, or -> cooldown after max_attempts. The
+steps drive the hips and knees; a leg's yaw joint (the yaw_joints model) is held at 0 throughout,
+so each leg swings in its own plane as the steps assume (a leg turned by the gait or by
+set_model_configuration otherwise pushes askew: bench_fall's 200 trials, 39 of the first 50
+up at the first attempt with the yaw joints at 0, 35 without).
 `update(time, state)` returns the joint targets to command at that time (None = nothing new).
 The legs and their hip (`upper`) and knee (`lower`) joints come from the leg map (gait/legs.py).
 """
@@ -186,6 +190,8 @@ class RecoveryMachine:
         out = {}
         for leg in self.legs:
             out[leg.hip.name], out[leg.knee.name] = step.odd if leg.name == odd else step.pushers
+            if leg.yaw is not None:         # each leg in its plane, as the steps assume
+                out[leg.yaw.name] = leg.yaw.clamp(0.0)
         return out
 
     def _start_step(self, time, index):
