@@ -34,8 +34,8 @@ recovery:
       odd: {upper: -0.8, lower: -2.9}
       pushers: {upper: -0.8, lower: -2.9}
     - name: stand             # the course's standing pose (end of the init sequence)
-      duration: 1.0
+      duration: 0.8           # bench_fall: 198/200 within 10 s sim (1.0 s: 197/200)
       odd: {upper: -1.55, lower: -1.55}
       pushers: {upper: -1.55, lower: -1.55}
-  max_attempts: 3             # attempts (3.1 s each) before giving up (then cooldown, then again if fallen)
+  max_attempts: 3             # attempts (2.9 s each) before giving up (then cooldown, then again if fallen)
   cooldown: 2.0               # s

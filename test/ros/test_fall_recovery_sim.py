@@ -3,7 +3,9 @@
 upright; set upside down with /gazebo/set_model_state while cmd_vel asks it to walk, it reports
 upside_down on /gurdy/fall_state and True on /gurdy/recovering within 1 s sim, is back upright
 (tilt < 30 deg, fall_state upright, recovering False) within 10 s sim, stays so, and then walks
-on cmd_vel again (the walking controller got the legs back)."""
+on cmd_vel again (the walking controller got the legs back). Then some of bench_fall's hardest
+seeded trials (walking, legs anywhere, dropped on the side or upside down), replayed as
+bench_fall_ros runs them: each back on its feet within 10 s sim."""
 import math
 import unittest
 
@@ -12,19 +14,27 @@ import rostest
 from std_msgs.msg import Bool, String
 
 import sim_testing as st
+from my_gurdy_description.bench.fall_ros import RosFallBench
 from my_gurdy_description.bench.walk_ros import RosWalker
 from my_gurdy_description.bench.ros_bench import SimDriver
 
 LIMIT = 10.0        # s sim
+# bench_fall's trials (python3 -m my_gurdy_description.bench.fall --seed N --count 1 replays one
+# without ROS) that took the most attempts there
+HARD_SEEDS = (14, 59, 123)
 
 
 class FallRecoverySim(unittest.TestCase):
 
-    def test_upside_down_is_detected_and_recovered_then_it_walks(self):
+    @classmethod
+    def setUpClass(cls):
         rospy.init_node('fall_recovery_check')
+        cls.driver = SimDriver(stepped=True, controller='walk_controller')
+
+    def test_upside_down_is_detected_and_recovered_then_it_walks(self):
         states = st.Recorder('/gurdy/fall_state', String)
         recovering = st.Recorder('/gurdy/recovering', Bool)
-        walker = RosWalker(SimDriver(stepped=True, controller='walk_controller'))
+        walker = RosWalker(self.driver)
         walker.reset()
         self.assertEqual(states.wait()[-1].data, 'upright')
         self.assertFalse(recovering.wait()[-1].data)
@@ -53,6 +63,20 @@ class FallRecoverySim(unittest.TestCase):
         self.assertFalse(recovering.last().data)
         x1, y1, _, _ = walker.pose()
         self.assertGreater(math.hypot(x1 - x0, y1 - y0), 0.04, 'does not walk after recovering')
+
+    def test_hardest_seeded_trials_are_recovered(self):
+        bench = RosFallBench(self.driver)
+        try:
+            for seed in HARD_SEEDS:
+                trial, = bench.trials(1, seed)
+                result = bench.run_case(trial, LIMIT)
+                print('fall_recovery_sim: seed %d %s: %s' % (
+                    seed, trial.name, 'upright at %.1f s sim' % result.time if result.recovered
+                    else 'not recovered, tilt %.0f deg' % result.final_tilt))
+                self.assertTrue(result.recovered, 'seed %d (%s) not back on its feet within '
+                                '%.0f s sim: %s' % (seed, trial.name, LIMIT, result))
+        finally:
+            bench.close()
 
 
 if __name__ == '__main__':
