@@ -20,8 +20,10 @@ from my_gurdy_description.bench.ros_bench import SimDriver
 
 LIMIT = 10.0        # s sim
 # bench_fall's trials (python3 -m my_gurdy_description.bench.fall --seed N --count 1 replays one
-# without ROS) that took the most attempts there
-HARD_SEEDS = (14, 59, 123)
+# without ROS): 123 upside down, standing, up at the third attempt (9.0 s sim, here as without
+# ROS); 143 the same while walking; 8 upside down while walking, legs anywhere, dropped from
+# 0.27 m (6.0 s sim here)
+HARD_SEEDS = (123, 143, 8)
 
 
 class FallRecoverySim(unittest.TestCase):
