@@ -105,6 +105,19 @@ def sim_publisher(topic, msg_type, latch=False):
         return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
 
 
+def leave_clock():
+    """Unsubscribe this node from /clock (rospy subscribes every node when /use_sim_time is set;
+    its rospy time stays at the last /clock it got). rospy has no call for it, so this reaches
+    into rospy.impl.simtime. The spawner does it once its controllers started: it only waits on
+    the wall clock then, and a Ctrl-C while its /clock subscription took 1000 messages a second
+    (fast mode) could leave rospy's shutdown hanging (rostest spawner, test_stopped_loads_only)."""
+    from rospy.impl import simtime
+    sub = getattr(simtime, '_clock_sub', None)
+    if sub is not None:
+        sub.unregister()
+        simtime._clock_sub = None
+
+
 def wait_for_service(service, timeout=None, poll=0.02):
     """rospy.wait_for_service, polling the master every `poll` s instead of every 0.3 s (a node
     waiting for a service that appears while it waits went on 0.15 s late on average).

@@ -5,6 +5,7 @@ import subprocess
 import time
 import unittest
 
+import rosgraph
 import rospy
 import rostest
 from controller_manager_msgs import srv as cm
@@ -34,6 +35,13 @@ def wait_states(expected, what):
             return
         time.sleep(0.1)
     raise AssertionError('%s: controllers %s, wanted %s' % (what, states(), expected))
+
+
+def clock_spawners():
+    """The spawner nodes (anonymous: /spawner_<id>) among /clock's subscribers."""
+    _, subscribers, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+    return [n for topic, nodes in subscribers if topic == '/clock' for n in nodes
+            if n.startswith('/spawner_')]
 
 
 class SpawnerTest(unittest.TestCase):
@@ -66,6 +74,11 @@ class SpawnerTest(unittest.TestCase):
         p = spawner('--namespace', NS, JSC, HIP)
         try:
             wait_states({JSC: 'running', HIP: 'running'}, 'after spawning')
+            # started, it only waits: no longer one of the simulation's /clock subscribers
+            deadline = time.time() + WALL
+            while clock_spawners() and time.time() < deadline:
+                time.sleep(0.1)
+            self.assertEqual(clock_spawners(), [])
             time.sleep(1.0)
             p.send_signal(signal.SIGINT)
             out, _ = p.communicate(timeout=WALL)

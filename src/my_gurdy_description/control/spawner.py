@@ -31,7 +31,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Bool
 
 from ..errors import GurdyError
-from ..ros_util import init_node, wait_for_service
+from ..ros_util import init_node, leave_clock, wait_for_service
 
 DEFAULT_TIMEOUT = 30.0   # s, as upstream
 POLL = 0.01              # s, --wait-for polling, as upstream
@@ -131,6 +131,7 @@ class Spawner:
         rospy.on_shutdown(self.shutdown)
         if not self.load_and_start(names):
             return 1
+        leave_clock()       # from here on it only waits on the wall clock (see leave_clock)
         return self.watch()
 
     def watch(self):
