@@ -357,3 +357,25 @@ def test_a_light_joints_brief_burst_of_speed_is_no_blow_up():
         assert max(abs(e) for e in rig.errors(yaw).values()) < 0.1
     finally:
         rig.close()
+
+
+def test_broken_again_from_the_same_kept_state_it_is_restored_at_rest(world, caplog):
+    sim = Simulation(world)
+    box = world.spawn('box', BOX, pose=((0, 0, 3.0), (0, 0, 0)))
+    sim.add_robot(box)
+    sim.step(SNAPSHOT_EVERY - 1)
+    p.resetBaseVelocity(box.body_id, (5.0, 0.0, 0.0), (0, 0, 0), physicsClientId=world.client)
+    sim.step(1)                                     # kept, flying at 5 m/s
+    kick = lambda: p.applyExternalForce(box.body_id, -1, (3e4, 0, 0), (0, 0, 0),
+                                        p.WORLD_FRAME, physicsClientId=world.client)
+    with caplog.at_level(logging.ERROR):
+        kick()
+        sim.step(1)
+        first = box.base_twist()[0][0]
+        kick()
+        sim.step(1)
+        second = box.base_twist()[0][0]
+    assert sim.guard.restores == 2
+    assert first == pytest.approx(5.0, abs=0.01)    # the kept motion, as it was
+    assert second == 0.0                            # the same state again: at rest
+    assert box.base_pose()[0][2] == pytest.approx(3.0, abs=0.05)

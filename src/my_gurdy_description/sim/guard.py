@@ -33,7 +33,8 @@ The tests, cheapest first:
   a spawn, a reset) is kept as set, even beyond these bounds (the base's bounds then wait until
   the model is back within them);
 * a model found non-finite or unphysical is set back to its kept state (at most SNAPSHOT_EVERY
-  steps old), an error names the model, the bodies and, where it can tell, the cause (a joint
+  steps old; set back to the same kept state a second time, at rest: the motion from it broke
+  the model again), an error names the model, the bodies and, where it can tell, the cause (a joint
   whose explicit damping is beyond its stable bound at this step, and the fix), throttled to one
   line per model per LOG_PERIOD of sim time (with a count; a reset that sends the time back
   starts the throttle afresh), and the world emits 'restore' so the model's controllers restart
@@ -68,7 +69,7 @@ def joint_speed_bound(velocity_limit):
 
 
 class _Kept:
-    __slots__ = ('time', 'base', 'velocity', 'joints', 'track', 'exempt')
+    __slots__ = ('time', 'base', 'velocity', 'joints', 'track', 'exempt', 'restores')
 
 
 class FiniteGuard:
@@ -142,6 +143,7 @@ class FiniteGuard:
                 kept.exempt = False
         kept.time = now
         kept.base, kept.velocity, kept.joints = base, velocity, joints
+        kept.restores = 0
         return None
 
     @staticmethod
@@ -282,13 +284,20 @@ class FiniteGuard:
             robot.reset_to_spawn()
             since = 'its spawn state'
         else:
+            # put back to the same kept state again, the model broke again: its motion from
+            # there leads to the same break (a hard landing of light legs, say), so from the
+            # second time on the kept pose is restored at rest, which ends the repetition
+            kept.restores += 1
+            rest = kept.restores > 1
+            zero = (0.0, 0.0, 0.0)
             p.resetBasePositionAndOrientation(body, kept.base[0], kept.base[1],
                                               physicsClientId=cid)
-            p.resetBaseVelocity(body, kept.velocity[0], kept.velocity[1], physicsClientId=cid)
+            p.resetBaseVelocity(body, zero if rest else kept.velocity[0],
+                                zero if rest else kept.velocity[1], physicsClientId=cid)
             for j, (position, velocity) in zip(robot.moving_joints, kept.joints):
-                p.resetJointState(body, robot.joint_index[j], position, velocity,
+                p.resetJointState(body, robot.joint_index[j], position, 0.0 if rest else velocity,
                                   physicsClientId=cid)
-            since = 'its state at t = %.3f s' % kept.time
+            since = 'its state at t = %.3f s%s' % (kept.time, ', at rest' if rest else '')
         robot.hw.read()
         self.restores += 1
         statics = self._restore_statics()
