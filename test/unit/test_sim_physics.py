@@ -13,17 +13,14 @@ ROLES = {'upper': ['head_upperlegM%d_joint' % n for n in (1, 2, 3)],
 UPPER, LOWER = ROLES['upper'], ROLES['lower']
 
 
-def test_stands_on_its_three_feet_and_drifts_under_5mm_per_minute():
-    horizontal, vertical, tilt, yaw = standing_drift(60.0)
-    assert horizontal < 5.0 and abs(vertical) < 5.0 and tilt < 1.0
-
-
-def test_standing_still_does_not_turn():
+def test_stands_on_its_three_feet_without_creeping_or_turning():
     """Bullet's friction is velocity-level only: without its friction anchor the feet creep and
-    Gurdy standing still turned ~0.5 deg per minute (5 deg per 10 min); the bound is the
-    reliability run's 0.5 deg per 10 min, and 0.5 mm per minute of creep."""
-    horizontal, _vertical, _tilt, yaw = standing_drift(120.0)
-    assert abs(yaw) < 0.1 and horizontal < 1.0, (yaw, horizontal)
+    Gurdy standing still turned ~0.5 deg per minute (5 deg per 10 min). Over one minute: under
+    0.05 deg of yaw (the reliability run's 0.5 deg per 10 min) and 0.5 mm of creep; measured
+    0.06 mm and 0.00000 deg (GurdyRig, 2 s settle, then base_pose every 30 s)."""
+    horizontal, vertical, tilt, yaw = standing_drift(60.0)
+    assert horizontal < 0.5 and abs(vertical) < 5.0 and tilt < 1.0, (horizontal, vertical, tilt)
+    assert abs(yaw) < 0.05, yaw
 
 
 def test_default_spawn_height_lands_on_the_feet():

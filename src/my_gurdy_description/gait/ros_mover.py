@@ -25,6 +25,7 @@ from my_gurdy_description.gait.pause import PauseTimer
 from my_gurdy_description.gait.runner import SessionSummary, run_move
 
 WARN_EVERY = 5.0          # wall s between "still waiting" warnings
+RECOVERING_WAIT = 2.0     # wall s: a latched message comes within ms of the connection
 
 
 class _Parser(argparse.ArgumentParser):
@@ -72,7 +73,6 @@ def parse_args(argv):
         raise GurdyError('--mode pose needs --pose NAME')
     args.namespace = '/' + args.namespace.strip('/')
     return args
-
 
 def wait_until(what, check, timeout, hint):
     """Poll check() (wall clock) until it returns a value that is not None; warn every few seconds,
@@ -156,6 +156,7 @@ class JointMoverNode:
         self._sub = rospy.Subscriber(self.ns + '/joint_states', JointState, self._on_joint_states,
                                      queue_size=1)
         self._pause = PauseTimer()
+        self._recovering_heard = threading.Event()
         self._recovering_sub = rospy.Subscriber(self.ns + '/recovering', Bool, self._on_recovering,
                                                 queue_size=1)
         rospy.loginfo('gurdy_joint_mover: %d joints under %s: %s', len(self.table), self.ns,
@@ -192,6 +193,7 @@ class JointMoverNode:
             rospy.loginfo('gurdy_joint_mover: %s', 'paused while the robot recovers' if msg.data
                           else 'resumed')
         self._pause.set(msg.data, rospy.get_time())
+        self._recovering_heard.set()
 
     def now(self):
         """Move time: sim time that stands still while the robot recovers."""
@@ -216,6 +218,23 @@ class JointMoverNode:
             return True, ''
 
         wait_until(topic, joint_states, timeout, 'is joint_state_controller running?')
+        self._wait_recovering_state()
+
+    def _wait_recovering_state(self):
+        """The first move waits for NS/recovering's state when something publishes it: the fall
+        monitor latches it, and a mover started while the robot recovers must not send a move
+        between its connection and that latched message. A publisher that has sent nothing within
+        RECOVERING_WAIT wall seconds is taken as 'not recovering'."""
+        topic = self.ns + '/recovering'
+        start = time.monotonic()
+        while not self._recovering_heard.is_set() and not rospy.is_shutdown():
+            if topic not in (t for t, _type in rospy.get_published_topics()):
+                return
+            if time.monotonic() - start >= RECOVERING_WAIT:
+                rospy.logwarn('gurdy_joint_mover: %s has a publisher but no state after %.0f s: '
+                              'taken as not recovering', topic, RECOVERING_WAIT)
+                return
+            self._recovering_heard.wait(0.05)
 
     # --- moving ----------------------------------------------------------------------------------
 
