@@ -394,8 +394,10 @@ def part_flood(session, seconds, rate):
     rss1 = sg.rss(pid)
     timed = '' if not session.fast else ' (fast mode: not judged)'
     return [
-        Row('flood', 'commands sent', '%.0f per s on %s' % (sent, topic), '>= %d per s' % rate,
-            sent >= 0.9 * rate),
+        # The send rate is the sender's (this process's share of the CPU): judged at real time,
+        # where the full run measures it on a quiet machine.
+        Row('flood', 'commands sent', '%.0f per s on %s%s' % (sent, topic, timed),
+            '>= %d per s' % rate, sent > 0 and (session.fast or sent >= 0.9 * rate)),
         Row('flood', 'the last command is the one applied', 'set point %.3f' % last.set_point,
             '-0.050 or -0.060', round(last.set_point, 3) in (-0.05, -0.06)),
         Row('flood', 'real-time factor', '%.3f (baseline %.3f)%s' % (rtf, base_rtf, timed),
