@@ -11,7 +11,7 @@ import os
 import pytest
 
 from my_gurdy_description import sim_math
-from my_gurdy_description.control.walk_controller import CLAMPED, IGNORED, OK
+from my_gurdy_description.control.cmd_vel import CLAMPED, IGNORED, OK
 from my_gurdy_description.description.generate import run_xacro
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.harness import Harness

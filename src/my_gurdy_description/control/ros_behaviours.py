@@ -5,7 +5,7 @@ Every behaviour controller (control/legged.py):
       every change (with fall_recovery)
   pub <ns>/recovering (std_msgs/Bool, latched): True while the recovery routine owns the legs
   its events (recovery steps, stops, hand-backs) as rosout info lines
-WalkController: sub <ns>/cmd_vel (geometry_msgs/Twist); a non-finite command is ignored and one
+WalkController, PolicyController: sub <ns>/cmd_vel (geometry_msgs/Twist); a non-finite command is ignored and one
   beyond the limits clamped, each with a warning at most every WARN_PERIOD s.
 JumpController: pub <ns>/jump_phase (std_msgs/String, latched): 'jump <k> <phase>', then 'done'.
 <ns> is the robot namespace (the controller manager's). Publishers are written synchronously from
@@ -18,9 +18,9 @@ from geometry_msgs.msg import Twist
 from std_msgs.msg import Bool, String
 
 from ..ros_util import sim_publisher
+from .cmd_vel import CLAMPED, IGNORED, CmdVelInput
 from .jump_controller import JumpController
 from .legged import LeggedController
-from .walk_controller import CLAMPED, IGNORED, WalkController
 
 WARN_PERIOD = 5.0        # s (wall) between two warnings about a bad cmd_vel
 
@@ -73,5 +73,5 @@ def _attach_jump(controller, io, root):
     controller.on_phase = lambda text: pub.publish(String(text))
 
 
-ATTACH = ((WalkController, _attach_walk), (JumpController, _attach_jump),
+ATTACH = ((CmdVelInput, _attach_walk), (JumpController, _attach_jump),
           (LeggedController, _attach_legged))
