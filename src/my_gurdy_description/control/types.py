@@ -1,5 +1,6 @@
 """Every controller type the controller manager loads by name: ros_controllers' joint controllers
-(control/controllers.py) and Gurdy's behaviour controllers (walking, jumping, fall recovery).
+(control/controllers.py) and Gurdy's behaviour controllers (walking, learned walking, jumping,
+fall recovery).
 
 The behaviour controllers' modules (with the gait code behind them, ~10 ms of imports) are
 imported when one of them is first looked up: a simulation server that never loads one starts
@@ -13,6 +14,7 @@ from .controllers import CONTROLLER_TYPES
 BEHAVIOUR_MODULES = {
     'my_gurdy_description/WalkController': ('walk_controller', 'WalkController'),
     'my_gurdy_description/JumpController': ('jump_controller', 'JumpController'),
+    'my_gurdy_description/PolicyController': ('policy_controller', 'PolicyController'),
     'my_gurdy_description/FallRecoveryController': ('legged', 'FallRecoveryController'),
 }
 

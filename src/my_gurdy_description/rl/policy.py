@@ -18,6 +18,7 @@ A policy trained with another library can be written here when it is linear; oth
 environment with that library's own files (see the README's section for learners).
 """
 import json
+import math
 
 import numpy as np
 
@@ -55,6 +56,27 @@ class LinearPolicy:
         """The policy that stands (all actions 0) for a PolicyIO."""
         return cls(np.zeros((io.n, io.obs_size)), np.zeros(io.obs_size), np.ones(io.obs_size),
                    obs_names=io.observation_names(), action_names=io.joints, **kwargs)
+
+    @classmethod
+    def clock_gait(cls, io, amplitude=0.6, seed=0, **kwargs):
+        """A hand-made policy for a PolicyIO, to try a deployment without training: the gait
+        clock swings every joint by `amplitude` (leg k a third of a cycle after leg k-1, knees a
+        quarter after their hips), plus small seeded weights on every other observation and on
+        the command. It does not walk where it is told; it moves without falling (a 2-s probe on
+        the course's model moved ~1 cm)."""
+        rng = np.random.default_rng(seed)
+        names = io.observation_names()
+        weights = rng.normal(0.0, 0.02, (io.n, io.obs_size))
+        s, c = names.index('clock/sin'), names.index('clock/cos')
+        per_leg = io.n // 3
+        for j, joint in enumerate(io.joints):
+            knee = j % per_leg == per_leg - 1
+            phase = 2.0 * math.pi * (j // per_leg) / 3.0 + (0.5 * math.pi if knee else 0.0)
+            weights[j, s], weights[j, c] = amplitude * math.cos(phase), amplitude * math.sin(phase)
+            for axis in ('vx', 'vy'):
+                weights[j, names.index('command/' + axis)] = rng.normal(0.0, 0.3)
+        return cls(weights, np.zeros(io.obs_size), np.ones(io.obs_size), obs_names=names,
+                   action_names=io.joints, **kwargs)
 
     def act(self, observation):
         x = (np.asarray(observation, np.float64) - self.obs_mean) / self.obs_std
