@@ -137,5 +137,5 @@ def main(argv=None):
     except GurdyError as exc:
         print('gurdy_policy.launch: error: %s' % exc, file=sys.stderr)
         return 1
-    print(os.path.abspath(path))
+    sys.stdout.write(os.path.abspath(path))      # the param's value: no newline
     return 0
