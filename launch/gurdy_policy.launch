@@ -4,7 +4,8 @@
      my_gurdy_description/PolicyController, running the policy file in the control loop with
      the environment's observation and action code, and the fall routine of fall_config),
      started by the behaviour spawner, which stops the position controllers on the leg joints in
-     the same switch. The policy file is checked as the launch is read (scripts/policy_file):
+     the same switch. The policy file is checked as the launch is read (`rosrun
+     my_gurdy_description policy_file`, a command param, as in a devel or an install space):
      missing, bad or trained for the other model, the launch stops with one error line. -->
 <launch>
   <arg name="paused" default="false" doc="start the world paused"/>
@@ -28,7 +29,7 @@
 
   <!-- first of all: the policy file, checked (its absolute path becomes the controller's param) -->
   <param name="$(arg namespace)/policy_controller/policy"
-         command="$(find my_gurdy_description)/scripts/policy_file '$(arg policy)' $(arg yaw_joints)"/>
+         command="rosrun my_gurdy_description policy_file '$(arg policy)' $(arg yaw_joints)"/>
 
   <include file="$(find my_gurdy_description)/launch/spawn_gurdy.launch">
     <arg name="web" value="$(arg web)"/>

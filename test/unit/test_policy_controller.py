@@ -113,3 +113,17 @@ def test_the_launch_check(env, tmp_path, capsys):
     assert err.count('\n') == 1 and 'yaw_joints:=false runs it' in err, err
     assert policy_controller.main([str(tmp_path / 'none.npz'), 'false']) == 1
     assert 'no such policy file' in capsys.readouterr().err
+
+
+def test_the_launch_file_checks_the_policy(env, tmp_path):
+    import roslaunch.config
+    import roslaunch.core
+    launch = resource('launch', 'gurdy_policy.launch')
+
+    def load(*args):
+        return roslaunch.config.load_config_default([(launch, list(args))], None, verbose=False)
+    good = save(LinearPolicy.zeros(env.io, variant='base', env_config=env.config), tmp_path)
+    config = load('policy:=' + good)
+    assert config.params['/gurdy/policy_controller/policy'].value == good
+    with pytest.raises(roslaunch.core.RLException, match='policy_file'):
+        load('policy:=' + good, 'yaw_joints:=true')
