@@ -62,8 +62,9 @@ class LinearPolicy:
         """A hand-made policy for a PolicyIO, to try a deployment without training: the gait
         clock swings every joint by `amplitude` (leg k a third of a cycle after leg k-1, knees a
         quarter after their hips), plus small seeded weights on every other observation and on
-        the command. It does not walk where it is told; it moves without falling (a 2-s probe on
-        the course's model moved ~1 cm)."""
+        the command. It does not walk where it is told; it moves without falling (on the course's
+        model, 0.8 s of it from the stand moved the base ~1 cm: `ROSTEST_ONLY=policy_sim bash
+        test/run_rostests.sh` logs it)."""
         rng = np.random.default_rng(seed)
         names = io.observation_names()
         weights = rng.normal(0.0, 0.02, (io.n, io.obs_size))
