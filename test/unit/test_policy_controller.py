@@ -6,7 +6,7 @@ bit; bad policy files give one-line errors, at load and from gurdy_policy.launch
 import numpy as np
 import pytest
 
-from my_gurdy_description.control import policy_controller
+from my_gurdy_description.rl import policy as policy_file
 from my_gurdy_description.control.cmd_vel import CLAMPED, OK
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.resources import resource
@@ -106,24 +106,22 @@ def test_bad_policy_files_give_one_line_errors(env, tmp_path):
 
 def test_the_launch_check(env, tmp_path, capsys):
     good = save(LinearPolicy.zeros(env.io, variant='base', env_config=env.config), tmp_path)
-    assert policy_controller.main([good, 'false']) == 0
+    assert policy_file.main([good, 'false']) == 0
     assert capsys.readouterr().out.strip() == good
-    assert policy_controller.main([good, 'true']) == 1
+    assert policy_file.main([good, 'true']) == 1
     err = capsys.readouterr().err
     assert err.count('\n') == 1 and 'yaw_joints:=false runs it' in err, err
-    assert policy_controller.main([str(tmp_path / 'none.npz'), 'false']) == 1
+    assert policy_file.main([str(tmp_path / 'none.npz'), 'false']) == 1
     assert 'no such policy file' in capsys.readouterr().err
 
 
-def test_the_launch_file_checks_the_policy(env, tmp_path):
+def test_the_launch_file_stops_at_a_policy_for_the_other_model(env, tmp_path):
+    """The check is the launch file's first param: nothing else is read (the policy_sim rostest
+    runs a good one)."""
     import roslaunch.config
     import roslaunch.core
     launch = resource('launch', 'gurdy_policy.launch')
-
-    def load(*args):
-        return roslaunch.config.load_config_default([(launch, list(args))], None, verbose=False)
     good = save(LinearPolicy.zeros(env.io, variant='base', env_config=env.config), tmp_path)
-    config = load('policy:=' + good)
-    assert config.params['/gurdy/policy_controller/policy'].value == good
     with pytest.raises(roslaunch.core.RLException, match='policy_file'):
-        load('policy:=' + good, 'yaw_joints:=true')
+        roslaunch.config.load_config_default(
+            [(launch, ['policy:=' + good, 'yaw_joints:=true'])], None, verbose=False)

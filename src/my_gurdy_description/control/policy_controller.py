@@ -14,14 +14,11 @@ orientation and angular rate, the previous action, the gait clock since the firs
 command after the acceleration limits) -> the policy's action -> the joints' position targets.
 Fall detection and recovery (fall_recovery, the default) as every behaviour controller's.
 """
-import os
-import sys
-
 import numpy as np
 
 from ..errors import GurdyError
 from ..rl.config import check_env_config, load_env_config
-from ..rl.policy import LinearPolicy
+from ..rl.policy import load_for
 from ..rl.policy_io import PolicyIO
 from .cmd_vel import CmdVelInput, limit_all
 from .legged import LeggedController
@@ -30,18 +27,6 @@ from .legged import LeggedController
 def variant_of(legs):
     """'yaw_joints' when every leg has a yaw joint, else 'base' (rl/config.py's VARIANTS)."""
     return 'yaw_joints' if legs and all(leg.yaw is not None for leg in legs) else 'base'
-
-
-def load_for(path, variant):
-    """The LinearPolicy of the file at `path`, made for `variant`; GurdyError (one line) else."""
-    if not os.path.isfile(path):
-        raise GurdyError('%s: no such policy file' % path)
-    policy = LinearPolicy.load(path)
-    if policy.variant != variant:
-        raise GurdyError('%s: a policy for the %s model, this robot is the %s model '
-                         '(yaw_joints:=%s runs it)' % (path, policy.variant, variant,
-                                                       str(policy.variant == 'yaw_joints').lower()))
-    return policy
 
 
 def policy_for(path, legs):
@@ -123,19 +108,3 @@ class PolicyController(CmdVelInput, LeggedController):
         self.previous = self.action
         return dict(zip(self.io.joints, self.io.targets(self.action).tolist()))
 
-
-def main(argv=None):
-    """scripts/policy_file FILE YAW_JOINTS (gurdy_policy.launch's check, run as the launch is
-    read): the absolute path of FILE when it is a policy for the model (yaw_joints true|false),
-    else one error line and exit code 1."""
-    argv = sys.argv[1:] if argv is None else argv
-    try:
-        if len(argv) != 2 or argv[1] not in ('true', 'false'):
-            raise GurdyError('usage: policy_file FILE true|false (the yaw_joints variant)')
-        path = argv[0]
-        load_for(path, 'yaw_joints' if argv[1] == 'true' else 'base')
-    except GurdyError as exc:
-        print('gurdy_policy.launch: error: %s' % exc, file=sys.stderr)
-        return 1
-    sys.stdout.write(os.path.abspath(path))      # the param's value: no newline
-    return 0

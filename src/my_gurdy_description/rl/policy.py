@@ -19,6 +19,8 @@ environment with that library's own files (see the README's section for learners
 """
 import json
 import math
+import os
+import sys
 
 import numpy as np
 
@@ -108,3 +110,32 @@ class LinearPolicy:
                            json.loads(str(data['training'])))
         except (OSError, ValueError, KeyError) as exc:
             raise GurdyError('%s: cannot read the policy file: %s' % (path, exc)) from None
+
+
+def load_for(path, variant):
+    """The LinearPolicy of the file at `path`, made for `variant`; GurdyError (one line) else."""
+    if not os.path.isfile(path):
+        raise GurdyError('%s: no such policy file' % path)
+    policy = LinearPolicy.load(path)
+    if policy.variant != variant:
+        raise GurdyError('%s: a policy for the %s model, this robot is the %s model '
+                         '(yaw_joints:=%s runs it)' % (path, policy.variant, variant,
+                                                       str(policy.variant == 'yaw_joints').lower()))
+    return policy
+
+
+def main(argv=None):
+    """scripts/policy_file FILE YAW_JOINTS (gurdy_policy.launch's check, run as the launch is
+    read): the absolute path of FILE when it is a policy for the model (yaw_joints true|false),
+    else one error line and exit code 1."""
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        if len(argv) != 2 or argv[1] not in ('true', 'false'):
+            raise GurdyError('usage: policy_file FILE true|false (the yaw_joints variant)')
+        path = argv[0]
+        load_for(path, 'yaw_joints' if argv[1] == 'true' else 'base')
+    except GurdyError as exc:
+        print('gurdy_policy.launch: error: %s' % exc, file=sys.stderr)
+        return 1
+    sys.stdout.write(os.path.abspath(path))      # the param's value: no newline
+    return 0
