@@ -1,7 +1,7 @@
 """The policy controller (control/policy_controller.py) in the ROS-free harness against the
-environment (rl/env.py, randomisation off) with the same policy file and cmd_vel script: the
-same observation and the same action at every policy tick and the same base trajectory, bit for
-bit; bad policy files give one-line errors, at load and from gurdy_policy.launch's check
+environment (rl/env.py, randomisation off) with the same policy file and cmd_vel script, on both
+models: the same observation and the same action at every policy tick and the same base
+trajectory, bit for bit; bad policy files give one-line errors, at load and from gurdy_policy.launch's check
 (scripts/policy_file); commands beyond the training ranges are clamped."""
 import numpy as np
 import pytest
@@ -26,6 +26,13 @@ def env():
     e.close()
 
 
+@pytest.fixture(scope='module')
+def yaw_env():
+    e = GurdyWalkEnv('yaw_joints', randomisation={'enabled': False})
+    yield e
+    e.close()
+
+
 def save(policy, tmp_path, name='policy.npz'):
     path = str(tmp_path / name)
     policy.save(path)
@@ -42,18 +49,20 @@ def harness_for(env, path):
     return h
 
 
-def test_the_controller_acts_as_the_env_bit_for_bit(env, tmp_path):
-    policy = LinearPolicy.clock_gait(env.io, variant='base', env_config=env.config)
+def run_both(env, tmp_path, ticks, script):
+    """(env's observations, actions, positions, fall states), (the controller's observations,
+    actions, positions) and the limited commands, for the clock_gait policy."""
+    policy = LinearPolicy.clock_gait(env.io, variant=env.variant, env_config=env.config)
     path = save(policy, tmp_path)
     with harness_for(env, path) as h:
         (c,) = h.start('policy_controller')
         h.reset_simulation()          # time 0 in a fresh world, as the env's reset
-        commands = replay.limited_commands(c.limits, SCRIPT, env.config, TICKS)
+        commands = replay.limited_commands(c.limits, script, env.config, ticks)
         e_obs, e_act, e_pos, states = replay.run(env, policy, commands)
         obs, act, pos = [], [], []
         every = env.substeps
-        for tick in range(c.settle_ticks + TICKS):
-            c.set_command(*replay.command_at(SCRIPT, tick * env.dt))
+        for tick in range(c.settle_ticks + ticks):
+            c.set_command(*replay.command_at(script, tick * env.dt))
             h.step(1)
             if tick >= c.settle_ticks:
                 obs.append(c.observation)
@@ -61,15 +70,29 @@ def test_the_controller_acts_as_the_env_bit_for_bit(env, tmp_path):
             h.step(every - 1)
             if tick >= c.settle_ticks:
                 pos.append(h.robot.base_pose()[0])
+    return (e_obs, e_act, e_pos, states), (np.array(obs), np.array(act), np.array(pos)), commands
+
+
+def test_the_controller_acts_as_the_env_bit_for_bit(env, tmp_path):
+    (e_obs, e_act, e_pos, states), (obs, act, pos), commands = run_both(env, tmp_path, TICKS, SCRIPT)
     assert set(states) == {'upright'}
-    assert np.array_equal(np.array(obs), e_obs)
-    assert np.array_equal(np.array(act), e_act)
-    assert np.array_equal(np.array(pos), e_pos)
+    assert np.array_equal(obs, e_obs)
+    assert np.array_equal(act, e_act)
+    assert np.array_equal(pos, e_pos)
     # the command went through the limits into the observation, and the robot moved
     assert np.array_equal(e_obs[:, -3:], np.array(commands, np.float32))
     assert commands[-1] != commands[0]
     assert np.abs(e_act).max() > 0.3
     assert 0.002 < np.hypot(*(e_pos[-1] - e_pos[0])[:2]) < 0.1
+
+
+def test_the_yaw_variant_acts_as_the_env_bit_for_bit(yaw_env, tmp_path):
+    script = [(0.0, (0.0, 0.04, 0.2))]
+    (e_obs, e_act, e_pos, states), (obs, act, pos), commands = run_both(yaw_env, tmp_path, 15, script)
+    assert set(states) == {'upright'} and obs.shape == (15, 3 * 9 + 11)
+    assert np.array_equal(obs, e_obs) and np.array_equal(act, e_act)
+    assert np.array_equal(pos, e_pos)
+    assert commands[-1][2] > 0
 
 
 def test_commands_beyond_the_training_ranges_are_clamped(env, tmp_path):
