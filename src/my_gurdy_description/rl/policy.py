@@ -18,6 +18,9 @@ A policy trained with another library can be written here when it is linear; oth
 environment with that library's own files (see the README's section for learners).
 """
 import json
+import math
+import os
+import sys
 
 import numpy as np
 
@@ -56,6 +59,28 @@ class LinearPolicy:
         return cls(np.zeros((io.n, io.obs_size)), np.zeros(io.obs_size), np.ones(io.obs_size),
                    obs_names=io.observation_names(), action_names=io.joints, **kwargs)
 
+    @classmethod
+    def clock_gait(cls, io, amplitude=0.6, seed=0, **kwargs):
+        """A hand-made policy for a PolicyIO, to try a deployment without training: the gait
+        clock swings every joint by `amplitude` (leg k a third of a cycle after leg k-1, knees a
+        quarter after their hips), plus small seeded weights on every other observation and on
+        the command. It does not walk where it is told; it moves without falling (on the course's
+        model, 0.8 s of it from the stand moved the base ~1 cm: `ROSTEST_ONLY=policy_sim bash
+        test/run_rostests.sh` logs it)."""
+        rng = np.random.default_rng(seed)
+        names = io.observation_names()
+        weights = rng.normal(0.0, 0.02, (io.n, io.obs_size))
+        s, c = names.index('clock/sin'), names.index('clock/cos')
+        per_leg = io.n // 3
+        for j, joint in enumerate(io.joints):
+            knee = j % per_leg == per_leg - 1
+            phase = 2.0 * math.pi * (j // per_leg) / 3.0 + (0.5 * math.pi if knee else 0.0)
+            weights[j, s], weights[j, c] = amplitude * math.cos(phase), amplitude * math.sin(phase)
+            for axis in ('vx', 'vy'):
+                weights[j, names.index('command/' + axis)] = rng.normal(0.0, 0.3)
+        return cls(weights, np.zeros(io.obs_size), np.ones(io.obs_size), obs_names=names,
+                   action_names=io.joints, **kwargs)
+
     def act(self, observation):
         x = (np.asarray(observation, np.float64) - self.obs_mean) / self.obs_std
         return np.clip(self.weights @ np.clip(x, -OBS_CLIP, OBS_CLIP), -1.0, 1.0).astype(np.float32)
@@ -85,3 +110,32 @@ class LinearPolicy:
                            json.loads(str(data['training'])))
         except (OSError, ValueError, KeyError) as exc:
             raise GurdyError('%s: cannot read the policy file: %s' % (path, exc)) from None
+
+
+def load_for(path, variant):
+    """The LinearPolicy of the file at `path`, made for `variant`; GurdyError (one line) else."""
+    if not os.path.isfile(path):
+        raise GurdyError('%s: no such policy file' % path)
+    policy = LinearPolicy.load(path)
+    if policy.variant != variant:
+        raise GurdyError('%s: a policy for the %s model, this robot is the %s model '
+                         '(yaw_joints:=%s runs it)' % (path, policy.variant, variant,
+                                                       str(policy.variant == 'yaw_joints').lower()))
+    return policy
+
+
+def main(argv=None):
+    """scripts/policy_file FILE YAW_JOINTS (gurdy_policy.launch's check, run as the launch is
+    read): the absolute path of FILE when it is a policy for the model (yaw_joints true|false),
+    else one error line and exit code 1."""
+    argv = sys.argv[1:] if argv is None else argv
+    try:
+        if len(argv) != 2 or argv[1] not in ('true', 'false'):
+            raise GurdyError('usage: policy_file FILE true|false (the yaw_joints variant)')
+        path = argv[0]
+        load_for(path, 'yaw_joints' if argv[1] == 'true' else 'base')
+    except GurdyError as exc:
+        print('gurdy_policy.launch: error: %s' % exc, file=sys.stderr)
+        return 1
+    sys.stdout.write(os.path.abspath(path))      # the param's value: no newline
+    return 0
