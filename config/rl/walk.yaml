@@ -7,19 +7,31 @@ settle_seconds: 0.3           # after a reset, standing (no action) before the f
 action_scale: 0.5             # rad: action +-1 puts a joint's target this far from the stand pose
 gait_clock_hz: 1.0            # the gait clock in the observation: sin and cos of 2 pi f t
 imu_noise_seed: 0             # the IMU's noise stream (the URDF's gaussianNoise, 0 for Gurdy)
-# The commanded planar velocity (base_link frame: forward, left, counter-clockwise), one value per
-# axis drawn uniformly at each reset; each variant has its own ranges.
+# The commanded velocity (base_link frame: forward, left, counter-clockwise) drawn at each reset,
+# per variant: either {directions: [[vx, vy, wz], ...], speed: [low, high]} (one direction drawn,
+# times a speed drawn uniformly) or {vx: [low, high], vy: ..., wz: ...} (each axis drawn uniformly).
+# The walking goals are forward, backward and sideways; training on them alone learns them sooner.
 command:
-  base:       {vx: [-0.03, 0.03], vy: [-0.03, 0.03], wz: [0.0, 0.0]}
-  yaw_joints: {vx: [-0.06, 0.06], vy: [-0.06, 0.06], wz: [-0.3, 0.3]}
-# Reward per env step (see the README's section for learners):
-#   tracking * exp(-(|v_xy - cmd_xy| / velocity_scale)^2) + yaw_tracking * exp(-((wz - cmd_wz) / yaw_rate_scale)^2)
+  base:       {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.02, 0.03]}
+  yaw_joints: {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.06, 0.07]}
+# What a policy sees besides the robot's own state (rl/policy_io.py): the command divided by
+# command_scale (so it is of order 1, as the other entries are), and with clock_command the command
+# times the gait clock, which lets a linear policy reverse its gait with the command.
+observation:
+  command_scale: [0.03, 0.03, 0.3]
+  clock_command: true
+# Reward per env step, v the base's planar velocity over the last velocity_window s in its own frame
+# (a gait's speed varies within a cycle), cmd the command, drift the heading gained against wz t:
+#   tracking * (1 - min(3, |v - cmd| / max(|cmd|, velocity_scale)))     (0 standing, 1 on command)
+#   + yaw_tracking * exp(-((wz - cmd_wz) / yaw_rate_scale)^2) - heading * |drift rad|
 #   - action_rate * mean((a - a_prev)^2) - tilt * tilt_rad^2, and - fall once when it falls
 reward:
   tracking: 1.0
-  velocity_scale: 0.02
-  yaw_tracking: 0.5
-  yaw_rate_scale: 0.2
+  velocity_scale: 0.01        # m/s
+  velocity_window: 1.0        # s
+  yaw_tracking: 0.0
+  yaw_rate_scale: 0.2         # rad/s
+  heading: 1.0                # per rad of heading drift
   action_rate: 0.1
   tilt: 1.0
   fall: 10.0

@@ -108,7 +108,7 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
     io = env.io
     assert np.array_equal(io.targets(np.zeros(io.n)), io.stand)
     assert np.all(io.targets(np.full(io.n, 5.0)) <= io.upper)
-    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 11
+    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 17
     obs, _ = env.reset(seed=1)
     assert obs[2 * io.n + 2] == pytest.approx(-1.0, abs=1e-3)     # gravity down, standing
     rng = np.random.default_rng(3)
@@ -120,7 +120,9 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
         gravity = sim_math.rotate(sim_math.quaternion_conjugate(unit), (0.0, 0.0, -1.0))
         assert obs[2 * io.n:2 * io.n + 3] == pytest.approx(gravity, abs=1e-6)
         assert list(obs[2 * io.n + 3:2 * io.n + 6]) == [1.0, 2.0, 3.0]
-        assert obs[-5:] == pytest.approx(io.clock(0.25) + (0.01, 0.02, 0.3))
+        scaled = np.array((0.01, 0.02, 0.3)) / io.command_scale
+        assert obs[-11:-6] == pytest.approx(io.clock(0.25) + tuple(scaled))
+        assert obs[-6:] == pytest.approx(np.outer(scaled, io.clock(0.25)).ravel())
 
 
 def test_policy_file_round_trip(tmp_path, env):

@@ -14,8 +14,9 @@ from ..resources import resource
 WALK_YAML = resource('config', 'rl', 'walk.yaml')
 VARIANTS = ('base', 'yaw_joints')
 RANDOMISED = ('friction', 'mass', 'motor_strength', 'latency')
-REWARD_TERMS = ('tracking', 'velocity_scale', 'yaw_tracking', 'yaw_rate_scale', 'action_rate',
-                'tilt', 'fall')
+REWARD_TERMS = ('tracking', 'velocity_scale', 'velocity_window', 'yaw_tracking', 'yaw_rate_scale',
+                'heading', 'action_rate', 'tilt', 'fall')
+OPTIONAL_REWARD = {'velocity_window': 0.0, 'heading': 0.0}   # absent: the velocity of one step, no term
 
 
 def _number(value, where, positive=False):
@@ -39,6 +40,22 @@ def _range(value, where, signed=False):
     return [float(lo), float(hi)]
 
 
+def _directions(spec, where):
+    """{directions: [[vx, vy, wz], ...], speed: [low, high]}: a command is one direction, drawn
+    uniformly, times a speed drawn uniformly (the planar part a unit vector, or wz alone)."""
+    directions = spec.get('directions')
+    if not isinstance(directions, list) or not directions:
+        raise GurdyError('%s.directions: expected a list of [vx, vy, wz]' % where)
+    out = []
+    for d in directions:
+        if not isinstance(d, (list, tuple)) or len(d) != 3:
+            raise GurdyError('%s.directions: expected [vx, vy, wz], got %r' % (where, d))
+        out.append([_number(abs(v), '%s.directions' % where) * (1 if v >= 0 else -1) for v in d])
+        if not any(out[-1]):
+            raise GurdyError('%s.directions: a direction is all zero' % where)
+    return {'directions': out, 'speed': _range(spec.get('speed'), '%s.speed' % where)}
+
+
 def check_env_config(data, source='<dict>'):
     """The checked, normalised copy of a configuration mapping."""
     if not isinstance(data, dict):
@@ -54,14 +71,27 @@ def check_env_config(data, source='<dict>'):
         raise GurdyError('%s: command: expected a mapping of variants' % source)
     for variant in VARIANTS:
         ranges = command.get(variant)
+        where = '%s: command.%s' % (source, variant)
+        if isinstance(ranges, dict) and 'directions' in ranges:
+            out['command'][variant] = _directions(ranges, where)
+            continue
         if not isinstance(ranges, dict):
-            raise GurdyError('%s: command.%s: expected {vx, vy, wz} ranges' % (source, variant))
-        out['command'][variant] = {axis: _range(ranges.get(axis), '%s: command.%s.%s'
-                                                % (source, variant, axis), signed=True)
+            raise GurdyError('%s: expected {vx, vy, wz} ranges or {directions, speed}' % where)
+        out['command'][variant] = {axis: _range(ranges.get(axis), '%s.%s' % (where, axis),
+                                                signed=True)
                                    for axis in ('vx', 'vy', 'wz')}
     reward = data.get('reward') or {}
-    out['reward'] = {k: _number(reward.get(k), '%s: reward.%s' % (source, k),
+    out['reward'] = {k: _number(reward.get(k, OPTIONAL_REWARD.get(k)), '%s: reward.%s' % (source, k),
                                 positive=k.endswith('_scale')) for k in REWARD_TERMS}
+    observation = data.get('observation') or {}
+    scale = observation.get('command_scale', [1.0, 1.0, 1.0])
+    if not isinstance(scale, (list, tuple)) or len(scale) != 3:
+        raise GurdyError('%s: observation.command_scale: expected [vx, vy, wz], got %r'
+                         % (source, scale))
+    out['observation'] = {
+        'command_scale': [_number(v, '%s: observation.command_scale' % source, positive=True)
+                          for v in scale],
+        'clock_command': bool(observation.get('clock_command', False))}
     rand = data.get('randomisation') or {}
     out['randomisation'] = {'enabled': bool(rand.get('enabled', False))}
     for key in RANDOMISED:

@@ -18,6 +18,7 @@ section; see the README), terminated when the fall classifier the fall-recovery 
 Observations come from the IMU of the URDF's gazebo_ros_imu plugin (sensors/imu.py, its
 angular rate in the IMU frame as ros_control's IMU handle gives it) and the joints' states.
 """
+import collections
 import copy
 import math
 import os
@@ -142,7 +143,11 @@ class GurdyWalkEnv(gym.Env):
         rng = self.np_random
         ranges = self.config['command'][self.variant]
         command = (options or {}).get('command')
-        if command is None:
+        if command is None and 'directions' in ranges:
+            direction = ranges['directions'][int(rng.integers(len(ranges['directions'])))]
+            speed = float(rng.uniform(*ranges['speed']))
+            command = tuple(speed * d for d in direction)
+        elif command is None:
             command = tuple(float(rng.uniform(*ranges[a])) for a in ('vx', 'vy', 'wz'))
         self.command = tuple(float(c) for c in command)
         if len(self.command) != 3 or not all(math.isfinite(c) for c in self.command):
@@ -162,6 +167,8 @@ class GurdyWalkEnv(gym.Env):
         self._reset_state()
         obs, (pos, yaw, tilt, state) = self._observe()
         self._pose = (pos, yaw)
+        self._heading = 0.0
+        self._history = collections.deque([(self.harness.time, pos[0], pos[1], 0.0)])
         info = self._info(state, (0.0, 0.0, 0.0))
         info['randomisation'] = copy.deepcopy(self.draw)
         return obs, info
@@ -188,8 +195,10 @@ class GurdyWalkEnv(gym.Env):
         c, s = math.cos(yaw0), math.sin(yaw0)
         velocity = ((c * dx + s * dy) / self.dt, (-s * dx + c * dy) / self.dt,
                     math.remainder(yaw - yaw0, 2 * math.pi) / self.dt)
+        self._heading += velocity[2] * self.dt
         fallen = state in self.fall_config.recovery.fallen_states
-        reward = self._reward(velocity, self.prev_action - previous, tilt, fallen)
+        reward = self._reward(self._window_velocity(pos, yaw), self.prev_action - previous, tilt,
+                              fallen)
         truncated = self.steps >= self.max_steps and not fallen
         return obs, reward, fallen, truncated, self._info(state, velocity)
 
@@ -212,20 +221,40 @@ class GurdyWalkEnv(gym.Env):
         yaw = sim_math.rpy_from_quaternion(q)[2]
         return obs, (pos, yaw, sim_math.tilt_from_quaternion(q), fall_state)
 
+    def _window_velocity(self, pos, yaw):
+        """(vx, vy, wz) over the last reward.velocity_window s (at least the last step): the
+        planar displacement in the present heading's frame, the heading change, over the time."""
+        now = self.harness.time
+        window = self.config['reward']['velocity_window']
+        history = self._history
+        history.append((now, pos[0], pos[1], self._heading))
+        while len(history) > 2 and now - history[1][0] >= window:
+            history.popleft()      # the oldest kept is the last at least `window` s ago
+        t0, x0, y0, h0 = history[0]
+        span = now - t0
+        dx, dy = pos[0] - x0, pos[1] - y0
+        c, s = math.cos(yaw), math.sin(yaw)
+        return ((c * dx + s * dy) / span, (-s * dx + c * dy) / span, (self._heading - h0) / span)
+
     def _reward(self, velocity, action_change, tilt, fallen):
+        """The reward section of the config (see config/rl/walk.yaml)."""
         w = self.config['reward']
         vx, vy, wz = self.command
-        err = math.hypot(velocity[0] - vx, velocity[1] - vy) / w['velocity_scale']
+        speed = math.hypot(vx, vy)
+        err = math.hypot(velocity[0] - vx, velocity[1] - vy) / max(speed, w['velocity_scale'])
         yaw_err = (velocity[2] - wz) / w['yaw_rate_scale']
+        drift = abs(self._heading - wz * self.steps * self.dt)
         change = action_change.tolist()
-        reward = (w['tracking'] * math.exp(-err * err) + w['yaw_tracking'] * math.exp(-yaw_err ** 2)
+        reward = (w['tracking'] * (1.0 - min(err, 3.0))
+                  + w['yaw_tracking'] * math.exp(-yaw_err ** 2) - w['heading'] * drift
                   - w['action_rate'] * sum(d * d for d in change) / len(change)
                   - w['tilt'] * tilt * tilt)
         return reward - w['fall'] if fallen else reward
 
     def _info(self, state, velocity):
+        (x, y, _), yaw = self._pose
         return {'fall_state': state, 'velocity': velocity, 'command': list(self.command),
-                'time': self.harness.time}
+                'time': self.harness.time, 'position': (x, y), 'yaw': yaw}
 
     # ------------------------------------------------------------------------------ render
     def render(self):

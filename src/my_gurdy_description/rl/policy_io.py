@@ -14,7 +14,13 @@ Observation (float32), in this order (`observation_names()` spells each entry):
   gravity in the IMU frame (3: the IMU orientation without its heading, a unit vector; (0, 0, -1)
       standing level), the IMU's angular rate in its own frame (3, rad/s, REP 145),
   the previous action (n), the gait clock (sin, cos of 2 pi f t, t the time since the episode's
-      first action), the command (3: vx, vy m/s in base_link, wz rad/s).
+      first action), the command (3: vx, vy m/s in base_link, wz rad/s, each divided by the env
+      config's observation.command_scale),
+  with observation.clock_command (6 more): the scaled command times the clock (vx sin, vx cos,
+      vy sin, vy cos, wz sin, wz cos). A linear policy cannot otherwise make a gait whose phase
+      depends on the command: walking backward needs the hips' swing reversed against the knees',
+      which a constant added to every joint's target does not do. Without the section (a policy
+      file made before it), scale 1 and no products.
 """
 import math
 
@@ -54,14 +60,19 @@ class PolicyIO:
         self.stand = np.clip([stand[j] for j in self.joints], self.lower, self.upper)
         self.action_scale = float(config['action_scale'])
         self.clock_hz = float(config['gait_clock_hz'])
-        self.obs_size = 3 * self.n + 11
+        observation = config.get('observation') or {}
+        self.command_scale = tuple(float(v) for v in observation.get('command_scale', (1, 1, 1)))
+        self.clock_command = bool(observation.get('clock_command', False))
+        self.obs_size = 3 * self.n + 11 + (6 if self.clock_command else 0)
 
     def observation_names(self):
         n = self.joints
         return ([j + '/position' for j in n] + [j + '/velocity' for j in n]
                 + ['imu/gravity_' + a for a in 'xyz'] + ['imu/angular_velocity_' + a for a in 'xyz']
                 + [j + '/previous_action' for j in n] + ['clock/sin', 'clock/cos']
-                + ['command/vx', 'command/vy', 'command/wz'])
+                + ['command/vx', 'command/vy', 'command/wz']
+                + (['clock_command/%s_%s' % (a, f) for a in ('vx', 'vy', 'wz') for f in ('sin', 'cos')]
+                   if self.clock_command else []))
 
     def targets(self, action):
         """Joint position targets (float64, self.joints' order) for an action."""
@@ -87,5 +98,9 @@ class PolicyIO:
         out[n:2 * n] = velocities
         out[2 * n + 6:3 * n + 6] = previous_action
         out[2 * n:2 * n + 6] = gravity + tuple(angular_velocity)
-        out[3 * n + 6:] = self.clock(time) + tuple(command)
+        clock = self.clock(time)
+        scaled = [c / k for c, k in zip(command, self.command_scale)]
+        out[3 * n + 6:3 * n + 11] = clock + tuple(scaled)
+        if self.clock_command:
+            out[3 * n + 11:] = [c * f for c in scaled for f in clock]
         return out
