@@ -11,6 +11,10 @@ imu_noise_seed: 0             # the IMU's noise stream (the URDF's gaussianNoise
 # per variant: either {directions: [[vx, vy, wz], ...], speed: [low, high]} (one direction drawn,
 # times a speed drawn uniformly) or {vx: [low, high], vy: ..., wz: ...} (each axis drawn uniformly).
 # The walking goals are forward, backward and sideways; training on them alone learns them sooner.
+# With directions, every command_seconds (0: never) the command moves on to the next direction (in
+# the list's order, from the one drawn at reset) at a newly drawn speed: one episode asks for every
+# direction, so every rollout of the training scores the policy on all of them.
+command_seconds: 0.0
 command:
   base:       {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.02, 0.03]}
   yaw_joints: {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.06, 0.07]}

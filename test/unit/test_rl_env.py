@@ -160,3 +160,29 @@ def test_async_vector_env_matches_single_envs(env):
     for i, seed in enumerate((11, 12)):
         single = [env.reset(seed=seed)[0]] + [env.step(actions[i])[0] for _ in range(5)]
         assert np.array(single).tobytes() == np.array([s[i] for s in seq]).tobytes()
+
+
+def test_commands_go_through_the_directions_and_the_reward_follows_them():
+    e = GurdyWalkEnv(episode_seconds=0.4, command_seconds=0.1, randomisation={'enabled': False})
+    try:
+        _, info = e.reset(seed=4)
+        directions = e.config['command']['base']['directions']
+        seen = [info['command']]
+        for _ in range(e.max_steps):
+            _, reward, _, truncated, info = e.step(np.zeros(e.io.n, np.float32))
+            seen.append(info['command'])
+            # standing: (1 - |0 - cmd| / |cmd|) = 0, no heading drift, less the level stand's tilt
+            assert abs(reward) < 0.02
+        changes = [i for i in range(1, len(seen)) if seen[i] != seen[i - 1]]
+        assert changes == [5, 10, 15, 20][:len(changes)] and len(changes) >= 3
+        k = directions.index([np.sign(v) for v in seen[0]])
+        for j, i in enumerate([0] + changes):
+            speed = np.hypot(*seen[i][:2])
+            assert 0.02 <= speed <= 0.03
+            assert list(np.array(seen[i]) / speed) == directions[(k + j) % len(directions)]
+        held, _ = e.reset(seed=4, options={'command': (0.0, 0.02, 0.0)})
+        for _ in range(e.max_steps):
+            *_, info = e.step(np.zeros(e.io.n, np.float32))
+            assert info['command'] == [0.0, 0.02, 0.0]
+    finally:
+        e.close()

@@ -1,6 +1,7 @@
 """The ARS trainer (rl/train.py, rl/ars.py) for real: one short iteration on a private Ray instance
 with 2 workers (every Ray server on loopback, nothing left running afterwards), then --resume in
 this process, which goes on from the saved iteration."""
+import numpy as np
 import psutil
 import pytest
 
@@ -58,3 +59,18 @@ def test_resumed_run_repeats_the_uninterrupted_one(tmp_path):
     assert straight.weights.any()
     assert straight.weights.tobytes() == resumed.weights.tobytes()
     assert straight.obs_mean.tobytes() == resumed.obs_mean.tobytes()
+
+
+def test_inputs_pick_the_searched_weights():
+    from my_gurdy_description.rl import ars
+    names = ['j1/position', 'j1/velocity', 'clock/sin', 'clock/cos', 'clock_command/vx_sin']
+    assert train.input_mask(names, 'all') is None
+    mask = train.input_mask(names, 'clock, clock_command')
+    assert mask.tolist() == [0, 0, 1, 1, 1]
+    with pytest.raises(Exception, match='no observation named imu'):
+        train.input_mask(names, 'clock,imu')
+    stats = ars.ObsStats(len(names))
+    weights = np.ones((2, len(names)))
+    deltas, jobs = ars.iteration_jobs(weights, stats, 0, 0, 3, 0.1, 0, mask)
+    assert not deltas[:, :, :2].any() and deltas[:, :, 2:].all()
+    assert all((w[:, :2] == 1).all() for w, *_ in jobs)

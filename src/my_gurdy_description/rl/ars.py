@@ -48,11 +48,14 @@ def episode_seed(seed, iteration, k):
     return int(np.random.SeedSequence([seed, iteration, k]).generate_state(1)[0])
 
 
-def iteration_jobs(weights, stats, seed, iteration, directions, noise, eval_episodes):
+def iteration_jobs(weights, stats, seed, iteration, directions, noise, eval_episodes, mask=None):
     """(deltas, jobs): the iteration's directions and its rollouts as (weights, mu, sigma, seed)
-    jobs: + and - of each direction in turn, then the evaluation episodes."""
+    jobs: + and - of each direction in turn, then the evaluation episodes. mask (n_observations,
+    of 0 and 1, or None for all): the observations whose weights are searched; the others' stay."""
     rng = np.random.default_rng([seed, iteration])
     deltas = rng.standard_normal((directions,) + weights.shape)
+    if mask is not None:
+        deltas *= np.asarray(mask, np.float64)
     mu, sigma = stats.mean, stats.std
     jobs = []
     for k in range(directions):

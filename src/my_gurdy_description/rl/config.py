@@ -63,7 +63,7 @@ def check_env_config(data, source='<dict>'):
     out = copy.deepcopy(data)
     for key in ('policy_rate', 'episode_seconds', 'action_scale'):
         out[key] = _number(data.get(key), '%s: %s' % (source, key), positive=True)
-    for key in ('settle_seconds', 'gait_clock_hz'):
+    for key in ('settle_seconds', 'gait_clock_hz', 'command_seconds'):
         out[key] = _number(data.get(key, 0.0), '%s: %s' % (source, key))
     out['imu_noise_seed'] = int(data.get('imu_noise_seed', 0))
     command = data.get('command')

@@ -9,8 +9,9 @@ same lockstep loop at 1 kHz. One env step hands the controllers new position tar
     env = gymnasium.make('GurdyWalk-v0', variant='yaw_joints', render_mode='rgb_array')
 
 reset(seed): /gazebo/reset_simulation (a freshly built world: the same seed gives the same
-trajectory bit for bit, whatever ran before), the command drawn per axis from config/rl/walk.yaml's
-ranges for the variant (or options={'command': (vx, vy, wz)}), domain randomisation drawn and
+trajectory bit for bit, whatever ran before), the command drawn from config/rl/walk.yaml's
+ranges for the variant (per axis, or one of its directions at a drawn speed, then the next
+direction every command_seconds; or options={'command': (vx, vy, wz)}, held), domain randomisation drawn and
 applied (rl/randomise.py), then settle_seconds standing. The robot spawns in the walking
 controller's stand pose. step(action) -> observation (rl/policy_io.py), reward (config's reward
 section; see the README), terminated when the fall classifier the fall-recovery controller runs
@@ -90,6 +91,7 @@ class GurdyWalkEnv(gym.Env):
         self.metadata = dict(self.metadata, render_fps=self.config['policy_rate'])  # a frame a step
         self.max_steps = int(round(self.config['episode_seconds'] / self.dt))
         self.settle_steps = int(round(self.config['settle_seconds'] / self.time_step))
+        self.command_steps = int(round(self.config['command_seconds'] / self.dt))
         cols = self.robot.hw.bank_columns
         columns = [cols.column[j] for j in self.io.joints]
         contiguous = columns == list(range(columns[0], columns[0] + len(columns)))
@@ -110,6 +112,7 @@ class GurdyWalkEnv(gym.Env):
         self._replay = None
         self._urdf_dir = None
         self.command = (0.0, 0.0, 0.0)
+        self._schedule = None
         self.draw = None
         self._reset_state()
 
@@ -143,10 +146,10 @@ class GurdyWalkEnv(gym.Env):
         rng = self.np_random
         ranges = self.config['command'][self.variant]
         command = (options or {}).get('command')
+        self._schedule = None
         if command is None and 'directions' in ranges:
-            direction = ranges['directions'][int(rng.integers(len(ranges['directions'])))]
-            speed = float(rng.uniform(*ranges['speed']))
-            command = tuple(speed * d for d in direction)
+            self._schedule = int(rng.integers(len(ranges['directions'])))
+            command = self._draw_command()
         elif command is None:
             command = tuple(float(rng.uniform(*ranges[a])) for a in ('vx', 'vy', 'wz'))
         self.command = tuple(float(c) for c in command)
@@ -167,7 +170,7 @@ class GurdyWalkEnv(gym.Env):
         self._reset_state()
         obs, (pos, yaw, tilt, state) = self._observe()
         self._pose = (pos, yaw)
-        self._heading = 0.0
+        self._heading = self._turned = 0.0
         self._history = collections.deque([(self.harness.time, pos[0], pos[1], 0.0)])
         info = self._info(state, (0.0, 0.0, 0.0))
         info['randomisation'] = copy.deepcopy(self.draw)
@@ -188,6 +191,11 @@ class GurdyWalkEnv(gym.Env):
         previous = self.prev_action
         self.prev_action = action
         self.steps += 1
+        command = self.command
+        if self._schedule is not None and self.command_steps and \
+                self.steps % self.command_steps == 0:
+            self._schedule += 1
+            self.command = self._draw_command()
         obs, (pos, yaw, tilt, state) = self._observe()
         (x0, y0, _), yaw0 = self._pose
         self._pose = (pos, yaw)
@@ -196,9 +204,10 @@ class GurdyWalkEnv(gym.Env):
         velocity = ((c * dx + s * dy) / self.dt, (-s * dx + c * dy) / self.dt,
                     math.remainder(yaw - yaw0, 2 * math.pi) / self.dt)
         self._heading += velocity[2] * self.dt
+        self._turned += command[2] * self.dt
         fallen = state in self.fall_config.recovery.fallen_states
-        reward = self._reward(self._window_velocity(pos, yaw), self.prev_action - previous, tilt,
-                              fallen)
+        reward = self._reward(command, self._window_velocity(pos, yaw), self.prev_action - previous,
+                              tilt, fallen)
         truncated = self.steps >= self.max_steps and not fallen
         return obs, reward, fallen, truncated, self._info(state, velocity)
 
@@ -236,14 +245,23 @@ class GurdyWalkEnv(gym.Env):
         c, s = math.cos(yaw), math.sin(yaw)
         return ((c * dx + s * dy) / span, (-s * dx + c * dy) / span, (self._heading - h0) / span)
 
-    def _reward(self, velocity, action_change, tilt, fallen):
-        """The reward section of the config (see config/rl/walk.yaml)."""
+    def _draw_command(self):
+        """The next command of a {directions, speed} range: the directions in turn from the one
+        reset drew, each time at a speed drawn uniformly."""
+        ranges = self.config['command'][self.variant]
+        direction = ranges['directions'][self._schedule % len(ranges['directions'])]
+        speed = float(self.np_random.uniform(*ranges['speed']))
+        return tuple(speed * d for d in direction)
+
+    def _reward(self, command, velocity, action_change, tilt, fallen):
+        """The reward section of the config (see config/rl/walk.yaml) for the step just made
+        under `command`."""
         w = self.config['reward']
-        vx, vy, wz = self.command
+        vx, vy, wz = command
         speed = math.hypot(vx, vy)
         err = math.hypot(velocity[0] - vx, velocity[1] - vy) / max(speed, w['velocity_scale'])
         yaw_err = (velocity[2] - wz) / w['yaw_rate_scale']
-        drift = abs(self._heading - wz * self.steps * self.dt)
+        drift = abs(self._heading - self._turned)
         change = action_change.tolist()
         reward = (w['tracking'] * (1.0 - min(err, 3.0))
                   + w['yaw_tracking'] * math.exp(-yaw_err ** 2) - w['heading'] * drift

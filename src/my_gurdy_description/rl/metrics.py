@@ -82,7 +82,7 @@ def summarise(rows, goal):
         if entry['heading_drift'] > goal['heading_drift']:
             reasons.append('%s: heading drift %.1f deg > %.1f deg' % (
                 name, math.degrees(entry['heading_drift']), math.degrees(goal['heading_drift'])))
-        if entry['speed_along'] < goal.get('min_speed', 0.0):
+        if goal.get('min_speed') and entry['speed_along'] < goal['min_speed']:
             reasons.append('%s: %.3f m/s < %.3f m/s' % (name, entry['speed_along'],
                                                         goal['min_speed']))
     falls = float(np.mean([bool(r['fell']) for r in rows])) if rows else 1.0

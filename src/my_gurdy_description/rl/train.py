@@ -26,7 +26,7 @@ from .policy import LinearPolicy
 from .workers import LocalPool, RayPool, start_ray, stop_ray
 
 METHOD = 'ARS V2-t'
-HYPER = ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed')
+HYPER = ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed', 'inputs')
 
 
 def build_parser():
@@ -49,6 +49,11 @@ def build_parser():
     ap.add_argument('--eval-episodes', type=int, default=2,
                     help='episodes of the current policy per iteration, for the learning curve '
                          '(default: 2).')
+    ap.add_argument('--inputs', default='all',
+                    help='the observations the policy uses: all, or a comma-separated list of '
+                         'their name prefixes (rl/policy_io.py observation_names(), e.g. '
+                         'clock,command,clock_command: an open-loop gait set by the command); the '
+                         'weights of the others stay 0 (default: all).')
     ap.add_argument('--episode-seconds', type=float, default=None,
                     help='episode length in s of sim (default: the env config\'s).')
     ap.add_argument('--config', default=None,
@@ -113,6 +118,21 @@ def plot_curve(curve, path, title):
     plt.close(fig)
 
 
+def input_mask(names, inputs):
+    """0/1 per observation name for --inputs (None: all); GurdyError for a prefix matching none."""
+    if inputs == 'all':
+        return None
+    prefixes = [p.strip() for p in inputs.split(',') if p.strip()]
+    mask = np.zeros(len(names))
+    for p in prefixes:
+        hits = [i for i, n in enumerate(names) if n == p or n.startswith(p + '/')]
+        if not hits:
+            raise GurdyError('--inputs: no observation named %s/... (names: %s)'
+                             % (p, ', '.join(sorted({n.split('/')[0] for n in names}))))
+        mask[hits] = 1.0
+    return mask
+
+
 def _state(args, config, policy_path):
     """(weights, ObsStats, training dict) to start from: fresh, or the file's with --resume."""
     from .env import model_xml
@@ -128,9 +148,10 @@ def _state(args, config, policy_path):
             raise GurdyError('--resume: %s is not an %s run of variant %s'
                              % (policy_path, METHOD, args.variant))
         for key in HYPER:
-            if t['hyper'][key] != getattr(args, key):
+            before = t['hyper'].get(key, 'all' if key == 'inputs' else None)
+            if before != getattr(args, key):
                 raise GurdyError('--resume: %s was trained with --%s %s'
-                                 % (policy_path, key.replace('_', '-'), t['hyper'][key]))
+                                 % (policy_path, key.replace('_', '-'), before))
         stats = ars.ObsStats(io.obs_size, t['obs_count'], t['obs_sum'], t['obs_sumsq'])
         return io, policy.weights, stats, t, policy.env_config
     training = {'method': METHOD, 'hyper': {k: getattr(args, k) for k in HYPER},
@@ -148,6 +169,7 @@ def train(args, say=print):
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     io, weights, stats, training, config = _state(args, config, out)
     start = training['iteration']
+    mask = input_mask(io.observation_names(), args.inputs)
     started_ray = False
     if args.workers > 0:
         start_ray(args.address, args.workers)
@@ -165,7 +187,7 @@ def train(args, say=print):
         for it in range(start, args.iterations):
             t0 = time.monotonic()
             deltas, jobs = ars.iteration_jobs(weights, stats, args.seed, it, args.directions,
-                                              args.noise, args.eval_episodes)
+                                              args.noise, args.eval_episodes, mask)
             results = pool.run(jobs)
             pairs = results[:2 * args.directions]
             rp = [r.total for r in pairs[0::2]]

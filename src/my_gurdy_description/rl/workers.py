@@ -21,6 +21,8 @@ import numpy as np
 from .policy import LinearPolicy
 
 LOCAL_ONLY = 'RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER'
+WORKER_NICENESS = 'RAY_worker_niceness'
+_SET = []          # the variables start_ray set (stop_ray takes them away again)
 QUIET_LOGGERS = ('my_gurdy_description.sim.world', 'my_gurdy_description.sim.robot')
 
 
@@ -129,6 +131,12 @@ def start_ray(address=None, workers=2):
     # The variable reaches the Ray processes this one starts; the constant, a Ray imported earlier.
     if not address:
         os.environ[LOCAL_ONLY] = '0'
+        # Ray runs its workers at nice 15 (its RayConfig worker_niceness, read from RAY_<name>)
+        # so they never slow the driver; here the driver only waits for them, and at nice 15 on
+        # a busy machine they get a few percent of a core (the rollouts ran ~5x slower).
+        if WORKER_NICENESS not in os.environ:
+            os.environ[WORKER_NICENESS] = '0'
+            _SET.append(WORKER_NICENESS)
     import ray
     if ray.is_initialized():
         return ray
@@ -148,3 +156,5 @@ def stop_ray():
     if ray.is_initialized():
         ray.shutdown()
     os.environ.pop(LOCAL_ONLY, None)
+    while _SET:
+        os.environ.pop(_SET.pop(), None)
