@@ -80,7 +80,9 @@ def test_the_controller_acts_as_the_env_bit_for_bit(env, tmp_path):
     assert np.array_equal(act, e_act)
     assert np.array_equal(pos, e_pos)
     # the command went through the limits into the observation, and the robot moved
-    assert np.array_equal(e_obs[:, -3:], np.array(commands, np.float32))
+    n = env.io.n
+    scaled = [[c / k for c, k in zip(cmd, env.io.command_scale)] for cmd in commands]
+    assert np.array_equal(e_obs[:, 3 * n + 8:3 * n + 11], np.array(scaled, np.float32))
     assert commands[-1] != commands[0]
     assert np.abs(e_act).max() > 0.3
     assert 0.002 < np.hypot(*(e_pos[-1] - e_pos[0])[:2]) < 0.1
@@ -89,10 +91,10 @@ def test_the_controller_acts_as_the_env_bit_for_bit(env, tmp_path):
 def test_the_yaw_variant_acts_as_the_env_bit_for_bit(yaw_env, tmp_path):
     script = [(0.0, (0.0, 0.04, 0.2))]
     (e_obs, e_act, e_pos, states), (obs, act, pos), commands = run_both(yaw_env, tmp_path, 15, script)
-    assert set(states) == {'upright'} and obs.shape == (15, 3 * 9 + 11)
+    assert set(states) == {'upright'} and obs.shape == (15, yaw_env.io.obs_size)
     assert np.array_equal(obs, e_obs) and np.array_equal(act, e_act)
     assert np.array_equal(pos, e_pos)
-    assert commands[-1][2] > 0
+    assert commands[-1][1] > 0
 
 
 def test_commands_beyond_the_training_ranges_are_clamped(env, tmp_path):

@@ -82,3 +82,15 @@ def test_the_evaluation_command_on_short_episodes(tmp_path, capsys):
     assert 'FAIL (forward: speed error' in out          # standing is 100 % off the command
     assert evaluate.main(['--policy', str(tmp_path / 'none.npz')]) == 1
     assert 'cannot read the policy file' in capsys.readouterr().err
+
+
+def test_command_bounds_cover_what_the_env_draws():
+    from my_gurdy_description.rl.config import command_bounds, load_env_config
+    axes = load_env_config(command={'base': {'vx': [0.01, 0.03], 'vy': [-0.02, 0.02],
+                                             'wz': [0.0, 0.0]},
+                                    'yaw_joints': {'directions': [[1, 0, 0], [0, -1, 0]],
+                                                   'speed': [0.02, 0.05]}})
+    assert command_bounds(axes, 'base') == {'vx': (0.0, 0.03), 'vy': (-0.02, 0.02),
+                                            'wz': (0.0, 0.0)}
+    assert command_bounds(axes, 'yaw_joints') == {'vx': (0.0, 0.05), 'vy': (-0.05, 0.0),
+                                                  'wz': (0.0, 0.0)}

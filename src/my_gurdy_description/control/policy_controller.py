@@ -17,7 +17,7 @@ Fall detection and recovery (fall_recovery, the default) as every behaviour cont
 import numpy as np
 
 from ..errors import GurdyError
-from ..rl.config import check_env_config, load_env_config
+from ..rl.config import AXES, check_env_config, command_bounds, load_env_config
 from ..rl.policy import load_for
 from ..rl.policy_io import PolicyIO
 from .cmd_vel import CmdVelInput, limit_all
@@ -51,8 +51,8 @@ def policy_for(path, legs):
 def narrow_to_training(limits, config, variant):
     """Narrow the cmd_vel velocity bounds (control/cmd_vel.py's AxisLimits of linear/x,
     linear/y, angular/z) to the command ranges of env config `config` for `variant`."""
-    ranges = config['command'][variant]
-    for lim, axis in zip(limits, ('vx', 'vy', 'wz')):
+    ranges = command_bounds(config, variant)
+    for lim, axis in zip(limits, AXES):
         low, high = ranges[axis]
         lim.low, lim.high = max(lim.low, low), min(lim.high, high)
     return limits

@@ -13,6 +13,7 @@ from ..resources import resource
 
 WALK_YAML = resource('config', 'rl', 'walk.yaml')
 VARIANTS = ('base', 'yaw_joints')
+AXES = ('vx', 'vy', 'wz')
 RANDOMISED = ('friction', 'mass', 'motor_strength', 'latency')
 REWARD_TERMS = ('tracking', 'velocity_scale', 'velocity_window', 'yaw_tracking', 'yaw_rate_scale',
                 'heading', 'action_rate', 'tilt', 'fall')
@@ -56,6 +57,20 @@ def _directions(spec, where):
     return {'directions': out, 'speed': _range(spec.get('speed'), '%s.speed' % where)}
 
 
+def command_bounds(config, variant):
+    """{'vx': (low, high), 'vy': ..., 'wz': ...}: the commands the env draws for `variant` in a
+    checked config, per axis (either form of the command section), 0 always included."""
+    spec = config['command'][variant]
+    if 'directions' not in spec:
+        return {axis: (min(0.0, spec[axis][0]), max(0.0, spec[axis][1])) for axis in AXES}
+    lo, hi = spec['speed']
+    values = [[0.0] for _ in AXES]
+    for d in spec['directions']:
+        for k, v in enumerate(d):
+            values[k] += [v * lo, v * hi]
+    return {axis: (min(v), max(v)) for axis, v in zip(AXES, values)}
+
+
 def check_env_config(data, source='<dict>'):
     """The checked, normalised copy of a configuration mapping."""
     if not isinstance(data, dict):
@@ -79,7 +94,7 @@ def check_env_config(data, source='<dict>'):
             raise GurdyError('%s: expected {vx, vy, wz} ranges or {directions, speed}' % where)
         out['command'][variant] = {axis: _range(ranges.get(axis), '%s.%s' % (where, axis),
                                                 signed=True)
-                                   for axis in ('vx', 'vy', 'wz')}
+                                   for axis in AXES}
     reward = data.get('reward') or {}
     out['reward'] = {k: _number(reward.get(k, OPTIONAL_REWARD.get(k)), '%s: reward.%s' % (source, k),
                                 positive=k.endswith('_scale')) for k in REWARD_TERMS}
