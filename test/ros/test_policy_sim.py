@@ -16,6 +16,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 
 import sim_testing as st
+from my_gurdy_description.bench import policy_ros
 from my_gurdy_description.bench.ros_bench import SimDriver
 from my_gurdy_description.control.cmd_vel import axis_limits
 from my_gurdy_description.control.policy_controller import narrow_to_training
@@ -63,7 +64,7 @@ class PolicySim(unittest.TestCase):
         odom = self.run_ros(pose, joints, env.config['settle_seconds'] + TICKS * env.dt)
         stamps = [round(env.config['settle_seconds'] + (k + 1) * env.dt, 6) for k in range(TICKS)]
         got = np.array([odom[t] for t in stamps])
-        moved = np.hypot(*(expected[-1] - expected[0])[:2])
+        moved = np.hypot(*(expected - expected[0])[:, :2].T).max()   # the furthest it went
         diff = np.abs(got - expected).max()
         rospy.loginfo('policy_sim: odom vs env over %d ticks: max |diff| %.3g m (moved %.4f m)',
                       TICKS, diff, moved)
@@ -71,6 +72,18 @@ class PolicySim(unittest.TestCase):
         # the same numbers: the env's positions are doubles of the same physics, odom carries
         # them as float64 (p3d without noise)
         self.assertEqual(diff, 0.0, 'max |odom - env| %.3g m' % diff)
+
+    def test_c_an_evaluation_episode_through_ros(self):
+        """rl.evaluate --ros's episode (bench/policy_ros.py) on this launch: from the env's
+        start state, the command held, the figures of rl/metrics.py from /gurdy/odom."""
+        policy = LinearPolicy.load(rospy.get_param(NS + '/policy'))
+        runner = policy_ros.RosPolicyRunner(self.driver, policy.env_config['settle_seconds'],
+                                            policy_ros.env_start(policy))
+        row = runner.episode((0.02, 0.0, 0.0), 1.0)
+        self.assertFalse(row['fell'])
+        self.assertAlmostEqual(row['duration'], 1.0, places=6)
+        self.assertTrue(0.0 < row['speed_error'] < 10.0 and row['heading_drift'] < 0.5, row)
+        self.assertGreater(abs(row['speed_along']) + abs(row['velocity'][1]), 1e-4, row)
 
     def run_ros(self, pose, joints, seconds):
         """{stamp: base position} of /gurdy/odom over the script from the env's start state."""

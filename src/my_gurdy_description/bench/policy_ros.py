@@ -1,0 +1,120 @@
+"""A walking policy evaluated through ROS, as a user runs it: gurdy_policy.launch on a private
+master with the policy file, rl/evaluate.py's seeded plan (the same commands in the same order),
+each episode from /gazebo/reset_simulation and the environment's start state (set with
+/gazebo/set_model_state and /gazebo/set_model_configuration: Gurdy in the stand pose, its feet
+just above the ground): the policy controller stands its settle time, then /gurdy/cmd_vel holds
+the episode's command for `seconds` s sim. The trajectory is /gurdy/odom's
+(rl/metrics.py computes the figures, as for the environment), a fall is /gurdy/fall_state in the
+fall configuration's fallen states, which ends the episode as it ends the environment's.
+
+    python3 -m my_gurdy_description.rl.evaluate --policy FILE --ros fast|real [--episodes N] ...
+
+fast: real_time_factor 0 and the world stepped with /gazebo/step_physics (the same inputs at
+the same sim times every run); real: real time, cmd_vel sent on the running world. There is no
+domain randomisation through ROS: compare with the environment's --no-randomisation.
+"""
+from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.bench.ros_bench import RosBench, mode_args, say
+from my_gurdy_description.gait.fall import load_fall_config
+from my_gurdy_description.resources import artifacts_dir
+from my_gurdy_description.rl.metrics import walk_metrics
+
+SEND_EVERY = 0.1     # s sim between cmd_vel messages (the controller's cmd_vel timeout is 0.5 s)
+
+
+class RosPolicyRunner:
+    """Episodes of the running policy controller (a ros_bench.SimDriver: `driver`)."""
+
+    def __init__(self, driver, settle_seconds, start=None):
+        import rospy
+        from gazebo_msgs.srv import SetModelConfiguration
+        from geometry_msgs.msg import Twist
+        from std_msgs.msg import String
+        self.driver, self.Twist, self.settle = driver, Twist, float(settle_seconds)
+        self.start = start
+        rospy.wait_for_service('/gazebo/set_model_configuration', timeout=60.0)
+        self.configure = rospy.ServiceProxy('/gazebo/set_model_configuration',
+                                            SetModelConfiguration)
+        self.fallen_states = set(load_fall_config().recovery.fallen_states)
+        self.state = ['upright']
+        rospy.Subscriber('/gurdy/fall_state', String, lambda m: self.state.__setitem__(0, m.data))
+        self.pub = rospy.Publisher('/gurdy/cmd_vel', Twist, queue_size=1)
+        driver.subscriber_ready(self.pub)
+
+    def episode(self, command, seconds):
+        """walk_metrics of one episode under `command` (vx, vy, wz), plus 'command' and 'fell'."""
+        d = self.driver
+        d.restart()
+        if self.start is not None:
+            self.put(*self.start)
+        self.state[0] = 'upright'
+        msg = self.Twist()
+        msg.linear.x, msg.linear.y, msg.angular.z = command
+        times, xy, yaw, fell = [], [], [], [False]
+        first = [True]
+
+        def publish():
+            self.pub.publish(msg)
+            changed, first[0] = first[0], False
+            return changed
+
+        def record():
+            if fell[0]:
+                return
+            fell[0] = self.state[0] in self.fallen_states
+            x, y, heading, _tilt = d.pose()
+            times.append(d.odom.header.stamp.to_sec())
+            xy.append((x, y))
+            yaw.append(heading)
+
+        # the command from the start, as the environment's reset sets it: the controller's
+        # acceleration limits ramp it up while the policy stands its settle time
+        d.advance(self.settle, publish, chunk=self.settle)
+        record()
+        d.advance(seconds, publish, record, SEND_EVERY)
+        self.pub.publish(self.Twist())
+        row = walk_metrics(times, xy, yaw, command)
+        row.update(command=list(command), fell=fell[0])
+        return row
+
+    def put(self, pose, joints):
+        """Gurdy at `pose` ((x, y, z), (qx, qy, qz, qw)) with joint positions {name: rad}, at
+        rest (right after a reset, before any step)."""
+        from gazebo_msgs.msg import ModelState
+        state = ModelState(model_name='gurdy', reference_frame='world')
+        p, o = state.pose.position, state.pose.orientation
+        (p.x, p.y, p.z), (o.x, o.y, o.z, o.w) = pose
+        reply = self.driver.set_model_state(state)
+        if not reply.success:
+            raise GurdyError('set_model_state: %s' % reply.status_message)
+        names = sorted(joints)
+        reply = self.configure('gurdy', '', names, [joints[n] for n in names])
+        if not reply.success:
+            raise GurdyError('set_model_configuration: %s' % reply.status_message)
+
+
+def env_start(policy):
+    """(pose, joints) the environment starts an episode of `policy` from."""
+    from my_gurdy_description.rl.env import GurdyWalkEnv
+    env = GurdyWalkEnv(policy.variant, config=policy.env_config, randomisation={'enabled': False})
+    try:
+        robot = env.harness.robot
+        return robot.spawn_pose, dict(robot.spawn_joints)
+    finally:
+        env.close()
+
+
+def evaluate(policy_path, policy, plan, seconds, stepped, say=say):
+    """Rows of the plan's episodes through gurdy_policy.launch (see the module docstring)."""
+    args = mode_args(stepped) + ['policy:=%s' % policy_path,
+                                 'yaw_joints:=%s' % str(policy.variant == 'yaw_joints').lower()]
+    log = artifacts_dir('evaluate_ros_%s.log' % ('fast' if stepped else 'real'))
+    with RosBench('gurdy_policy.launch', args, log, stepped, 'policy_controller') as driver:
+        runner = RosPolicyRunner(driver, policy.env_config['settle_seconds'], env_start(policy))
+        rows = []
+        for k, (_seed, command) in enumerate(plan):
+            rows.append(runner.episode(command, seconds))
+            say('episode %d/%d: command (%.3f, %.3f, %.2f), %.4f m/s along it%s'
+                % (k + 1, len(plan), command[0], command[1], command[2],
+                   rows[-1]['speed_along'], ', fell' if rows[-1]['fell'] else ''))
+        return rows
