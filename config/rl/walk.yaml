@@ -2,10 +2,10 @@
 # (World + hardware interface + the course's position controllers at 1 kHz). Times in s of sim,
 # angles in rad, speeds in m/s and rad/s. A policy file keeps the copy of this it was trained with.
 policy_rate: 50               # Hz: one env step = 1000 / 50 = 20 physics steps of 1 ms
-episode_seconds: 10.0         # then the episode is truncated (500 steps at 50 Hz)
+episode_seconds: 6.0          # then the episode is truncated (300 steps at 50 Hz)
 settle_seconds: 0.3           # after a reset, standing (no action) before the first observation
 action_scale: 0.5             # rad: action +-1 puts a joint's target this far from the stand pose
-gait_clock_hz: 1.0            # the gait clock in the observation: sin and cos of 2 pi f t
+gait_clock_hz: 2.0            # the gait clock in the observation: sin and cos of 2 pi f t
 imu_noise_seed: 0             # the IMU's noise stream (the URDF's gaussianNoise, 0 for Gurdy)
 # The commanded velocity (base_link frame: forward, left, counter-clockwise) drawn at each reset,
 # per variant: either {directions: [[vx, vy, wz], ...], speed: [low, high]} (one direction drawn,
@@ -14,7 +14,7 @@ imu_noise_seed: 0             # the IMU's noise stream (the URDF's gaussianNoise
 # With directions, every command_seconds (0: never) the command moves on to the next direction (in
 # the list's order, from the one drawn at reset) at a newly drawn speed: one episode asks for every
 # direction, so every rollout of the training scores the policy on all of them.
-command_seconds: 0.0
+command_seconds: 1.5           # s: 3 gait cycles a direction, all four in a 6-s episode
 command:
   base:       {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.02, 0.03]}
   yaw_joints: {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.06, 0.07]}
@@ -32,7 +32,7 @@ observation:
 reward:
   tracking: 1.0
   velocity_scale: 0.01        # m/s
-  velocity_window: 1.0        # s
+  velocity_window: 0.5        # s: one cycle of the gait clock
   yaw_tracking: 0.0
   yaw_rate_scale: 0.2         # rad/s
   heading: 1.0                # per rad of heading drift

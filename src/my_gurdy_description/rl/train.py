@@ -26,6 +26,9 @@ from .policy import LinearPolicy
 from .workers import LocalPool, RayPool, start_ray, stop_ray
 
 METHOD = 'ARS V2-t'
+# The default recipe searches an open-loop gait set by the command (66 weights on the base model
+# rather than 210): the runs behind this choice are in docs/learning.md.
+DEFAULT_INPUTS = 'clock,command,clock_command'
 HYPER = ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed', 'inputs')
 
 
@@ -37,23 +40,23 @@ def build_parser():
                     '--resume continues from it.')
     ap.add_argument('--variant', choices=VARIANTS, default='base',
                     help='the course model (base) or the yaw_joints variant (default: base).')
-    ap.add_argument('--iterations', type=int, default=60,
-                    help='iterations in all, a resumed run included (default: 60).')
+    ap.add_argument('--iterations', type=int, default=40,
+                    help='iterations in all, a resumed run included (default: 40).')
     ap.add_argument('--directions', type=int, default=8,
                     help='random directions per iteration, two rollouts each (default: 8).')
     ap.add_argument('--top', type=int, default=4,
                     help='best directions that make the step (default: 4).')
-    ap.add_argument('--step-size', type=float, default=0.02, help='ARS step size (default: 0.02).')
-    ap.add_argument('--noise', type=float, default=0.03,
-                    help='exploration noise on the weights (default: 0.03).')
-    ap.add_argument('--eval-episodes', type=int, default=2,
+    ap.add_argument('--step-size', type=float, default=0.03, help='ARS step size (default: 0.03).')
+    ap.add_argument('--noise', type=float, default=0.05,
+                    help='exploration noise on the weights (default: 0.05).')
+    ap.add_argument('--eval-episodes', type=int, default=1,
                     help='episodes of the current policy per iteration, for the learning curve '
-                         '(default: 2).')
-    ap.add_argument('--inputs', default='all',
+                         '(default: 1: each episode asks for every goal direction).')
+    ap.add_argument('--inputs', default=DEFAULT_INPUTS,
                     help='the observations the policy uses: all, or a comma-separated list of '
                          'their name prefixes (rl/policy_io.py observation_names(), e.g. '
                          'clock,command,clock_command: an open-loop gait set by the command); the '
-                         'weights of the others stay 0 (default: all).')
+                         'weights of the others stay 0 (default: %s).' % DEFAULT_INPUTS)
     ap.add_argument('--episode-seconds', type=float, default=None,
                     help='episode length in s of sim (default: the env config\'s).')
     ap.add_argument('--config', default=None,
