@@ -85,6 +85,35 @@ class PolicySim(unittest.TestCase):
         self.assertTrue(0.0 < row['speed_error'] < 10.0 and row['heading_drift'] < 0.5, row)
         self.assertGreater(abs(row['speed_along']) + abs(row['velocity'][1]), 1e-4, row)
 
+    def test_d_the_committed_policy_walks_where_it_is_told(self):
+        """The committed base-model policy swapped in as a user would (stop and unload the
+        controller, set its policy param, load and start it): forward and backward commands
+        move Gurdy that way."""
+        from controller_manager_msgs.srv import LoadController, SwitchController, UnloadController
+        from my_gurdy_description.resources import resource
+        cm = '/gurdy/controller_manager/'
+        switch = st.service(cm + 'switch_controller', SwitchController)
+        path = str(resource('config', 'policy', 'base.npz'))
+        self.driver.unpause()          # a switch is done by the control loop, which steps
+        try:
+            self.assertTrue(switch([], ['policy_controller'], 2, False, 0.0).ok)
+            unload = st.service(cm + 'unload_controller', UnloadController)
+            self.assertTrue(unload('policy_controller').ok)
+            rospy.set_param(NS + '/policy', path)
+            self.assertTrue(st.service(cm + 'load_controller', LoadController)('policy_controller').ok)
+            self.assertTrue(switch(['policy_controller'], [], 2, False, 0.0).ok)
+        finally:
+            self.driver.pause()
+        policy = LinearPolicy.load(path)
+        runner = policy_ros.RosPolicyRunner(self.driver, policy.env_config['settle_seconds'],
+                                            policy_ros.env_start(policy))
+        for command in ((0.025, 0.0, 0.0), (-0.025, 0.0, 0.0)):
+            row = runner.episode(command, 4.0)
+            rospy.loginfo('policy_sim: committed policy, command %s: %.4f m/s along it',
+                          command, row['speed_along'])
+            self.assertFalse(row['fell'], command)
+            self.assertGreater(row['speed_along'], 0.002, (command, row))
+
     def run_ros(self, pose, joints, seconds):
         """{stamp: base position} of /gurdy/odom over the script from the env's start state."""
         d = self.driver
