@@ -45,7 +45,12 @@ meshes: setup
 ## (LOCOMOTION_ARGS, e.g. --quick), then through ROS in fast mode and at real time, side by side
 ## (BEHAVIOUR_ARGS, e.g. --quick or --modes fast; the real-time half takes ~25 min), then the
 ## browser view's frame rate and latency in headless Chromium (WEB_ARGS, e.g. --gpu), then the gymnasium
-## environment's throughput: one env against the loop, AsyncVectorEnv and Ray workers (RL_ARGS, e.g. --quick)
+## environment's throughput: one env against the loop, AsyncVectorEnv and Ray workers (RL_ARGS, e.g. --quick),
+## then each committed walking policy (config/policy/*.npz) against its goals: in the environment
+## (EVAL_ARGS) and through ROS in fast mode and at real time (EVAL_ROS_ARGS: fewer episodes, the
+## real-time ones at 20 s wall each)
+EVAL_ARGS ?= --episodes 100 --workers 2
+EVAL_ROS_ARGS ?= --episodes 12
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
 	@$(ENV) { test -f build/artifacts/demo.bag || python3 -m my_gurdy_description.tools.demo --no-pictures >/dev/null; } && python3 -m my_gurdy_description.bench.render
@@ -53,6 +58,10 @@ bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.behaviours $(BEHAVIOUR_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.web $(WEB_ARGS)
 	@$(ENV) python3 -m my_gurdy_description.bench.rl $(RL_ARGS)
+	@$(ENV) for policy in config/policy/*.npz; do \
+	  python3 -m my_gurdy_description.rl.evaluate --policy $$policy $(EVAL_ARGS) && \
+	  python3 -m my_gurdy_description.rl.evaluate --policy $$policy --ros fast $(EVAL_ROS_ARGS) && \
+	  python3 -m my_gurdy_description.rl.evaluate --policy $$policy --ros real $(EVAL_ROS_ARGS) || exit 1; done
 
 ## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md
 tuning: setup

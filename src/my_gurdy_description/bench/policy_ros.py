@@ -14,7 +14,7 @@ the same sim times every run); real: real time, cmd_vel sent on the running worl
 domain randomisation through ROS: compare with the environment's --no-randomisation.
 """
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.bench.ros_bench import RosBench, mode_args, say
+from my_gurdy_description.bench.ros_bench import ODOM_PERIOD, RosBench, mode_args, say
 from my_gurdy_description.gait.fall import load_fall_config
 from my_gurdy_description.resources import artifacts_dir
 from my_gurdy_description.rl.metrics import walk_metrics
@@ -46,7 +46,11 @@ class RosPolicyRunner:
         d = self.driver
         d.restart()
         if self.start is not None:
+            if not d.stepped:
+                d.pause()          # the start state set at one sim instant
             self.put(*self.start)
+            if not d.stepped:
+                d.unpause()
         self.state[0] = 'upright'
         msg = self.Twist()
         msg.linear.x, msg.linear.y, msg.angular.z = command
@@ -70,6 +74,9 @@ class RosPolicyRunner:
         # the command from the start, as the environment's reset sets it: the controller's
         # acceleration limits ramp it up while the policy stands its settle time
         d.advance(self.settle, publish, chunk=self.settle)
+        start = d.time
+        d.wait_for(lambda: d.odom.header.stamp.to_sec() >= start - ODOM_PERIOD,
+                   '/gurdy/odom of the episode')
         record()
         d.advance(seconds, publish, record, SEND_EVERY)
         self.pub.publish(self.Twist())
