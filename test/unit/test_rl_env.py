@@ -158,3 +158,61 @@ def test_async_vector_env_matches_single_envs(env):
     for i, seed in enumerate((11, 12)):
         single = [env.reset(seed=seed)[0]] + [env.step(actions[i])[0] for _ in range(5)]
         assert np.array(single).tobytes() == np.array([s[i] for s in seq]).tobytes()
+
+
+def test_make_vec_steps_as_single_envs_through_resets_and_errors():
+    """gymnasium.make_vec gives rl/vector.py's GurdyVectorEnv (an AsyncVectorEnv with a lighter
+    step): the same observations, rewards, flags and infos as the envs stepped alone, across the
+    automatic reset after truncation (next-step and same-step modes), and a worker's error raised
+    here."""
+    from gymnasium.vector import AutoresetMode
+    from my_gurdy_description.rl.vector import GurdyVectorEnv, make_vec
+    brief = dict(episode_seconds=0.1)             # 5 steps
+    env = GurdyWalkEnv(**brief)
+    steps = env.max_steps + 2                     # truncated at max_steps, reset on the next
+    rng = np.random.default_rng(5)
+    actions = rng.uniform(-1, 1, (steps, 2) + env.action_space.shape).astype(np.float32)
+    vec = gym.make_vec('GurdyWalk-v0', num_envs=2, **brief)
+    try:
+        assert isinstance(vec, GurdyVectorEnv) and isinstance(vec, gym.vector.AsyncVectorEnv)
+        obs, _ = vec.reset(seed=[21, 22])
+        got = [(obs.copy(), None, None, None)]
+        for a in actions:
+            obs, reward, terminated, truncated, info = vec.step(a)
+            got.append((obs, reward, terminated | truncated, info['time']))
+            assert info['_time'].all() and info['command'].dtype == object
+        with pytest.raises(GurdyError, match='actions must have shape'):
+            vec.step(actions[0, :1])
+        vec.set_attr('latency', None)             # the workers' env.step fails: raised here
+        with warnings.catch_warnings(), pytest.raises(TypeError):
+            warnings.simplefilter('ignore')       # gymnasium logs the workers' tracebacks
+            vec.step(actions[0])
+    finally:
+        vec.close()
+    for i, seed in enumerate((21, 22)):
+        first, _ = env.reset(seed=seed)
+        alone, done = [(first, None, None, None)], False
+        for a in actions[:, i]:
+            if done:
+                o, info = env.reset()
+                r, done = 0.0, False
+            else:
+                o, r, term, trunc, info = env.step(a)
+                done = term or trunc
+            alone.append((o, r, done, info['time']))
+        assert np.array([g[0][i] for g in got]).tobytes() == np.array([a[0] for a in alone]).tobytes()
+        assert [(g[1][i], g[2][i], g[3][i]) for g in got[1:]] == [a[1:] for a in alone[1:]]
+    assert any(a[2] for a in alone)
+    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, **brief)
+    try:
+        same.reset(seed=23)
+        for a in actions[:env.max_steps, :1]:
+            obs, _, _, truncated, info = same.step(a)
+    finally:
+        same.close()
+    env.reset(seed=23)
+    for a in actions[:env.max_steps, 0]:
+        last = env.step(a)[0]
+    assert truncated[0] and np.array_equal(info['final_obs'][0], last)
+    assert np.array_equal(obs[0], env.reset()[0])
+    env.close()

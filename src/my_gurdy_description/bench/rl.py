@@ -4,7 +4,10 @@
      loop stepping the same world with the same controllers (Harness.step of as many physics
      steps), timed in turns, best of `repeat`; also per CPU s of this thread (which other
      processes' load does not stretch). The goal: the env keeps >= 0.9 of the loop's rate.
-  2. gymnasium.vector.AsyncVectorEnv with 2 envs (2 processes) against the one env of 1.
+  2. vector envs of 2 envs (2 worker processes) against the one env of 1, timed in turns with it:
+     rl/vector.py's make_vec (GurdyVectorEnv, the one the README recommends: the goal) and
+     gymnasium's own AsyncVectorEnv; with each, the CPU time per env step of its workers (against
+     the one env's) and of this process (which merges their results between steps).
   3. the trainer's rollouts (rl/workers.py) on 1, 2 and 4 Ray workers against the same rollouts
      in this process (LocalPool): env steps per wall s, the scaling table. The goal on a 2-core
      machine: 2 workers (and 2 vector envs) >= 1.8 x one process.
@@ -37,9 +40,13 @@ def _best(fns, repeat):
 
 
 def single(steps, repeat):
-    """{'env', 'loop': env steps per wall s; *_cpu: per CPU s}."""
+    """One env in this process against the loop alone, and the vector envs of `vector_runs`,
+    timed in turns: {'env', 'loop': env steps per wall s; *_cpu: per CPU s of this thread;
+    name: (env steps per wall s, CPU s of its workers per env step, of this process per
+    vector step)}."""
     from ..rl.workers import make_env
     env = make_env('base', _long_config())
+    vecs = {}
     try:
         env.reset(seed=0)
         zero = np.zeros(env.action_space.shape, np.float32)
@@ -51,11 +58,20 @@ def single(steps, repeat):
 
         def run_loop():
             env.harness.step(steps * n)
-        wall, cpu = _best([run_env, run_loop], repeat)
+        runs = [run_env, run_loop]
+        for name, make in VECTORS:
+            vecs[name] = _VectorRun(make(), steps)
+            runs.append(vecs[name].run)
+        wall, cpu = _best(runs, repeat)
     finally:
         env.close()
-    return {'env': steps / wall[0], 'loop': steps / wall[1], 'env_cpu': steps / cpu[0],
-            'loop_cpu': steps / cpu[1]}
+        for v in vecs.values():
+            v.close()
+    out = {'env': steps / wall[0], 'loop': steps / wall[1], 'env_cpu': steps / cpu[0],
+           'loop_cpu': steps / cpu[1]}
+    for k, (name, v) in enumerate(vecs.items()):
+        out[name] = (v.vec.num_envs * steps / wall[2 + k], v.worker_cpu(), cpu[2 + k] / steps)
+    return out
 
 
 def _long_config():
@@ -63,31 +79,51 @@ def _long_config():
     return load_env_config(episode_seconds=3600.0, randomisation={'enabled': False})
 
 
-def vector(steps, repeat, n=2):
-    """(env steps per wall s, per CPU s of its env processes) of AsyncVectorEnv with n envs (all
-    envs' steps), best of `repeat`."""
+def _make_vec(n=2):
+    """The vector env the README recommends (rl/vector.py)."""
+    from ..rl.vector import make_vec
+    return make_vec(n, config=_long_config())
+
+
+def _gym_async(n=2):
+    """gymnasium's own AsyncVectorEnv of the same envs, for comparison."""
     import gymnasium as gym
     import my_gurdy_description.rl  # noqa: F401
     config = _long_config()
-    vec = gym.vector.AsyncVectorEnv([lambda: gym.make('GurdyWalk-v0', config=config)] * n)
-    try:
-        vec.reset(seed=0)
-        zero = np.zeros((n,) + vec.single_action_space.shape, np.float32)
-        for _ in range(5):
-            vec.step(zero)
+    return gym.vector.AsyncVectorEnv([lambda: gym.make('GurdyWalk-v0', config=config)] * n)
 
+
+VECTORS = (('make_vec', _make_vec), ('AsyncVectorEnv', _gym_async))
+
+
+class _VectorRun:
+    """`steps` steps of a vector env of 2 (all its envs' steps count), and the CPU time of its
+    worker processes in each run."""
+
+    def __init__(self, vec, steps):
         import psutil
-        procs = [psutil.Process(proc.pid) for proc in vec.processes]
-        cpu = []
+        self.vec, self.steps, self.cpu = vec, steps, []
+        vec.reset(seed=0)
+        self.zero = np.zeros((vec.num_envs,) + vec.single_action_space.shape, np.float32)
+        for _ in range(5):
+            vec.step(self.zero)
+        self.procs = [psutil.Process(proc.pid) for proc in vec.processes]
 
-        def run():
-            c0 = sum(sum(p.cpu_times()[:2]) for p in procs)
-            for _ in range(steps):
-                vec.step(zero)
-            cpu.append(sum(sum(p.cpu_times()[:2]) for p in procs) - c0)
-        return n * steps / _best([run], repeat)[0][0], n * steps / min(cpu)
-    finally:
-        vec.close()
+    def _worker_seconds(self):
+        return sum(sum(p.cpu_times()[:2]) for p in self.procs)
+
+    def run(self):
+        c0 = self._worker_seconds()
+        for _ in range(self.steps):
+            self.vec.step(self.zero)
+        self.cpu.append(self._worker_seconds() - c0)
+
+    def worker_cpu(self):
+        """CPU s of its workers per env step, the least of the runs."""
+        return min(self.cpu) / (self.vec.num_envs * self.steps)
+
+    def close(self):
+        self.vec.close()
 
 
 def rollouts(worker_counts, jobs, seconds, repeat):
@@ -159,12 +195,17 @@ def main(argv=None):
     print('  env / loop    %.3f wall, %.3f CPU  (goal >= %.1f) %s'
           % (ratio, ratio_cpu, GOALS['env_vs_loop'], 'ok' if ratio >= GOALS['env_vs_loop']
              else 'MISSED'))
-    vec, vec_cpu = vector(steps // 2 if args.quick else steps, args.repeat)
-    vx = vec / s['env']
-    print('  AsyncVectorEnv x2 %5.0f env steps/s = %.2f x one env  (goal >= %.1f) %s'
-          % (vec, vx, GOALS['parallel_x'], 'ok' if vx >= GOALS['parallel_x'] else 'MISSED'))
-    print('                    %5.0f env steps per CPU s of its processes = %.2f x one env\'s'
-          % (vec_cpu, vec_cpu / s['env_cpu']))
+    one_cpu = 1e3 / s['env_cpu']
+    print('  vector envs of 2, timed in turns with the one env (CPU per env step: one env %.3f ms):'
+          % one_cpu)
+    for name, _ in VECTORS:
+        wall, workers, parent = s[name]
+        x = wall / s['env']
+        goal = (' (goal >= %.1f) %s' % (GOALS['parallel_x'], 'ok' if x >= GOALS['parallel_x']
+                                       else 'MISSED')) if name == 'make_vec' else ''
+        print('    %-15s %5.0f env steps/s = %.2f x one env%s' % (name, wall, x, goal))
+        print('    %15s CPU: workers %.3f ms per env step (%.2f x one env), this process %.3f ms'
+              ' per vector step' % ('', 1e3 * workers, 1e3 * workers / one_cpu, 1e3 * parent))
     jobs, seconds = (4, 1.0) if args.quick else (8, 4.0)
     table = rollouts(args.workers, jobs, seconds, 1 if args.quick else 2)
     print('  rollouts (%d episodes of %g s, the trainer\'s pools):' % (jobs, seconds))
