@@ -21,6 +21,7 @@ import os
 import sys
 import time
 
+import gymnasium as gym
 import numpy as np
 
 GOALS = {'env_vs_loop': 0.9, 'parallel_x': 1.8}
@@ -68,7 +69,8 @@ def single(steps, repeat):
         for v in vecs.values():
             v.close()
     out = {'env': steps / wall[0], 'loop': steps / wall[1], 'env_cpu': steps / cpu[0],
-           'loop_cpu': steps / cpu[1]}
+           'loop_cpu': steps / cpu[1],
+           'shape': (env.observation_space.shape[0], env.action_space.shape[0])}
     for k, (name, v) in enumerate(vecs.items()):
         out[name] = (v.vec.num_envs * steps / wall[2 + k], v.worker_cpu(), cpu[2 + k] / steps)
     return out
@@ -87,7 +89,6 @@ def _make_vec(n=2):
 
 def _gym_async(n=2):
     """gymnasium's own AsyncVectorEnv of the same envs, for comparison."""
-    import gymnasium as gym
     import my_gurdy_description.rl  # noqa: F401
     config = _long_config()
     return gym.vector.AsyncVectorEnv([lambda: gym.make('GurdyWalk-v0', config=config)] * n)
@@ -96,21 +97,70 @@ def _gym_async(n=2):
 VECTORS = (('make_vec', _make_vec), ('AsyncVectorEnv', _gym_async))
 
 
+class NoWorkEnv(gym.Env):
+    """GurdyWalk-v0's spaces and step info without the simulation: a vector env of these times
+    its own round trip per step."""
+    metadata = {}
+
+    def __init__(self, obs_size, act_size):
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (obs_size,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (act_size,), np.float32)
+        self.obs = np.zeros(obs_size, np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        return self.obs.copy(), {}
+
+    def step(self, action):
+        return self.obs.copy(), 0.0, False, False, {
+            'fall_state': 'standing', 'velocity': (0.0, 0.0, 0.0), 'command': [0.0, 0.0, 0.0],
+            'time': 0.0}
+
+
+def round_trips(shape, steps):
+    """{name: (wall s, CPU s of this process per vector step, CPU s of its workers per env step)}
+    of both vector envs of 2 over envs that do no work."""
+    import functools
+    from ..rl.vector import GurdyVectorEnv
+    out = {}
+    for name, cls in (('make_vec', GurdyVectorEnv), ('AsyncVectorEnv', gym.vector.AsyncVectorEnv)):
+        vec = cls([functools.partial(NoWorkEnv, *shape)] * 2)
+        try:
+            run = _VectorRun(vec, steps)
+            wall, cpu = _best([run.run], 3)
+        finally:
+            vec.close()
+        out[name] = (wall[0] / steps, cpu[0] / steps, run.worker_cpu())
+    return out
+
+
+def cpu_seconds(pid):
+    """CPU time of every thread of process `pid` so far, in ns resolution (the kernel's
+    scheduler statistics, /proc/PID/task/TID/schedstat: its first field)."""
+    total = 0
+    for tid in os.listdir('/proc/%d/task' % pid):
+        try:
+            with open('/proc/%d/task/%s/schedstat' % (pid, tid)) as f:
+                total += int(f.read().split()[0])
+        except OSError:                     # a thread that ended meanwhile
+            pass
+    return total * 1e-9
+
+
 class _VectorRun:
-    """`steps` steps of a vector env of 2 (all its envs' steps count), and the CPU time of its
-    worker processes in each run."""
+    """`steps` steps of a vector env (all its envs' steps count), and the CPU time of its worker
+    processes in each run."""
 
     def __init__(self, vec, steps):
-        import psutil
         self.vec, self.steps, self.cpu = vec, steps, []
         vec.reset(seed=0)
         self.zero = np.zeros((vec.num_envs,) + vec.single_action_space.shape, np.float32)
         for _ in range(5):
             vec.step(self.zero)
-        self.procs = [psutil.Process(proc.pid) for proc in vec.processes]
+        self.pids = [proc.pid for proc in vec.processes]
 
     def _worker_seconds(self):
-        return sum(sum(p.cpu_times()[:2]) for p in self.procs)
+        return sum(cpu_seconds(pid) for pid in self.pids)
 
     def run(self):
         c0 = self._worker_seconds()
@@ -206,6 +256,12 @@ def main(argv=None):
         print('    %-15s %5.0f env steps/s = %.2f x one env%s' % (name, wall, x, goal))
         print('    %15s CPU: workers %.3f ms per env step (%.2f x one env), this process %.3f ms'
               ' per vector step' % ('', 1e3 * workers, 1e3 * workers / one_cpu, 1e3 * parent))
+    trips = round_trips(s['shape'], 4 * steps)
+    print('    the round trip alone (envs that do no work), CPU per vector step here and per env step'
+          ' in the workers:')
+    for name, (wall, cpu, workers) in trips.items():
+        print('    %-15s %4.0f us here, %4.0f us in the workers (%4.0f us wall)'
+              % (name, 1e6 * cpu, 1e6 * workers, 1e6 * wall))
     jobs, seconds = (4, 1.0) if args.quick else (8, 4.0)
     table = rollouts(args.workers, jobs, seconds, 1 if args.quick else 2)
     print('  rollouts (%d episodes of %g s, the trainer\'s pools):' % (jobs, seconds))
