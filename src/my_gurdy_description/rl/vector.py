@@ -15,10 +15,9 @@ ForkingPickler, which builds a new pickler and copies its dispatch table for eve
 also iterates over the action space, merges the infos (with a spare array per key and env) and
 copies the observations. Each worker unpickles the action, pickles its reply the same way and
 writes its observation with gymnasium.vector.utils.write_to_shared_memory, which makes a new
-numpy view of the ctypes buffer every time. With 2 envs on 2 cores, that put the workers'
-CPU per env step at 1.2-1.5x a lone env's and kept the pair near 1x one env. Ray's rollouts do
-not pay it: they make one round trip per episode. `python3 -m my_gurdy_description.bench.rl`
-times both vector envs against a lone env in one run and prints their CPU per step.
+numpy view of the ctypes buffer every time. Ray's rollouts do not pay this: they make one round
+trip per episode. `python3 -m my_gurdy_description.bench.rl` times both vector envs against a
+lone env in one run, and the round trip alone with envs that do no work (docs/learning.md).
 
 Here a step sends raw bytes: a marker byte and the action's bytes to each worker, and the marker
 and a plain pickle of (reward, terminated, truncated, info) back. The worker writes its
