@@ -108,7 +108,7 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
     io = env.io
     assert np.array_equal(io.targets(np.zeros(io.n)), io.stand)
     assert np.all(io.targets(np.full(io.n, 5.0)) <= io.upper)
-    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 11
+    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 17
     obs, _ = env.reset(seed=1)
     assert obs[2 * io.n + 2] == pytest.approx(-1.0, abs=1e-3)     # gravity down, standing
     rng = np.random.default_rng(3)
@@ -120,7 +120,9 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
         gravity = sim_math.rotate(sim_math.quaternion_conjugate(unit), (0.0, 0.0, -1.0))
         assert obs[2 * io.n:2 * io.n + 3] == pytest.approx(gravity, abs=1e-6)
         assert list(obs[2 * io.n + 3:2 * io.n + 6]) == [1.0, 2.0, 3.0]
-        assert obs[-5:] == pytest.approx(io.clock(0.25) + (0.01, 0.02, 0.3))
+        scaled = np.array((0.01, 0.02, 0.3)) / io.command_scale
+        assert obs[-11:-6] == pytest.approx(io.clock(0.25) + tuple(scaled))
+        assert obs[-6:] == pytest.approx(np.outer(scaled, io.clock(0.25)).ravel())
 
 
 def test_policy_file_round_trip(tmp_path, env):
@@ -216,3 +218,29 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors():
     assert truncated[0] and np.array_equal(info['final_obs'][0], last)
     assert np.array_equal(obs[0], env.reset()[0])
     env.close()
+
+
+def test_commands_go_through_the_directions_and_the_reward_follows_them():
+    e = GurdyWalkEnv(episode_seconds=0.4, command_seconds=0.1, randomisation={'enabled': False})
+    try:
+        _, info = e.reset(seed=4)
+        directions = e.config['command']['base']['directions']
+        seen = [info['command']]
+        for _ in range(e.max_steps):
+            _, reward, _, truncated, info = e.step(np.zeros(e.io.n, np.float32))
+            seen.append(info['command'])
+            # standing: (1 - |0 - cmd| / |cmd|) = 0, no heading drift, less the level stand's tilt
+            assert abs(reward) < 0.02
+        changes = [i for i in range(1, len(seen)) if seen[i] != seen[i - 1]]
+        assert changes == [5, 10, 15, 20][:len(changes)] and len(changes) >= 3
+        k = directions.index([np.sign(v) for v in seen[0]])
+        for j, i in enumerate([0] + changes):
+            speed = np.hypot(*seen[i][:2])
+            assert 0.02 <= speed <= 0.03
+            assert list(np.array(seen[i]) / speed) == directions[(k + j) % len(directions)]
+        held, _ = e.reset(seed=4, options={'command': (0.0, 0.02, 0.0)})
+        for _ in range(e.max_steps):
+            *_, info = e.step(np.zeros(e.io.n, np.float32))
+            assert info['command'] == [0.0, 0.02, 0.0]
+    finally:
+        e.close()

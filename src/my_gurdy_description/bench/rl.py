@@ -52,6 +52,7 @@ def single(steps, repeat):
         env.reset(seed=0)
         zero = np.zeros(env.action_space.shape, np.float32)
         n = env.substeps
+        sample = (env.observation_space.shape[0], env.action_space.shape[0], env.step(zero)[4])
 
         def run_env():
             for _ in range(steps):
@@ -70,7 +71,7 @@ def single(steps, repeat):
             v.close()
     out = {'env': steps / wall[0], 'loop': steps / wall[1], 'env_cpu': steps / cpu[0],
            'loop_cpu': steps / cpu[1],
-           'shape': (env.observation_space.shape[0], env.action_space.shape[0])}
+           'sample': sample}
     for k, (name, v) in enumerate(vecs.items()):
         out[name] = (v.vec.num_envs * steps / wall[2 + k], v.worker_cpu(), cpu[2 + k] / steps)
     return out
@@ -98,33 +99,33 @@ VECTORS = (('make_vec', _make_vec), ('AsyncVectorEnv', _gym_async))
 
 
 class NoWorkEnv(gym.Env):
-    """GurdyWalk-v0's spaces and step info without the simulation: a vector env of these times
-    its own round trip per step."""
+    """GurdyWalk-v0's spaces and a step info of it (`info`) without the simulation: a vector env
+    of these times its own round trip per step."""
     metadata = {}
 
-    def __init__(self, obs_size, act_size):
+    def __init__(self, obs_size, act_size, info):
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, (obs_size,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (act_size,), np.float32)
         self.obs = np.zeros(obs_size, np.float32)
+        self.info = info
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         return self.obs.copy(), {}
 
     def step(self, action):
-        return self.obs.copy(), 0.0, False, False, {
-            'fall_state': 'standing', 'velocity': (0.0, 0.0, 0.0), 'command': [0.0, 0.0, 0.0],
-            'time': 0.0}
+        return self.obs.copy(), 0.0, False, False, dict(self.info)
 
 
-def round_trips(shape, steps):
+def round_trips(sample, steps):
     """{name: (wall s, CPU s of this process per vector step, CPU s of its workers per env step)}
-    of both vector envs of 2 over envs that do no work."""
+    of both vector envs of 2 over envs that do no work; sample: (observation size, action size,
+    a step's info) of GurdyWalk-v0."""
     import functools
     from ..rl.vector import GurdyVectorEnv
     out = {}
     for name, cls in (('make_vec', GurdyVectorEnv), ('AsyncVectorEnv', gym.vector.AsyncVectorEnv)):
-        vec = cls([functools.partial(NoWorkEnv, *shape)] * 2)
+        vec = cls([functools.partial(NoWorkEnv, *sample)] * 2)
         try:
             run = _VectorRun(vec, steps)
             wall, cpu = _best([run.run], 3)
@@ -256,7 +257,7 @@ def main(argv=None):
         print('    %-15s %5.0f env steps/s = %.2f x one env%s' % (name, wall, x, goal))
         print('    %15s CPU: workers %.3f ms per env step (%.2f x one env), this process %.3f ms'
               ' per vector step' % ('', 1e3 * workers, 1e3 * workers / one_cpu, 1e3 * parent))
-    trips = round_trips(s['shape'], 4 * steps)
+    trips = round_trips(s['sample'], 4 * steps)
     print('    the round trip alone (envs that do no work), CPU per vector step here and per env step'
           ' in the workers:')
     for name, (wall, cpu, workers) in trips.items():

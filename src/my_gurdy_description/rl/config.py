@@ -13,9 +13,11 @@ from ..resources import resource
 
 WALK_YAML = resource('config', 'rl', 'walk.yaml')
 VARIANTS = ('base', 'yaw_joints')
+AXES = ('vx', 'vy', 'wz')
 RANDOMISED = ('friction', 'mass', 'motor_strength', 'latency')
-REWARD_TERMS = ('tracking', 'velocity_scale', 'yaw_tracking', 'yaw_rate_scale', 'action_rate',
-                'tilt', 'fall')
+REWARD_TERMS = ('tracking', 'velocity_scale', 'velocity_window', 'yaw_tracking', 'yaw_rate_scale',
+                'heading', 'action_rate', 'tilt', 'fall')
+OPTIONAL_REWARD = {'velocity_window': 0.0, 'heading': 0.0}   # absent: the velocity of one step, no term
 
 
 def _number(value, where, positive=False):
@@ -39,6 +41,36 @@ def _range(value, where, signed=False):
     return [float(lo), float(hi)]
 
 
+def _directions(spec, where):
+    """{directions: [[vx, vy, wz], ...], speed: [low, high]}: a command is one direction, drawn
+    uniformly, times a speed drawn uniformly (the planar part a unit vector, or wz alone)."""
+    directions = spec.get('directions')
+    if not isinstance(directions, list) or not directions:
+        raise GurdyError('%s.directions: expected a list of [vx, vy, wz]' % where)
+    out = []
+    for d in directions:
+        if not isinstance(d, (list, tuple)) or len(d) != 3:
+            raise GurdyError('%s.directions: expected [vx, vy, wz], got %r' % (where, d))
+        out.append([_number(abs(v), '%s.directions' % where) * (1 if v >= 0 else -1) for v in d])
+        if not any(out[-1]):
+            raise GurdyError('%s.directions: a direction is all zero' % where)
+    return {'directions': out, 'speed': _range(spec.get('speed'), '%s.speed' % where)}
+
+
+def command_bounds(config, variant):
+    """{'vx': (low, high), 'vy': ..., 'wz': ...}: the commands the env draws for `variant` in a
+    checked config, per axis (either form of the command section), 0 always included."""
+    spec = config['command'][variant]
+    if 'directions' not in spec:
+        return {axis: (min(0.0, spec[axis][0]), max(0.0, spec[axis][1])) for axis in AXES}
+    lo, hi = spec['speed']
+    values = [[0.0] for _ in AXES]
+    for d in spec['directions']:
+        for k, v in enumerate(d):
+            values[k] += [v * lo, v * hi]
+    return {axis: (min(v), max(v)) for axis, v in zip(AXES, values)}
+
+
 def check_env_config(data, source='<dict>'):
     """The checked, normalised copy of a configuration mapping."""
     if not isinstance(data, dict):
@@ -46,7 +78,7 @@ def check_env_config(data, source='<dict>'):
     out = copy.deepcopy(data)
     for key in ('policy_rate', 'episode_seconds', 'action_scale'):
         out[key] = _number(data.get(key), '%s: %s' % (source, key), positive=True)
-    for key in ('settle_seconds', 'gait_clock_hz'):
+    for key in ('settle_seconds', 'gait_clock_hz', 'command_seconds'):
         out[key] = _number(data.get(key, 0.0), '%s: %s' % (source, key))
     out['imu_noise_seed'] = int(data.get('imu_noise_seed', 0))
     command = data.get('command')
@@ -54,14 +86,27 @@ def check_env_config(data, source='<dict>'):
         raise GurdyError('%s: command: expected a mapping of variants' % source)
     for variant in VARIANTS:
         ranges = command.get(variant)
+        where = '%s: command.%s' % (source, variant)
+        if isinstance(ranges, dict) and 'directions' in ranges:
+            out['command'][variant] = _directions(ranges, where)
+            continue
         if not isinstance(ranges, dict):
-            raise GurdyError('%s: command.%s: expected {vx, vy, wz} ranges' % (source, variant))
-        out['command'][variant] = {axis: _range(ranges.get(axis), '%s: command.%s.%s'
-                                                % (source, variant, axis), signed=True)
-                                   for axis in ('vx', 'vy', 'wz')}
+            raise GurdyError('%s: expected {vx, vy, wz} ranges or {directions, speed}' % where)
+        out['command'][variant] = {axis: _range(ranges.get(axis), '%s.%s' % (where, axis),
+                                                signed=True)
+                                   for axis in AXES}
     reward = data.get('reward') or {}
-    out['reward'] = {k: _number(reward.get(k), '%s: reward.%s' % (source, k),
+    out['reward'] = {k: _number(reward.get(k, OPTIONAL_REWARD.get(k)), '%s: reward.%s' % (source, k),
                                 positive=k.endswith('_scale')) for k in REWARD_TERMS}
+    observation = data.get('observation') or {}
+    scale = observation.get('command_scale', [1.0, 1.0, 1.0])
+    if not isinstance(scale, (list, tuple)) or len(scale) != 3:
+        raise GurdyError('%s: observation.command_scale: expected [vx, vy, wz], got %r'
+                         % (source, scale))
+    out['observation'] = {
+        'command_scale': [_number(v, '%s: observation.command_scale' % source, positive=True)
+                          for v in scale],
+        'clock_command': bool(observation.get('clock_command', False))}
     rand = data.get('randomisation') or {}
     out['randomisation'] = {'enabled': bool(rand.get('enabled', False))}
     for key in RANDOMISED:
