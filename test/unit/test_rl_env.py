@@ -162,19 +162,17 @@ def test_async_vector_env_matches_single_envs(env):
         assert np.array(single).tobytes() == np.array([s[i] for s in seq]).tobytes()
 
 
-def test_make_vec_steps_as_single_envs_through_resets_and_errors():
+def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     """gymnasium.make_vec gives rl/vector.py's GurdyVectorEnv (an AsyncVectorEnv with a lighter
     step): the same observations, rewards, flags and infos as the envs stepped alone, across the
     automatic reset after truncation (next-step and same-step modes), and a worker's error raised
     here."""
     from gymnasium.vector import AutoresetMode
     from my_gurdy_description.rl.vector import GurdyVectorEnv, make_vec
-    brief = dict(episode_seconds=0.1)             # 5 steps
-    env = GurdyWalkEnv(**brief)
     steps = env.max_steps + 2                     # truncated at max_steps, reset on the next
     rng = np.random.default_rng(5)
     actions = rng.uniform(-1, 1, (steps, 2) + env.action_space.shape).astype(np.float32)
-    vec = gym.make_vec('GurdyWalk-v0', num_envs=2, **brief)
+    vec = gym.make_vec('GurdyWalk-v0', num_envs=2, **SHORT)
     try:
         assert isinstance(vec, GurdyVectorEnv) and isinstance(vec, gym.vector.AsyncVectorEnv)
         obs, _ = vec.reset(seed=[21, 22])
@@ -205,7 +203,7 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors():
         assert np.array([g[0][i] for g in got]).tobytes() == np.array([a[0] for a in alone]).tobytes()
         assert [(g[1][i], g[2][i], g[3][i]) for g in got[1:]] == [a[1:] for a in alone[1:]]
     assert any(a[2] for a in alone)
-    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, **brief)
+    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, **SHORT)
     try:
         same.reset(seed=23)
         for a in actions[:env.max_steps, :1]:
@@ -217,7 +215,6 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors():
         last = env.step(a)[0]
     assert truncated[0] and np.array_equal(info['final_obs'][0], last)
     assert np.array_equal(obs[0], env.reset()[0])
-    env.close()
 
 
 def test_commands_go_through_the_directions_and_the_reward_follows_them():
