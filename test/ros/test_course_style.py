@@ -157,6 +157,7 @@ class CourseStyle(unittest.TestCase):
                 st.wait_sim(1.0)
             os.killpg(record.pid, signal.SIGINT)
             record.wait(60)
+            st.gazebo('pause_physics')()        # the pictures are drawn from the bag alone
             demo = subprocess.run([sys.executable, '-m', 'my_gurdy_description.tools.demo',
                                    '--from-bag', bag, '--out', out, '--fps', '5', '--size',
                                    '160x120'], capture_output=True, text=True, timeout=240)
@@ -170,6 +171,7 @@ class CourseStyle(unittest.TestCase):
             for joint in st.JOINTS:
                 pubs[joint].publish(0.0)
         finally:
+            st.gazebo('unpause_physics')()
             shutil.rmtree(out, ignore_errors=True)
 
 
