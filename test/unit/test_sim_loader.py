@@ -6,7 +6,7 @@ from lxml import etree
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.params import sim_params
-from my_gurdy_description.sim.urdf_loader import check_total_mass, parse_urdf, written
+from my_gurdy_description.sim.urdf_loader import check_total_mass, prepare_for_pybullet, written
 
 from repo_paths import COURSE_FIXTURE, FIXTURES, ROOT
 
@@ -18,31 +18,31 @@ def read(name):
 
 @pytest.fixture(scope='module')
 def course():
-    return parse_urdf(read('gurdy_course.urdf'))
+    return prepare_for_pybullet(read('gurdy_course.urdf'))
 
 
 def test_unparsable_text():
     with pytest.raises(GurdyError, match=r'^unparsable URDF: '):
-        parse_urdf('<robot name="x"><link name="a"></robot>')
+        prepare_for_pybullet('<robot name="x"><link name="a"></robot>')
 
 
 def test_not_a_robot():
     with pytest.raises(GurdyError, match=r'^unparsable URDF: root element is <sdf>'):
-        parse_urdf('<sdf version="1.6"/>')
+        prepare_for_pybullet('<sdf version="1.6"/>')
 
 
 def test_joint_to_unknown_link():
     xml = ('<robot name="x"><link name="a"/><joint name="j" type="fixed"><parent link="a"/>'
            '<child link="b"/></joint></robot>')
     with pytest.raises(GurdyError, match='^unparsable URDF: joint j refers to unknown link b$'):
-        parse_urdf(xml)
+        prepare_for_pybullet(xml)
 
 
 def test_unknown_package_is_a_clear_error():
     xml = read('gurdy_course.urdf').replace('package://my_gurdy_description/',
                                             'package://no_such_package_xyz/', 1)
     with pytest.raises(GurdyError) as err:
-        parse_urdf(xml)
+        prepare_for_pybullet(xml)
     assert str(err.value) == ("package 'no_such_package_xyz' not found "
                               "(package://no_such_package_xyz/models/gurdy/meshes/"
                               "gurdy_head_v2.dae)")
@@ -53,7 +53,7 @@ def test_a_missing_mesh_is_named_with_its_link():
     root = rospkg.RosPack().get_path('my_gurdy_description')
     xml = read('gurdy_course.urdf').replace('gurdy_lowerleg_v2.dae', 'no_such_leg.dae', 1)
     with pytest.raises(GurdyError) as err:
-        parse_urdf(xml)
+        prepare_for_pybullet(xml)
     assert str(err.value) == (
         "link 'lowerlegM1_link' <visual>: mesh file not found: package://my_gurdy_description/"
         "models/gurdy/meshes/no_such_leg.dae (%s/models/gurdy/meshes/no_such_leg.dae)" % root)
@@ -61,7 +61,7 @@ def test_a_missing_mesh_is_named_with_its_link():
            '</geometry></collision></link></robot>')
     with pytest.raises(GurdyError, match=r"^link 'a' <collision>: mesh file not found: "
                                          r"/no/such.stl$"):
-        parse_urdf(xml)
+        prepare_for_pybullet(xml)
 
 
 def test_package_uris_resolved_with_rospack(course):
@@ -110,7 +110,7 @@ def test_joint_table(course):
 
 
 def test_joint_table_interfaces_and_passive_joints():
-    parsed = parse_urdf(read('sim_joints.urdf'))
+    parsed = prepare_for_pybullet(read('sim_joints.urdf'))
     table = {j.name: j for j in parsed.joints}
     assert {n: j.interface for n, j in table.items()} == {
         'j_effort': 'effort', 'j_continuous': 'effort', 'j_position': 'position',
@@ -127,7 +127,7 @@ def test_transmission_warnings():
         'hardware_interface/VelocityJointInterface', 'VelocityJointInterface').replace(
         '<hardwareInterface>hardware_interface/PositionJointInterface</hardwareInterface>',
         '<hardwareInterface>hardware_interface/MagicInterface</hardwareInterface>')
-    parsed = parse_urdf(xml)
+    parsed = prepare_for_pybullet(xml)
     table = {j.name: j.interface for j in parsed.joints}
     assert table['j_velocity'] == 'velocity' and table['j_position'] is None
     assert ("transmission 't_velocity': bare 'VelocityJointInterface' is deprecated "
@@ -149,7 +149,7 @@ def test_fixture_matches_course_values():
     gen = os.path.join(ROOT, 'urdf', 'gurdy.urdf')
     if not os.path.exists(gen):
         pytest.skip('urdf/gurdy.urdf not generated yet')
-    a, b = parse_urdf(read('gurdy_course.urdf')), parse_urdf(open(gen).read())
+    a, b = prepare_for_pybullet(read('gurdy_course.urdf')), prepare_for_pybullet(open(gen).read())
     assert [vars(j) for j in a.joints] == [vars(j) for j in b.joints]
     assert a.urdf_mass == pytest.approx(b.urdf_mass)
     assert a.gazebo.links['footM1_link'] == b.gazebo.links['footM1_link']

@@ -5,7 +5,7 @@ import os
 
 import pytest
 
-from my_gurdy_description.sim.urdf_loader import parse_urdf
+from my_gurdy_description.sim.urdf_loader import prepare_for_pybullet
 from my_gurdy_description.web import messages
 from my_gurdy_description.web.site import Site
 
@@ -20,7 +20,7 @@ def site():
 
 def test_visual_urdf_of_gurdy_as_the_simulator_holds_it():
     with open(URDF) as f:
-        parsed = parse_urdf(f.read(), model_name='gurdy')     # meshes resolved to paths
+        parsed = prepare_for_pybullet(f.read(), model_name='gurdy')     # meshes resolved to paths
     text, hidden = messages.visual_urdf(parsed.xml, site().mesh_url)
     assert hidden == []
     meshes = [line for line in text.splitlines() if '<mesh' in line]

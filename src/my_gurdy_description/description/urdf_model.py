@@ -2,7 +2,8 @@
 
 `load_urdf(path)` / `parse_urdf(text)` return a frozen `Model` (the records are in
 description/urdf_records.py); any malformed input raises `GurdyError` with a one-line message.
-Used by the tests, the simulator's loader and the joint mover. Only what URDF (and Gazebo's
+Used by the tests, the simulator's loader and the joint mover; description/urdf_edit.py
+rewrites a URDF's XML (the web view's visual part, added joint dynamics) from parse_xml. Only what URDF (and Gazebo's
 extensions) say is read; nothing is defaulted that the file does not give, except URDF's own
 defaults (origin 0, axis 1 0 0).
 """
@@ -88,8 +89,8 @@ def _link(elem):
         material = v.find('material')
         visuals.append(Visual(_pose(v, where + ' visual'), _geometry(v, where + ' visual'),
                               None if material is None else material.get('name')))
-    collisions = tuple(Collision(_pose(c, where + ' collision'), _geometry(c, where + ' collision'))
-                       for c in elem.findall('collision'))
+    collisions = tuple(Collision(_pose(c, where + ' collision'), _geometry(c, where + ' collision'),
+                                 c.get('name')) for c in elem.findall('collision'))
     return Link(name, tuple(visuals), collisions, _inertial(elem, where))
 
 
@@ -225,15 +226,26 @@ def parse_urdf(text, source='<string>'):
     return parse_urdf_tree(text, source)[0]
 
 
-def parse_urdf_tree(text, source='<string>'):
-    """(Model, the parsed <robot> element): for a caller that rewrites the XML it read (the
-    simulator's loader), so that one reading gives both."""
+def parse_xml(text, source='<string>'):
+    """The root element of URDF XML text (str or bytes), nested at most MAX_DEPTH deep;
+    GurdyError (prefixed with `source`) when the text is not well-formed. The one place the
+    package parses URDF text: description/urdf_edit.py rewrites what this returns."""
     try:
         root = ET.fromstring(text)
     except ET.ParseError as exc:
         raise GurdyError('%s: not well-formed XML: %s' % (source, exc)) from None
     try:
         _check_depth(root)
+    except GurdyError as exc:
+        raise GurdyError('%s: %s' % (source, exc)) from None
+    return root
+
+
+def parse_urdf_tree(text, source='<string>'):
+    """(Model, the parsed <robot> element): for a caller that rewrites the XML it read (the
+    simulator's loader), so that one reading gives both."""
+    root = parse_xml(text, source)
+    try:
         if root.tag != 'robot':
             raise GurdyError('root element is <%s>, not <robot>' % root.tag)
         links = _unique((_link(e) for e in root.findall('link')), 'link')

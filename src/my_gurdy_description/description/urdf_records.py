@@ -42,6 +42,7 @@ class Visual:
 class Collision:
     origin: Pose
     geometry: Geometry
+    name: Optional[str] = None      # the <collision name>, if given
 
 
 @dataclass(frozen=True)

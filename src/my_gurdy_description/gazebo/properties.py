@@ -12,10 +12,10 @@ import math
 
 import pybullet as p
 from gazebo_msgs import srv as gsrv
-from lxml import etree
 
 from ..sim import ground
 from ..sim.ground import GroundPlane
+from ..sim.params import sim_params
 from ..errors import GurdyError
 from . import bounds
 from . import conversions as conv
@@ -32,25 +32,25 @@ def _zero_inertial():
 
 
 def link_table(model):
-    """{link: (collision names, inertial dict)} of a model as it was loaded."""
+    """{link: (collision names, inertial dict)} of a model as it was loaded: the URDF's records
+    (description/urdf_model.py), a link the loader gave the tiny mass with that mass."""
     if isinstance(model, GroundPlane):
         return {ground.LINK: ([ground.COLLISION], _zero_inertial())}
-    root = etree.fromstring(model.parsed.xml.encode())
+    tiny = sim_params()['massless_link']
     out = {}
-    for link in root.findall('link'):
-        name = link.get('name')
-        collisions = [c.get('name') or ('%s_collision' % name + ('_%d' % k if k else ''))
-                      for k, c in enumerate(link.findall('collision'))]
+    for link in model.parsed.model.links.values():
+        name = link.name
+        collisions = [c.name or ('%s_collision' % name + ('_%d' % k if k else ''))
+                      for k, c in enumerate(link.collisions)]
         inertial = _zero_inertial()
-        element = link.find('inertial')
-        if element is not None:
-            mass, origin, inertia = (element.find(t) for t in ('mass', 'origin', 'inertia'))
-            if mass is not None:
-                inertial['mass'] = float(mass.get('value', 0))
-            if origin is not None:
-                inertial['xyz'] = tuple(float(v) for v in origin.get('xyz', '0 0 0').split())
-            if inertia is not None:
-                inertial.update({k: float(inertia.get(k, 0)) for k in INERTIA})
+        if name in model.parsed.massless_links:      # sim/urdf_loader.py's tiny inertial
+            inertial['mass'] = float(tiny['mass'])
+            inertial.update(ixx=float(tiny['inertia']), iyy=float(tiny['inertia']),
+                            izz=float(tiny['inertia']))
+        elif link.inertial is not None:
+            inertial['mass'] = link.inertial.mass
+            inertial['xyz'] = tuple(link.inertial.origin.xyz)
+            inertial.update(zip(INERTIA, link.inertial.inertia))
         out[name] = (collisions, inertial)
     return out
 

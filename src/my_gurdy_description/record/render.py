@@ -51,7 +51,7 @@ class Replay:
     def __init__(self, urdf_path, ground=True):
         try:
             with open(urdf_path, encoding='utf-8') as f:
-                parsed = urdf_loader.parse_urdf(f.read())
+                parsed = urdf_loader.prepare_for_pybullet(f.read())
         except OSError as exc:
             raise GurdyError('cannot read %s: %s' % (urdf_path, exc.strerror)) from None
         self.model = parsed.model

@@ -80,7 +80,7 @@ class Imu:
 
     @classmethod
     def from_plugin(cls, plugin, time_step, gravity=(0.0, 0.0, -9.8), seed=0):
-        """From a gazebo_tags.ImuPlugin record."""
+        """From a gazebo_plugins.ImuConfig record."""
         return cls(plugin.body_name, time_step, frame_name=plugin.frame_name,
                    update_rate=plugin.update_rate, gaussian_noise=plugin.gaussian_noise,
                    rpy_offset=plugin.rpy_offset, gravity=gravity, rep145=plugin.rep145,

@@ -1,14 +1,14 @@
 """The Gazebo plugins this stand-in runs, read from a URDF's `<gazebo>` records (ROS-free).
 
-* `libgazebo_ros_control.so` -> `ControlPlugin` (robotNamespace default the model name,
+* `libgazebo_ros_control.so` -> `ControlConfig` (robotNamespace default the model name,
   robotParam default robot_description, controlPeriod default the physics step);
-* `libgazebo_ros_imu.so` (model plugin) -> `ImuPlugin`; `libgazebo_ros_imu_sensor.so` inside
-  `<sensor type="imu">` -> `ImuPlugin(rep145=True)`;
-* `libgazebo_ros_p3d.so` -> `P3dPlugin`; `libgazebo_ros_camera.so` inside `<sensor type="camera">`
+* `libgazebo_ros_imu.so` (model plugin) -> `ImuConfig`; `libgazebo_ros_imu_sensor.so` inside
+  `<sensor type="imu">` -> `ImuConfig(rep145=True)`;
+* `libgazebo_ros_p3d.so` -> `P3dConfig`; `libgazebo_ros_camera.so` inside `<sensor type="camera">`
   is read by `sensors.camera.CameraModel.from_sensor` (this module only warns about its tags);
-* `libgazebo_ros_bumper.so` inside `<sensor type="contact">` -> `BumperPlugin`;
-* `libgazebo_ros_force.so` -> `ForcePlugin`, `libgazebo_ros_ft_sensor.so` -> `FtSensorPlugin`,
-  `libgazebo_ros_joint_state_publisher.so` -> `JointStatePublisherPlugin`.
+* `libgazebo_ros_bumper.so` inside `<sensor type="contact">` -> `BumperConfig`;
+* `libgazebo_ros_force.so` -> `ForceConfig`, `libgazebo_ros_ft_sensor.so` -> `FtSensorConfig`,
+  `libgazebo_ros_joint_state_publisher.so` -> `JointStatePublisherConfig`.
 
 Namespaces (each plugin's Load in gazebo_plugins/src, noetic): a plugin's <robotNamespace>, else
 its own default: '' (the global namespace) for the IMU, p3d, camera, bumper, force and ft
@@ -41,7 +41,7 @@ CAMERA_TAGS = ('robotNamespace', 'cameraName', 'imageTopicName', 'cameraInfoTopi
 
 
 @dataclass
-class ControlPlugin:
+class ControlConfig:
     """libgazebo_ros_control.so: where the controller manager lives and how often it runs."""
     name: str
     robot_namespace: str
@@ -52,7 +52,7 @@ class ControlPlugin:
 
 
 @dataclass
-class ImuPlugin:
+class ImuConfig:
     """libgazebo_ros_imu.so (GazeboRosIMU) or, with rep145, libgazebo_ros_imu_sensor.so."""
     name: str
     body_name: str
@@ -72,7 +72,7 @@ class ImuPlugin:
 
 
 @dataclass
-class BumperPlugin:
+class BumperConfig:
     """<sensor type="contact"> with libgazebo_ros_bumper.so: gazebo_msgs/ContactsState of the
     sensor's <contact><collision> on <ns>/<bumperTopicName> at the sensor's <update_rate>."""
     name: str
@@ -85,7 +85,7 @@ class BumperPlugin:
 
 
 @dataclass
-class ForcePlugin:
+class ForceConfig:
     """libgazebo_ros_force.so: the geometry_msgs/Wrench last received on <ns>/<topicName> is
     applied to <bodyName> at its centre of mass every step, in the world frame."""
     name: str
@@ -95,7 +95,7 @@ class ForcePlugin:
 
 
 @dataclass
-class FtSensorPlugin:
+class FtSensorConfig:
     """libgazebo_ros_ft_sensor.so: geometry_msgs/WrenchStamped of the wrench joint <jointName>
     transmits to its child link, on <ns>/<topicName> at <updateRate>."""
     name: str
@@ -107,7 +107,7 @@ class FtSensorPlugin:
 
 
 @dataclass
-class JointStatePublisherPlugin:
+class JointStatePublisherConfig:
     """libgazebo_ros_joint_state_publisher.so: sensor_msgs/JointState (names, positions) of
     <jointName> (comma separated) on <ns>/joint_states at <updateRate> (default 100 Hz)."""
     name: str
@@ -117,7 +117,7 @@ class JointStatePublisherPlugin:
 
 
 @dataclass
-class P3dPlugin:
+class P3dConfig:
     """libgazebo_ros_p3d.so: ground-truth odometry of a body (nav_msgs/Odometry)."""
     name: str
     body_name: str
@@ -257,7 +257,7 @@ def parse_control(plugin, model_name, warnings):
     if 'eStopTopic' in v:
         extra['eStopTopic'] = v['eStopTopic']
         warnings.add('%s: <eStopTopic> is recorded but not implemented' % f)
-    return ControlPlugin(name=plugin.name, robot_namespace=v.get('robotNamespace') or model_name,
+    return ControlConfig(name=plugin.name, robot_namespace=v.get('robotNamespace') or model_name,
                          robot_param=v.get('robotParam') or 'robot_description',
                          control_period=period, robot_sim_type=sim_type, extra=extra)
 
@@ -288,7 +288,7 @@ def parse_imu(plugin, warnings, body_name=None, model_name=''):
     xyz, rpy = first_of(v, 'xyzOffset', 'xyzOffsets'), first_of(v, 'rpyOffset', 'rpyOffsets')
     # namespace: gazebo_ros_imu.cpp '' (global), gazebo_ros_imu_sensor.cpp the model name
     ns = v.get('robotNamespace', model_name if rep145 else '')
-    return ImuPlugin(
+    return ImuConfig(
         name=plugin.name, body_name=body, rep145=rep145, robot_namespace=ns,
         topic_name=v.get('topicName', '/default_imu' if not rep145 else 'imu_data'),
         service_name=v.get('serviceName', '/default_imu'),
@@ -306,7 +306,7 @@ def parse_p3d(plugin, warnings):
                      'gaussianNoise', 'xyzOffsets', 'rpyOffsets'), warnings, f)
     if not v.get('bodyName'):
         raise GurdyError('%s plugin %r: <bodyName> is required' % (f, plugin.name))
-    return P3dPlugin(
+    return P3dConfig(
         name=plugin.name, body_name=v['bodyName'],
         robot_namespace=v.get('robotNamespace', ''), topic_name=v.get('topicName', ''),
         frame_name=v.get('frameName', 'world'),
@@ -342,7 +342,7 @@ def parse_bumper(sensor, link, warnings):
                      '(gazebo_ros_bumper.cpp too; only the header frame_id is set)'
                      % (f, v['frameName']))
     rate = sensor.get('update_rate')
-    return BumperPlugin(name=sensor.name, link=link, collision=collision.strip(),
+    return BumperConfig(name=sensor.name, link=link, collision=collision.strip(),
                         robot_namespace=v.get('robotNamespace', ''),
                         topic_name=v.get('bumperTopicName') or 'bumper_states',
                         frame_name=v.get('frameName') or 'world',
@@ -359,7 +359,7 @@ def parse_force(plugin, warnings):
     for tag in ('bodyName', 'topicName'):
         if not v.get(tag):
             raise GurdyError('%s plugin %r: <%s> is required' % (f, plugin.name, tag))
-    return ForcePlugin(plugin.name, v['bodyName'], v['topicName'], v.get('robotNamespace', ''))
+    return ForceConfig(plugin.name, v['bodyName'], v['topicName'], v.get('robotNamespace', ''))
 
 
 def parse_ft_sensor(plugin, warnings):
@@ -372,7 +372,7 @@ def parse_ft_sensor(plugin, warnings):
     for tag in ('jointName', 'topicName'):
         if not v.get(tag):
             raise GurdyError('%s plugin %r: <%s> is required' % (f, plugin.name, tag))
-    return FtSensorPlugin(plugin.name, v['jointName'], v['topicName'],
+    return FtSensorConfig(plugin.name, v['jointName'], v['topicName'],
                           v.get('robotNamespace', ''), rate_value(v, 'updateRate', f),
                           noise_value(v, 'gaussianNoise', f))
 
@@ -386,7 +386,7 @@ def parse_joint_state_publisher(plugin, model_name, warnings):
     names = tuple(n for n in (v.get('jointName') or '').replace(' ', '').split(',') if n)
     if not names:
         raise GurdyError('%s plugin %r: <jointName> is required' % (f, plugin.name))
-    return JointStatePublisherPlugin(plugin.name, names,
+    return JointStatePublisherConfig(plugin.name, names,
                                      v.get('robotNamespace') or model_name,
                                      rate_value(v, 'updateRate', f, 100.0))
 

@@ -22,8 +22,8 @@ from ..errors import GurdyError
 from ..sensors.camera import CameraModel
 from .gazebo_plugins import (BUMPER_PLUGIN, CAMERA_PLUGIN, CONTROL_PLUGIN, FORCE_PLUGIN,
                              FT_PLUGIN, IMU_PLUGIN, IMU_SENSOR_PLUGIN, JSP_PLUGIN, NESTED,
-                             P3D_PLUGIN, BumperPlugin, ControlPlugin, ForcePlugin,
-                             FtSensorPlugin, ImuPlugin, JointStatePublisherPlugin, P3dPlugin,
+                             P3D_PLUGIN, BumperConfig, ControlConfig, ForceConfig,
+                             FtSensorConfig, ImuConfig, JointStatePublisherConfig, P3dConfig,
                              Warnings, boolean, check_camera_plugin, children, not_run_warning,
                              number, parse_bumper, parse_control, parse_force, parse_ft_sensor,
                              parse_imu, parse_joint_state_publisher, parse_p3d, vec3)
@@ -63,14 +63,14 @@ class GazeboTags:
     links: Dict[str, LinkTags] = field(default_factory=dict)
     joint_tags: Dict[str, Dict[str, str]] = field(default_factory=dict)
     joints: Dict[str, JointTags] = field(default_factory=dict)
-    control: Optional[ControlPlugin] = None
-    imus: List[ImuPlugin] = field(default_factory=list)
-    p3ds: List[P3dPlugin] = field(default_factory=list)
+    control: Optional[ControlConfig] = None
+    imus: List[ImuConfig] = field(default_factory=list)
+    p3ds: List[P3dConfig] = field(default_factory=list)
     cameras: List[CameraModel] = field(default_factory=list)
-    bumpers: List[BumperPlugin] = field(default_factory=list)
-    forces: List[ForcePlugin] = field(default_factory=list)
-    ft_sensors: List[FtSensorPlugin] = field(default_factory=list)
-    joint_state_publishers: List[JointStatePublisherPlugin] = field(default_factory=list)
+    bumpers: List[BumperConfig] = field(default_factory=list)
+    forces: List[ForceConfig] = field(default_factory=list)
+    ft_sensors: List[FtSensorConfig] = field(default_factory=list)
+    joint_state_publishers: List[JointStatePublisherConfig] = field(default_factory=list)
     other_plugins: List[Tuple[str, str, Dict[str, str]]] = field(default_factory=list)
     model_tags: Dict[str, str] = field(default_factory=dict)
     warnings: List[str] = field(default_factory=list)

@@ -11,7 +11,7 @@ import os
 import pybullet as p
 
 from .robot import IDENTITY_Q, ZERO3, Robot
-from .urdf_loader import parse_urdf
+from .urdf_loader import prepare_for_pybullet
 
 GROUND_NAME = 'ground_plane'
 LINK, COLLISION = 'link', 'collision'
@@ -43,7 +43,7 @@ class GroundPlane(Robot):
 
     def __init__(self, world, name=GROUND_NAME, pose=None, normal=(0.0, 0.0, 1.0)):
         self.normal = tuple(float(v) for v in normal)
-        parsed = parse_urdf('<robot name="%s"><link name="%s"/></robot>' % (name, LINK))
+        parsed = prepare_for_pybullet('<robot name="%s"><link name="%s"/></robot>' % (name, LINK))
         super().__init__(world, name, parsed, pose, {}, static=True)
 
     def load(self):

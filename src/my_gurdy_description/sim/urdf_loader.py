@@ -1,6 +1,7 @@
 """URDF text -> what pybullet loads, plus the joint table (ROS-free apart from rospkg).
 
-`parse_urdf(xml)` does what Gazebo's spawn path does before the physics sees the model:
+`prepare_for_pybullet(xml)` does what Gazebo's spawn path does before the physics sees the
+model:
 
 * reads the text with the package's one URDF reader (description/urdf_model.py): any malformed
   text -> GurdyError "unparsable URDF: ...";
@@ -24,11 +25,11 @@ import os
 import re
 import tempfile
 import threading
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import Dict, List, Tuple
 
 from ..control.hardware import INTERFACES, JointData
+from ..description import urdf_edit
 from ..description.urdf_model import MOVING_JOINT_TYPES, Model, parse_urdf_tree
 from ..errors import GurdyError
 from .gazebo_tags import GazeboTags, parse_gazebo_tags
@@ -147,18 +148,9 @@ def _joint_data(joint, interface):
     return data
 
 
-def _add_tiny_inertial(link, mass, inertia):
-    for old in link.findall('inertial'):
-        link.remove(old)
-    inertial = ET.SubElement(link, 'inertial')
-    ET.SubElement(inertial, 'origin', xyz='0 0 0', rpy='0 0 0')
-    ET.SubElement(inertial, 'mass', value=repr(mass))
-    ET.SubElement(inertial, 'inertia', ixx=repr(inertia), iyy=repr(inertia), izz=repr(inertia),
-                  ixy='0', ixz='0', iyz='0')
-
-
-def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -> ParsedUrdf:
-    """Parse and prepare a URDF (see the module docstring). `model_name` (default the robot's
+def prepare_for_pybullet(xml_text, model_name=None, robot_namespace=None,
+                         resolver=None) -> ParsedUrdf:
+    """Read a URDF and prepare it for pybullet (see the module docstring). `model_name` (default the robot's
     name) is gazebo_ros_control's default namespace; `robot_namespace` overrides every plugin's."""
     model, robot = parse_urdf_tree(xml_text, 'unparsable URDF')
     if len(model.links) > PYBULLET_MAX_LINKS:
@@ -189,7 +181,7 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             urdf_mass += link.inertial.mass
             continue
         massless.append(link.name)
-        _add_tiny_inertial(elements[link.name], params['mass'], params['inertia'])
+        urdf_edit.set_inertial(elements[link.name], params['mass'], params['inertia'])
         parent = model.parent_joint(link.name)
         if parent is not None and parent.type != 'fixed':
             warnings.append("link '%s' has no mass and a moving joint: Gazebo drops such a "
@@ -215,7 +207,7 @@ def parse_urdf(xml_text, model_name=None, robot_namespace=None, resolver=None) -
             robot.remove(element)
 
     return ParsedUrdf(
-        name=model.name, xml=pybullet_lines(ET.tostring(robot, encoding='unicode')),
+        name=model.name, xml=pybullet_lines(urdf_edit.to_text(robot)),
         joints=joints,
         gazebo=gazebo, links=list(model.links), root_link=model.root_link,
         parents={j.child: j.parent for j in model.joints.values()},

@@ -24,7 +24,7 @@ from ..errors import GurdyError
 from .ground import GROUND_NAME, GroundPlane
 from .params import sim_params
 from .robot import Robot
-from .urdf_loader import parse_urdf
+from .urdf_loader import prepare_for_pybullet
 
 LOG = logging.getLogger(__name__)
 
@@ -164,7 +164,7 @@ class World:
             raise GurdyError('model name is empty')
         if name in self.models:
             raise GurdyError("model name '%s' already exists" % name)
-        parsed = parse_urdf(urdf_xml, model_name=name, robot_namespace=namespace)
+        parsed = prepare_for_pybullet(urdf_xml, model_name=name, robot_namespace=namespace)
         robot = Robot(self, name, parsed, pose, dict(joint_positions or {}), namespace,
                       static=static)
         robot.hw.urdf_xml = urdf_xml

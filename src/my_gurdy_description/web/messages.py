@@ -4,9 +4,10 @@ Server-sent events on /api/stream:
   event `scene`  {"version": n, "step": bool, "models": [{"name", "root", "joints": [...],
                   "urdf": text, "hidden_meshes": [...]}, ...]}
                  sent first and whenever a model is spawned or deleted; `urdf` is the model's
-                 visual URDF (only what the page draws: DRAWN) with each mesh at the URL the view
-                 serves it, at most MAX_URDF characters; a visual whose mesh the view does not
-                 serve is dropped and named in hidden_meshes. `step`: whether the simulator has the stepping service.
+                 visual URDF (only what the page draws: DRAWN in description/urdf_edit.py)
+                 with each mesh at the URL the view serves it, at most MAX_URDF characters; a
+                 visual whose mesh the view does not serve is dropped and named in
+                 hidden_meshes. `step`: whether the simulator has the stepping service.
   event `state`  {"v": scene version, "t": sim time, "w": wall time (s since the epoch) when the
                   state was read, "paused": bool,
                   "m": [[x, y, z, qx, qy, qz, qw, joint..., ] per model in scene order]}
@@ -17,7 +18,8 @@ POST /api/control with a JSON body {"action": "play"|"pause"|"reset"|"step", "st
 import json
 import math
 from collections import namedtuple
-from xml.etree import ElementTree
+
+from ..description import urdf_edit
 
 ACTIONS = ('play', 'pause', 'reset', 'step')
 MAX_STEPS = 100000
@@ -26,62 +28,16 @@ DIGITS = 6          # metres and radians to 1e-6 in the stream
 Control = namedtuple('Control', 'action steps')
 
 
-# What the page draws, element by element with its attributes (urdf-loader reads these): every
-# other element and attribute (collision, inertial, gazebo, transmission, unknown ones) stays on
-# the server. A URDF carrying a 20 MB unknown element went whole to every page.
-DRAWN = {'robot': ('name',), 'link': ('name',), 'visual': ('name',),
-         'origin': ('xyz', 'rpy'), 'geometry': (), 'box': ('size',),
-         'cylinder': ('radius', 'length'), 'sphere': ('radius',), 'mesh': ('filename', 'scale'),
-         'material': ('name',), 'color': ('rgba',), 'joint': ('name', 'type'),
-         'parent': ('link',), 'child': ('link',), 'axis': ('xyz',),
-         'limit': ('lower', 'upper')}
-CHILDREN = {'robot': ('link', 'joint', 'material'), 'link': ('visual',),
-            'visual': ('origin', 'geometry', 'material'),
-            'geometry': ('box', 'cylinder', 'sphere', 'mesh'), 'material': ('color',),
-            'joint': ('origin', 'parent', 'child', 'axis', 'limit')}
 # characters of one model's visual URDF on a page: Gurdy's is ~6 000; a larger one goes as its
 # links and joints only (nothing drawn), named in `hidden_meshes` as "(visuals: N characters)"
 MAX_URDF = 1000000
 
 
-def _copy(element):
-    out = ElementTree.Element(element.tag, {k: v for k, v in element.attrib.items()
-                                            if k in DRAWN[element.tag]})
-    out.text = '\n' if len(element) else None
-    for child in element:
-        if child.tag in CHILDREN.get(element.tag, ()):
-            out.append(_copy(child))
-            out[-1].tail = '\n'
-    return out
-
-
 def visual_urdf(xml_text, mesh_url):
-    """(URDF text with only what a viewer draws (DRAWN), meshes named by URL; hidden mesh
-    filenames). mesh_url(filename) gives the served URL or None."""
-    robot = _copy(ElementTree.fromstring(xml_text))
-    hidden = []
-    for link in robot.findall('link'):
-        for visual in link.findall('visual'):
-            mesh = visual.find('geometry/mesh')
-            if mesh is None:
-                continue
-            url = mesh_url(mesh.get('filename', ''))
-            if url is None:
-                hidden.append(mesh.get('filename', ''))
-                link.remove(visual)
-            else:
-                mesh.set('filename', url)
-    text = ElementTree.tostring(robot, encoding='unicode')
-    if len(text) > MAX_URDF:
-        hidden.append('(visuals: %d characters)' % len(text))
-        for link in robot.findall('link'):
-            for visual in link.findall('visual'):
-                link.remove(visual)
-        text = ElementTree.tostring(robot, encoding='unicode')
-        if len(text) > MAX_URDF:
-            text = ElementTree.tostring(ElementTree.Element('robot', robot.attrib),
-                                        encoding='unicode')
-    return text, hidden
+    """(the model's URDF with only what the page draws (description/urdf_edit.py's DRAWN), at
+    most MAX_URDF characters, meshes named by URL; hidden mesh filenames). mesh_url(filename)
+    gives the served URL or None."""
+    return urdf_edit.visual_urdf(xml_text, mesh_url, MAX_URDF)
 
 
 def scene_message(version, models, step_available):
