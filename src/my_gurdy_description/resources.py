@@ -34,3 +34,9 @@ def artifacts_dir(*parts):
     """A path under the folder the tools write their pictures and logs to."""
     base = os.environ.get('GURDY_ARTIFACTS') or os.path.join(os.getcwd(), 'build', 'artifacts')
     return os.path.join(base, *parts)
+
+
+def gurdy_urdf_text():
+    """The text of the package's urdf/gurdy.urdf (make urdf writes it from urdf/gurdy.urdf.xacro)."""
+    with open(resource('urdf', 'gurdy.urdf'), encoding='utf-8') as f:
+        return f.read()

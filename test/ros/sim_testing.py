@@ -153,54 +153,6 @@ def send_paused(pubs, targets):
     return start
 
 
-class Stepper:
-    """The world paused and stepped with /gazebo/step_physics: commands sent between steps take
-    effect at a known sim time and a run repeats bit for bit (see joints_at)."""
-
-    def __init__(self, ns='/gurdy'):
-        from gurdy_msgs.srv import StepPhysics
-        self.ns = ns
-        self.states = Recorder(ns + '/joint_states', JointState)
-        self.states.wait_connected()
-        self.step = service('/gazebo/step_physics', StepPhysics)
-        gazebo('pause_physics')()
-
-    def send(self, pubs, targets):
-        """Publish the targets (paused) and give them time to arrive."""
-        for joint, value in targets.items():
-            pubs[joint].publish(value)
-        time.sleep(0.3)
-
-    def advance(self, steps):
-        """`steps` physics steps; the latest joint_states of the time reached, as a dict."""
-        t = self.step(steps).sim_time.to_sec()
-        deadline = time.time() + WALL_TIMEOUT
-        while True:
-            msg = self.states.last()
-            if msg is not None and msg.header.stamp.to_sec() >= t - 0.02 - 1e-6:
-                return dict(zip(msg.name, msg.position))
-            if time.time() > deadline:
-                raise AssertionError('no joint_states at %.3f s sim' % t)
-            time.sleep(0.001)
-
-    def joints_at(self, targets, tolerance=0.1, sim_timeout=0.5, every=20):
-        """Sim seconds (in `every`-step chunks) until every joint is within tolerance of its
-        target, AssertionError if not within sim_timeout."""
-        taken = 0
-        while taken * 0.001 <= sim_timeout + 1e-9:
-            taken += every
-            pos = self.advance(every)
-            errors = {j: abs(pos[j] - v) for j, v in targets.items()}
-            if max(errors.values()) <= tolerance:
-                return taken * 0.001
-        raise AssertionError('not at target after %.2f s sim: %s' % (taken * 0.001, ', '.join(
-            '%s off by %.3f' % kv for kv in errors.items() if kv[1] > tolerance)))
-
-    def close(self):
-        self.states.unregister()
-        gazebo('unpause_physics')()
-
-
 def wait_joints_at(targets, tolerance=0.1, sim_timeout=0.5, ns='/gurdy', start=None):
     """Sim seconds until every joint is within tolerance of its target (AssertionError if never),
     from `start` (sim s) or else from the first joint_states seen."""

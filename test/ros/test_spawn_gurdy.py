@@ -9,6 +9,7 @@ import rostest
 from sensor_msgs.msg import Imu, JointState
 
 import sim_testing as st
+from my_gurdy_description.bench.ros_bench import SimDriver
 
 UPPER = ['head_upperlegM%d_joint' % n for n in (1, 2, 3)]
 LOWER = ['upperlegM%d_lowerlegM%d_joint' % (n, n) for n in (1, 2, 3)]
@@ -84,14 +85,15 @@ class SpawnGurdy(unittest.TestCase):
         """From a reset, stepped (/gazebo/step_physics): every command sent while paused, so the
         0.5 s sim counts from when it takes effect and the run repeats bit for bit."""
         pubs = st.command_publishers(JOINTS)
-        stepper = st.Stepper()
+        stepper = SimDriver(sync='joint_states')
         try:
             st.gazebo('reset_simulation')()
-            stepper.advance(1000)                         # standing, settled
+            stepper.steps(1000)                           # standing, settled
             stepper.send(pubs, {'head_upperlegM1_joint': -1.0})
             took = stepper.joints_at({'head_upperlegM1_joint': -1.0}, sim_timeout=0.5)
             self.assertLessEqual(took, 0.5)
-            pos = stepper.advance(1000)
+            stepper.steps(1000)
+            pos = stepper.joints()
             self.assertAlmostEqual(pos['head_upperlegM1_joint'], -1.0, delta=0.1)
             # the course's init pose: all upper legs to -1.55, then lower legs to -1.55
             init_upper = {**{j: -1.55 for j in UPPER}, **{j: 0.0 for j in LOWER}}

@@ -18,6 +18,7 @@ from sensor_msgs.msg import CameraInfo, Image, Imu, JointState
 from std_msgs.msg import Float64
 
 import sim_testing as st
+from my_gurdy_description.bench.ros_bench import SimDriver
 
 NS = '/crawler'
 LEGS = ('fl', 'fr', 'rl', 'rr')
@@ -75,9 +76,9 @@ class UserRobot(unittest.TestCase):
         recorders = {t: st.Recorder(t, TOPICS[t]) for t in TOPICS}
         for r in recorders.values():
             r.wait_connected()
-        stepper = st.Stepper(NS)
+        stepper = SimDriver(ns=NS, sync='joint_states')
         try:
-            stepper.advance(20)
+            stepper.steps(20)
             start = world().sim_time
             for r in recorders.values():
                 r.clear()
@@ -173,13 +174,13 @@ class UserRobot(unittest.TestCase):
         lift = rospy.Publisher('/lift', Wrench, queue_size=1, latch=True)
         odom = st.Recorder(NS + '/odom', Odometry)
         odom.wait_connected()
-        stepper = st.Stepper(NS)
+        stepper = SimDriver(ns=NS, sync='joint_states')
         try:
-            stepper.advance(40)
+            stepper.steps(40)
             before = odom.last().pose.pose.position.z
             lift.publish(Wrench(force=Vector3(0.0, 0.0, 3 * MASS * G)))  # 2 g net, upwards
             time.sleep(0.3)
-            stepper.advance(200)                    # 0.2 s: 0.5 * 2 g * 0.04 = 0.39 m
+            stepper.steps(200)                    # 0.2 s: 0.5 * 2 g * 0.04 = 0.39 m
             time.sleep(0.2)
             risen = odom.last().pose.pose.position.z - before
             lift.publish(Wrench())

@@ -18,7 +18,8 @@ from my_gurdy_description.control.controllers import (EffortJointGroupPositionCo
 from my_gurdy_description.control.hardware import JointData, RobotHW
 from my_gurdy_description.control.manager import ControllerManager
 from my_gurdy_description.sim.pybullet_hw import BankJoint
-from my_gurdy_description.sim.rig import COURSE_PID, DEFAULT_SPAWN_Z, gurdy_urdf_text
+from my_gurdy_description.bench.rig import COURSE_PID, DEFAULT_SPAWN_Z
+from my_gurdy_description.resources import gurdy_urdf_text
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.world import World
 
@@ -304,7 +305,7 @@ def test_background_loading_serves_at_once_and_swaps_when_done():
         from my_gurdy_description.control import bank
         bank.load_compiled_kernels(background=True)
         assert not bank.KERNELS.compiled       # returned before numba is even imported
-        from my_gurdy_description.sim.rig import GurdyRig
+        from my_gurdy_description.bench.rig import GurdyRig
         rig = GurdyRig()
         rig.run(0.05)
         assert bank.wait_compiled(120)
@@ -397,7 +398,7 @@ def test_a_delayed_load_waits_for_the_first_controller_to_start():
         import yaml
         from my_gurdy_description.control.manager import ControllerManager
         from my_gurdy_description.resources import resource
-        from my_gurdy_description.sim.rig import gurdy_urdf_text
+        from my_gurdy_description.resources import gurdy_urdf_text
         from my_gurdy_description.sim.simulation import Simulation
         from my_gurdy_description.sim.world import World
         world = World()

@@ -12,7 +12,7 @@ import pytest
 from my_gurdy_description.description.generate import run_xacro
 from my_gurdy_description.description.urdf_model import parse_urdf
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
+from my_gurdy_description.bench.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sensors.camera import (CameraModel, cameras, link_frame_pose,
                                                  tf_resolve)
 

@@ -7,7 +7,7 @@ import pytest
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sensors.imu import Imu
-from my_gurdy_description.sim.rig import GurdyRig
+from my_gurdy_description.bench.rig import GurdyRig
 
 from repo_paths import COURSE_FIXTURE
 

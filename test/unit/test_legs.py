@@ -102,11 +102,11 @@ def test_orders_are_checked_against_the_legs():
 
 def test_standing_height_puts_the_lowest_foot_on_the_ground():
     import pybullet as p
-    from my_gurdy_description.sim.rig import GURDY_URDF, gurdy_urdf_text
+    from my_gurdy_description.resources import gurdy_urdf_text
     height = LegMap.from_urdf(gurdy_urdf_text()).standing_height()
     client = p.connect(p.DIRECT)
     try:
-        body = p.loadURDF(GURDY_URDF, (0.0, 0.0, height), useFixedBase=True,
+        body = p.loadURDF(resource('urdf', 'gurdy.urdf'), (0.0, 0.0, height), useFixedBase=True,
                           physicsClientId=client)
         lowest = min(p.getAABB(body, j, physicsClientId=client)[0][2]
                      for j in range(p.getNumJoints(body, physicsClientId=client)))
@@ -118,7 +118,7 @@ def test_standing_height_puts_the_lowest_foot_on_the_ground():
 def test_the_launch_files_spawn_height_is_the_harness_and_just_above_standing():
     import xml.etree.ElementTree as ET
     from my_gurdy_description.sim.harness import SPAWN_Z
-    from my_gurdy_description.sim.rig import gurdy_urdf_text
+    from my_gurdy_description.resources import gurdy_urdf_text
     standing = LegMap.from_urdf(gurdy_urdf_text()).standing_height()
     for launch in ('spawn_gurdy', 'gurdy_hop', 'gurdy_walk', 'gurdy_jump'):
         root = ET.parse(resource('launch', launch + '.launch')).getroot()

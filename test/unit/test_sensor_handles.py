@@ -8,7 +8,7 @@ import pytest
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.harness import Harness
-from my_gurdy_description.sim.rig import gurdy_urdf_text
+from my_gurdy_description.resources import gurdy_urdf_text
 
 
 @pytest.fixture(scope='module')

@@ -6,7 +6,8 @@ import numpy as np
 import pybullet as p
 import pytest
 
-from my_gurdy_description.sim.rig import GurdyRig, gurdy_urdf_text, with_joint_dynamics
+from my_gurdy_description.bench.rig import GurdyRig, with_joint_dynamics
+from my_gurdy_description.resources import gurdy_urdf_text
 from my_gurdy_description.sim.world import World
 
 G = 9.8

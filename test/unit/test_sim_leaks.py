@@ -5,9 +5,9 @@ import gc
 import weakref
 
 from my_gurdy_description.description.namespaces import with_robot_namespace
-from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
+from my_gurdy_description.bench.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.simulation import Simulation
-from my_gurdy_description.sim.urdf_loader import parse_urdf, written
+from my_gurdy_description.sim.urdf_loader import prepare_for_pybullet, written
 from my_gurdy_description.sim.world import World
 
 from repo_paths import COURSE_FIXTURE
@@ -57,8 +57,8 @@ def test_the_bank_reuses_a_deleted_robots_columns():
 
 
 def test_one_file_name_per_urdf_text():
-    a, b = parse_urdf(GURDY), parse_urdf(GURDY)
-    other = parse_urdf(GURDY.replace('0.01', '0.02', 1))
+    a, b = prepare_for_pybullet(GURDY), prepare_for_pybullet(GURDY)
+    other = prepare_for_pybullet(GURDY.replace('0.01', '0.02', 1))
     with written(a) as pa:
         first = pa
     with written(b) as pb:

@@ -4,8 +4,9 @@ the joint mover's init and hop sequence, determinism."""
 import pybullet as p
 import pytest
 
-from my_gurdy_description.sim.rig import (GurdyRig, gurdy_urdf_text, hop_session, standing_drift,
-                                          step_cases, step_response, with_joint_friction)
+from my_gurdy_description.bench.rig import (GurdyRig, hop_session, standing_drift, step_cases,
+                                            step_response, with_joint_friction)
+from my_gurdy_description.resources import gurdy_urdf_text
 
 URDF = gurdy_urdf_text()
 ROLES = {'upper': ['head_upperlegM%d_joint' % n for n in (1, 2, 3)],

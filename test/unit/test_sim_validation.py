@@ -8,7 +8,7 @@ import pytest
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.sim.guard import SNAPSHOT_EVERY
-from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
+from my_gurdy_description.bench.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.simulation import Simulation
 from my_gurdy_description.sim.world import World
 
@@ -213,7 +213,7 @@ BOX = ('<robot name="box"><link name="box"><inertial><mass value="1"/><inertia i
 
 def test_explicit_damping_beyond_its_bound_is_caught_at_the_step_with_its_cause(caplog):
     from test_sim_joint_dynamics import user_gurdy
-    from my_gurdy_description.sim.rig import GurdyRig
+    from my_gurdy_description.bench.rig import GurdyRig
     rig = GurdyRig(urdf_xml=user_gurdy(False))       # damping 0.2, no <implicitSpringDamper>
     try:
         robot, cid = rig.robot, rig.world.client
@@ -342,7 +342,7 @@ def test_a_light_joints_brief_burst_of_speed_is_no_blow_up():
     few steps moving 0.5 rad: neither restored nor reported."""
     from my_gurdy_description.description.generate import run_xacro
     from my_gurdy_description.resources import resource
-    from my_gurdy_description.sim.rig import GurdyRig
+    from my_gurdy_description.bench.rig import GurdyRig
     rig = GurdyRig(urdf_xml=run_xacro(resource('urdf', 'gurdy.urdf.xacro'),
                                       {'yaw_joints': 'true'}))
     try:

@@ -6,7 +6,7 @@ import pytest
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.description.namespaces import with_robot_namespace
-from my_gurdy_description.sim.rig import DEFAULT_SPAWN_Z
+from my_gurdy_description.bench.rig import DEFAULT_SPAWN_Z
 from my_gurdy_description.sim.world import World
 from my_gurdy_description import sim_math
 

@@ -8,7 +8,7 @@ from my_gurdy_description.gazebo import stepping
 from my_gurdy_description.sim.harness import Harness
 
 from my_gurdy_description.resources import resource
-from my_gurdy_description.sim.rig import gurdy_urdf_text
+from my_gurdy_description.resources import gurdy_urdf_text
 
 
 @pytest.fixture(scope='module')

@@ -21,7 +21,7 @@ BINARY = ('.png', '.gif', '.dae', '.pdf', '.jpg')
 COMMANDS = ['description.generate', 'tools.meshes', 'tools.gait_figure', 'tools.demo',
             'tools.urdf_visualize', 'bench.speed', 'bench.stepping', 'bench.walk',
             'bench.locomotion', 'bench.walk_ros', 'bench.fall', 'bench.jump', 'bench.tuning',
-            'sim.rig', 'gait.ros_mover', 'gazebo.spawn_model', 'control.spawner', 'bench.soak',
+            'bench.rig', 'gait.ros_mover', 'gazebo.spawn_model', 'control.spawner', 'bench.soak',
             'rl.train', 'bench.rl']
 
 

@@ -6,7 +6,7 @@ The moves are the joint mover's own (gait/mover.py plans them from config/gait/h
 gait/runner.py runs them, here on the simulation's clock): the rig adds no gait of its own, it
 measures. Used by the physics tests, the benchmarks (bench/) and
 
-    python3 -m my_gurdy_description.sim.rig [--hops 15] [--changes 0.2 0.45 0.7]
+    python3 -m my_gurdy_description.bench.rig [--hops 15] [--changes 0.2 0.45 0.7]
 
 which prints the figures: standing drift, step-response times, hop statistics.
 """
@@ -15,7 +15,6 @@ import logging
 import math
 import random
 import sys
-import xml.etree.ElementTree as ET
 
 from .. import sim_math
 from ..angles import angle_error, normalize_angle
@@ -25,12 +24,12 @@ from ..gait.joints import JointTable
 from ..gait.legs import LegMap
 from ..gait.mover import Move, MovePlanner
 from ..gait.runner import run_move
-from ..resources import resource
+from ..description import urdf_edit
+from ..resources import gurdy_urdf_text
+from ..sim.simulation import Simulation
+from ..sim.world import World
 from ..timing import steps_in
-from .simulation import Simulation
-from .world import World
 
-GURDY_URDF = resource('urdf', 'gurdy.urdf')
 COURSE_PID = {'p': 3.0, 'i': 1.0, 'd': 0.0}
 # Spawn height that lands Gurdy on its feet with every joint at 0: the leg map's standing height
 # (the legs hanging straight down, the feet touching), plus 1 mm.
@@ -39,12 +38,6 @@ SPAWN_CLEARANCE = 0.001
 # when asked (with_joint_friction), the URDF's own <dynamics> otherwise.
 SERVO_FRICTION = 0.05
 TILT_SAMPLE = 0.01       # s of sim time between tilt samples
-
-
-def gurdy_urdf_text():
-    """The package's urdf/gurdy.urdf."""
-    with open(GURDY_URDF, encoding='utf-8') as f:
-        return f.read()
 
 
 def spawn_z(urdf_xml):
@@ -56,31 +49,12 @@ DEFAULT_SPAWN_Z = spawn_z(gurdy_urdf_text())
 
 
 def with_joint_friction(urdf_xml, friction=SERVO_FRICTION):
-    """The URDF with `<dynamics friction=...>` on every revolute/continuous joint that has no
-    <dynamics> (what a URDF author would add for servo friction; Gazebo honours it too)."""
-    robot = ET.fromstring(urdf_xml)
-    for joint in robot.findall('joint'):
-        if joint.get('type') in ('revolute', 'continuous') and joint.find('dynamics') is None:
-            ET.SubElement(joint, 'dynamics', damping='0', friction=repr(float(friction)))
-    return ET.tostring(robot, encoding='unicode')
+    """The URDF with `<dynamics friction=...>` on every revolute/continuous joint that has none
+    (description/urdf_edit.py)."""
+    return urdf_edit.with_joint_friction(urdf_xml, friction)
 
 
-def with_joint_dynamics(urdf_xml, damping, friction=0.0, implicit=True):
-    """The URDF with `<dynamics damping friction>` on every revolute/continuous joint (replacing
-    its own) and, with `implicit`, `<implicitSpringDamper>true` in a `<gazebo reference>` for
-    each: a user's robot package as written for Gazebo (sim/joint_dynamics.py)."""
-    robot = ET.fromstring(urdf_xml)
-    for joint in robot.findall('joint'):
-        if joint.get('type') not in ('revolute', 'continuous'):
-            continue
-        for old in joint.findall('dynamics'):
-            joint.remove(old)
-        ET.SubElement(joint, 'dynamics', damping=repr(float(damping)),
-                      friction=repr(float(friction)))
-        if implicit:
-            gazebo = ET.SubElement(robot, 'gazebo', reference=joint.get('name'))
-            ET.SubElement(gazebo, 'implicitSpringDamper').text = 'true'
-    return ET.tostring(robot, encoding='unicode')
+with_joint_dynamics = urdf_edit.with_joint_dynamics
 
 
 class GurdyRig:
@@ -243,7 +217,7 @@ def hop_session(hops=15, change=None, seed=0, move_period=None, **kw):
 
 def build_parser():
     parser = argparse.ArgumentParser(
-        prog='python3 -m my_gurdy_description.sim.rig',
+        prog='python3 -m my_gurdy_description.bench.rig',
         description='Measure Gurdy in the simulator without ROS: the drift while standing, the '
                     "arrival times of the course's steps, and the joint mover's init and hop "
                     'sequence for several angle changes.')

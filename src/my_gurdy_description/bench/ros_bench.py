@@ -1,14 +1,16 @@
-"""Driving a launch file through ROS for the behaviour benchmarks, as a user would: a private
-master, `roslaunch my_gurdy_description <launch>`, /gazebo services, /gurdy topics.
+"""Driving a simulation through ROS, as a user would, for the behaviour benchmarks and the
+rostests: a private master and `roslaunch my_gurdy_description <launch>` (RosBench, benchmarks),
+the /gazebo services, a robot's topics and the sim clock (SimDriver, both).
 
-Two ways to let sim time pass (advance()):
+Two ways to let sim time pass (SimDriver.advance()):
   stepped    the world paused, /gazebo/step_physics in chunks (fast mode: as fast as the physics
              goes, and the same inputs at the same sim times every run)
-  streaming  the world running at its real_time_factor, the bench waiting on /clock (how a user
+  streaming  the world running at its real_time_factor, the driver waiting on /clock (how a user
              drives it at real time)
 Before each chunk a callback may publish; a changed message is given DELIVERY s of wall time to
-arrive while the world is paused. After each chunk the bench waits for the /gurdy/odom message
-of the chunk's end (stepped) so what it reads belongs to that sim time.
+arrive while the world is paused. After each stepped chunk the driver waits for the message of
+the chunk's end on its sync topic (the robot's odom or joint_states) so what it reads belongs to
+that sim time.
 """
 import argparse
 import json
@@ -18,10 +20,11 @@ import time
 
 from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
+from my_gurdy_description.timing import steps_in
 from my_gurdy_description.tools import launching, ros_master, screenshot
 
 DELIVERY = 0.1            # s wall for a changed command to reach the paused simulation
-ODOM_PERIOD = 0.02        # s sim: the p3d plugin's 50 Hz
+SYNC_PERIOD = 0.02        # s sim: Gurdy's p3d plugin and joint_state_controller publish at 50 Hz
 WALL_TIMEOUT = 60.0
 
 
@@ -71,23 +74,30 @@ class RosBench:
 
 
 class SimDriver:
-    """The /gazebo services, /gurdy/odom and the sim clock of a running simulation with Gurdy
-    and its behaviour controller `controller` (see the module docstring); rospy is initialised."""
+    """The /gazebo services, a robot's odom and joint_states and the sim clock of a running
+    simulation (see the module docstring); rospy is initialised. `controller`: a controller of
+    the robot's manager to wait for until it runs; `sync`: the robot's topic ('odom' or
+    'joint_states', published every SYNC_PERIOD s sim) a stepped chunk waits for."""
 
-    def __init__(self, stepped, controller=None, check=lambda: None):
+    def __init__(self, stepped=True, controller=None, check=lambda: None, ns='/gurdy',
+                 sync='odom'):
         import rospy
-        from gazebo_msgs.srv import SetModelState
+        from gazebo_msgs.srv import GetPhysicsProperties, SetModelState
         from gurdy_msgs.srv import StepPhysics
         from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import JointState
         from std_srvs.srv import Empty
-        self.rospy, self.stepped, self._check = rospy, stepped, check
-        self.sim_elapsed = 0.0          # s sim the benchmark let pass (advance)
-        self.odom = None
+        self.rospy, self.stepped, self._check, self.ns = rospy, stepped, check, ns
+        self.sim_elapsed = 0.0          # s sim the driver let pass (advance)
+        self.odom = self.joint_states = None
         # no queue limit: rospy keeps a connection's first queue_size for every subscriber of the
         # topic in this process, and a stepped chunk delivers its messages in one burst
-        rospy.Subscriber('/gurdy/odom', Odometry, self._on_odom, queue_size=None)
+        self._subs = [rospy.Subscriber(ns + '/odom', Odometry, self._on_odom, queue_size=None),
+                      rospy.Subscriber(ns + '/joint_states', JointState, self._on_joint_states,
+                                       queue_size=None)]
+        self._sync = sync
         names = ('reset_simulation', 'pause_physics', 'unpause_physics', 'set_model_state',
-                 'step_physics')
+                 'step_physics', 'get_physics_properties')
         for name in names:
             rospy.wait_for_service('/gazebo/' + name, timeout=WALL_TIMEOUT)
         self.reset_simulation = rospy.ServiceProxy('/gazebo/reset_simulation', Empty)
@@ -95,7 +105,9 @@ class SimDriver:
         self.unpause = rospy.ServiceProxy('/gazebo/unpause_physics', Empty)
         self.set_model_state = rospy.ServiceProxy('/gazebo/set_model_state', SetModelState)
         self.step = rospy.ServiceProxy('/gazebo/step_physics', StepPhysics)
-        self.wait_for(lambda: self.odom is not None, 'no /gurdy/odom')
+        self.time_step = rospy.ServiceProxy('/gazebo/get_physics_properties',
+                                            GetPhysicsProperties)().time_step
+        self.wait_for(lambda: self._synced() is not None, 'no %s/%s' % (ns, sync))
         if controller:
             self.wait_running(controller)
         if self.stepped:
@@ -106,7 +118,7 @@ class SimDriver:
     def wait_running(self, name):
         """Until controller `name` runs (its behaviour spawner has switched it in)."""
         from controller_manager_msgs.srv import ListControllers
-        service = '/gurdy/controller_manager/list_controllers'
+        service = self.ns + '/controller_manager/list_controllers'
         self.rospy.wait_for_service(service, timeout=WALL_TIMEOUT)
         listing = self.rospy.ServiceProxy(service, ListControllers)
         self.wait_for(lambda: any(c.name == name and c.state == 'running'
@@ -117,9 +129,21 @@ class SimDriver:
         wall = time.monotonic() - self.started
         return self.sim_elapsed, wall, self.sim_elapsed / wall
 
+    def close(self):
+        """Stop listening and leave the world running."""
+        for sub in self._subs:
+            sub.unregister()
+        self.unpause()
+
     # -- waiting ---------------------------------------------------------------------------
     def _on_odom(self, msg):
         self.odom = msg
+
+    def _on_joint_states(self, msg):
+        self.joint_states = msg
+
+    def _synced(self):
+        return self.odom if self._sync == 'odom' else self.joint_states
 
     def wait_for(self, check, what, timeout=WALL_TIMEOUT):
         deadline = time.monotonic() + timeout
@@ -145,6 +169,21 @@ class SimDriver:
         if not self.stepped:
             self.wait_for(lambda: self.sim_time() < 1.0, '/clock back to 0 after the reset')
 
+    def steps(self, count):
+        """`count` physics steps (paused); the sim time reached, once the sync topic's message
+        of that time has arrived."""
+        reply = self.step(count)
+        if not reply.success:
+            raise GurdyError('step_physics: %s' % reply.status_message)
+        self.time = reply.sim_time.to_sec()
+        # the topic's last message up to this time is stamped within one period of it (whatever
+        # the phase of its publishing; for a topic published at multiples of the period, the
+        # first message that passes is the one at or before the time reached)
+        last = self.time - SYNC_PERIOD
+        self.wait_for(lambda: self._synced().header.stamp.to_sec() >= last - 1e-6,
+                      '%s/%s at %.3f s sim' % (self.ns, self._sync, last))
+        return self.time
+
     def advance(self, seconds, before=None, after=None, chunk=0.1):
         """Let `seconds` of sim time pass in chunks; before() may publish (returns True when
         what it sent changed), after() reads."""
@@ -155,13 +194,7 @@ class SimDriver:
             if self.stepped:
                 if changed:
                     time.sleep(DELIVERY)
-                reply = self.step(int(round(chunk * 1000)))
-                if not reply.success:
-                    raise GurdyError('step_physics: %s' % reply.status_message)
-                self.time = reply.sim_time.to_sec()
-                last = math.floor(self.time / ODOM_PERIOD - 1e-6) * ODOM_PERIOD
-                self.wait_for(lambda: self.odom.header.stamp.to_sec() >= last - 1e-6,
-                              '/gurdy/odom at %.3f s sim' % last)
+                self.steps(steps_in(chunk, self.time_step))
             else:
                 self.wait_for(lambda: self.sim_time() >= target - 1e-9,
                               'sim time %.2f s' % target)
@@ -169,9 +202,36 @@ class SimDriver:
             if after:
                 after()
 
-    # -- readings ----------------------------------------------------------------------------
+    # -- commands and readings ---------------------------------------------------------------
+    @staticmethod
+    def send(pubs, targets, delivery=0.3):
+        """Publish {joint: value} on pubs {joint: publisher} (paused) and give the messages
+        `delivery` s of wall time to arrive."""
+        for joint, value in targets.items():
+            pubs[joint].publish(value)
+        time.sleep(delivery)
+
+    def joints(self):
+        """{joint: position} of the latest joint_states."""
+        msg = self.joint_states
+        return dict(zip(msg.name, msg.position))
+
+    def joints_at(self, targets, tolerance=0.1, sim_timeout=0.5, every=20):
+        """Sim seconds (stepped in `every`-step chunks) until every joint is within tolerance of
+        its target; AssertionError if not within sim_timeout."""
+        taken = 0
+        while taken * self.time_step <= sim_timeout + 1e-9:
+            taken += every
+            self.steps(every)
+            errors = {j: abs(self.joints()[j] - v) for j, v in targets.items()}
+            if max(errors.values()) <= tolerance:
+                return taken * self.time_step
+        raise AssertionError('not at target after %.2f s sim: %s' % (
+            taken * self.time_step, ', '.join(
+                '%s off by %.3f' % kv for kv in errors.items() if kv[1] > tolerance)))
+
     def pose(self):
-        """(x, y, yaw, tilt deg) of base_link from the latest /gurdy/odom."""
+        """(x, y, yaw, tilt deg) of base_link from the latest odom."""
         p, q = self.odom.pose.pose.position, self.odom.pose.pose.orientation
         quat = (q.x, q.y, q.z, q.w)
         return (p.x, p.y, sim_math.rpy_from_quaternion(quat)[2],

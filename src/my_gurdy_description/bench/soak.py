@@ -292,10 +292,10 @@ def raw_pybullet_growth(cycles, warm):
 def _raw_pybullet(cycles, warm):
     import logging
     import pybullet as p
-    from ..sim.rig import gurdy_urdf_text
-    from ..sim.urdf_loader import parse_urdf, written
+    from ..resources import gurdy_urdf_text
+    from ..sim.urdf_loader import prepare_for_pybullet, written
     logging.basicConfig(level=logging.ERROR)
-    parsed = parse_urdf(gurdy_urdf_text())
+    parsed = prepare_for_pybullet(gurdy_urdf_text())
     cid = p.connect(p.DIRECT)
     p.createMultiBody(0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid),
                       physicsClientId=cid)

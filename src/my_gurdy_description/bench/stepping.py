@@ -40,7 +40,8 @@ import time
 import pybullet as p
 
 from ..sim.guard import SNAPSHOT_EVERY
-from ..sim.rig import GurdyRig, gurdy_urdf_text, with_joint_dynamics
+from .rig import GurdyRig, with_joint_dynamics
+from ..resources import gurdy_urdf_text
 
 
 def _stepping(cid, state, steps):
@@ -165,7 +166,8 @@ def scaled_world(n_robots):
     """(world, sim, robots): n Gurdys standing on a 0.4 m grid in one World, each with a controller
     manager running the controllers of config/gurdy_control.yaml, settled 0.3 s."""
     from ..control.manager import ControllerManager
-    from ..sim.rig import DEFAULT_SPAWN_Z, gurdy_urdf_text
+    from .rig import DEFAULT_SPAWN_Z
+    from ..resources import gurdy_urdf_text
     from ..sim.simulation import Simulation
     from ..sim.world import World
     config, urdf = _control_params(), gurdy_urdf_text()

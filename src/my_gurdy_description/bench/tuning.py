@@ -3,7 +3,7 @@
     python3 -m my_gurdy_description.bench.tuning [--quick] [--out docs/tuning.md]
 
 Simulator: the feet's contact at rest, then the course's hop (the joint mover's init and 15 hops,
-sim/rig.py) for angle changes 0.2 .. 0.7 under the configuration of config/sim.yaml and under
+bench/rig.py) for angle changes 0.2 .. 0.7 under the configuration of config/sim.yaml and under
 each alternative tried (one value changed at a time). Walking: the walking benchmark
 (bench/walk.py) on the yaw_joints model and the base model's turning, with config/gait/walk.yaml
 as it is. ROS-free, the real simulation; one run gives every figure of the document.
@@ -16,7 +16,7 @@ import sys
 
 from ..resources import resource
 from ..sim.params import sim_params
-from ..sim.rig import GurdyRig, hop_session, standing_drift
+from .rig import GurdyRig, hop_session, standing_drift
 from ..sim.world import World
 from . import walk as bench_walk
 

@@ -55,7 +55,7 @@ def damping_run(values=(100.0, 200.0), seconds=1.0):
     import pybullet as p
     from ..resources import resource
     from ..sim.harness import Harness
-    from ..sim.rig import gurdy_urdf_text
+    from ..resources import gurdy_urdf_text
     rows = []
     with Harness(gurdy_urdf_text()) as h:
         h.load_params(resource('config', 'gurdy_control.yaml'))

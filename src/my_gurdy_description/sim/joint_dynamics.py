@@ -282,15 +282,16 @@ def main(argv=None):
     import logging
     import random
 
-    from .rig import GurdyRig
+    from ..resources import gurdy_urdf_text
+    from .world import World
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument('--configurations', type=int, default=20)
     parser.add_argument('--seed', type=int, default=0)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
-    rig = GurdyRig()
+    world = World()
     try:
-        robot = rig.robot
+        robot = world.spawn('gurdy', gurdy_urdf_text())
         limits = {j.name: (j.lower, j.upper) for j in robot.parsed.joints}
         rng = random.Random(args.seed)
         configurations = [[rng.uniform(*limits[j]) for j in robot.moving_joints]
@@ -309,7 +310,7 @@ def main(argv=None):
             print('%-30s %.3g .. %.3g kg m^2' % (name, min(values), max(values)))
         print('largest change within %g rad of travel: %.1f %%' % (travel, 100 * worst))
     finally:
-        rig.close()
+        world.close()
     return 0
 
 
