@@ -1,26 +1,26 @@
 """Benchmark: `roslaunch my_gurdy_description spawn_gurdy.launch` to ready (the first
-/gurdy/joint_states with every controller running), in parts; optionally against another commit
+/gurdy/joint_states with every controller running), in parts; optionally against another copy
 of the package timed in turns with it in the same run.
 
-    python3 -m my_gurdy_description.bench.launch [--repeat N] [--baseline COMMIT]
+    python3 -m my_gurdy_description.bench.launch [--repeat N] [--baseline DIR]
 
 The parts (wall seconds from the roslaunch command): description (robot_description set: roslaunch
 has parsed the launch files and run xacro), server (/gazebo/spawn_urdf_model offered), spawned
 (the robot's controller manager offered), controllers (all of them running), ready; plus the
 master (rosmaster --core until it answers; the bench starts one, as a user's roscore does) and the
-xacro command alone. Ready should come within READY_GOAL s. With --baseline (a developer's
-check, in a git checkout), COMMIT's tree (`git archive`) is built once in
-build/.bench/launch-<commit> (catkin_make of the package and its messages, Python only) and run
-with this checkout's venv; each launch runs on the same private master, new and old in turns,
-after one untimed launch of each; the medians count.
+xacro command alone. Ready should come within READY_GOAL s. With --baseline DIR (another copy of the
+package, e.g. an older version checked out beside this one: `git worktree add ../old <commit>`),
+DIR's package and messages are built once in build/.bench/launch-<key> (catkin_make, Python
+only) and run with this checkout's venv; each launch runs on the same private master, new and
+old in turns, after one untimed launch of each; the medians count.
 """
 import argparse
+import hashlib
 import os
 import shlex
 import statistics
 import subprocess
 import sys
-import tarfile
 import time
 
 from ..tools.screenshot import stop_process_group
@@ -29,39 +29,43 @@ READY_GOAL = 2.0    # s from roslaunch to a robot whose controllers run
 PARTS = ('description', 'server', 'spawned', 'controllers', 'ready')
 
 
-def _repo_root():
+def _checkout():
     """The checkout this package comes from (the devel space links its files there)."""
     from ..resources import package_root
-    here = os.path.dirname(os.path.realpath(os.path.join(package_root(), 'package.xml')))
-    top = subprocess.run(['git', 'rev-parse', '--show-toplevel'], cwd=here, capture_output=True,
-                         text=True)
-    return top.stdout.strip() if top.returncode == 0 else here
+    return os.path.dirname(os.path.realpath(os.path.join(package_root(), 'package.xml')))
 
 
-def baseline_setup(commit, root=None):
-    """The `source .../setup.bash` of a catkin workspace with COMMIT's package and messages
-    (built once; Python messages only). GurdyError when git or the build fails."""
+def _tree_key(tree):
+    """A name for the baseline's build: its folder and its message definitions (what the build
+    makes; the Python code is used from the folder as it is)."""
+    digest = hashlib.sha1(os.path.realpath(tree).encode())
+    for folder, dirs, files in sorted(os.walk(os.path.join(tree, 'msgs'))):
+        dirs.sort()
+        for name in sorted(files):
+            if name.endswith(('.msg', '.srv', '.action', 'package.xml', 'CMakeLists.txt')):
+                with open(os.path.join(folder, name), 'rb') as f:
+                    digest.update(name.encode() + f.read())
+    return digest.hexdigest()[:12]
+
+
+def baseline_setup(tree, root=None):
+    """The `source .../setup.bash` of a catkin workspace with the package and messages of the
+    folder `tree` (another copy of this package: a release unpacked, or an older version checked
+    out beside this one), built once in build/.bench/ (Python messages only). GurdyError when
+    the folder is not the package or the build fails."""
     from ..errors import GurdyError
-    root = root or _repo_root()
-    rev = subprocess.run(['git', 'rev-parse', '--verify', commit + '^{commit}'], cwd=root,
-                         capture_output=True, text=True)
-    if rev.returncode != 0:
-        raise GurdyError('baseline %s: not a commit of this repository' % commit)
-    sha = rev.stdout.strip()
-    base = os.path.join(root, 'build', '.bench', 'launch-' + sha[:12])
+    root = root or _checkout()
+    tree = os.path.realpath(tree)
+    if not os.path.isfile(os.path.join(tree, 'package.xml')) or \
+            not os.path.isdir(os.path.join(tree, 'msgs')):
+        raise GurdyError('baseline %s: not a copy of this package (no package.xml and msgs/)'
+                         % tree)
+    base = os.path.join(root, 'build', '.bench', 'launch-' + _tree_key(tree))
     setup = os.path.join(base, 'ws', 'devel', 'setup.bash')
     if os.path.exists(os.path.join(base, 'built')):
         return setup
-    tree, src = os.path.join(base, 'tree'), os.path.join(base, 'ws', 'src')
-    os.makedirs(tree, exist_ok=True)
+    src = os.path.join(base, 'ws', 'src')
     os.makedirs(src, exist_ok=True)
-    archive = subprocess.run(['git', 'archive', '--format=tar', sha], cwd=root,
-                             capture_output=True)
-    if archive.returncode != 0:
-        raise GurdyError('baseline %s: git archive failed' % commit)
-    import io
-    with tarfile.open(fileobj=io.BytesIO(archive.stdout)) as tar:
-        tar.extractall(tree)
     links = {'my_gurdy_description': tree}
     for name in os.listdir(os.path.join(tree, 'msgs')):
         if os.path.exists(os.path.join(tree, 'msgs', name, 'package.xml')):
@@ -79,7 +83,7 @@ def baseline_setup(commit, root=None):
                            cwd=os.path.join(base, 'ws'), env=env, capture_output=True, text=True)
     if build.returncode != 0:
         raise GurdyError('baseline %s: catkin_make failed: %s'
-                         % (commit, (build.stdout + build.stderr)[-800:]))
+                         % (tree, (build.stdout + build.stderr)[-800:]))
     open(os.path.join(base, 'built'), 'w').close()
     return setup
 
@@ -261,8 +265,8 @@ def report(result, goal=0.5):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--repeat', type=int, default=3, help='launches of each (default 3)')
-    parser.add_argument('--baseline', default=None,
-                        help='a commit of this git checkout to time in turns with it')
+    parser.add_argument('--baseline', default=None, metavar='DIR',
+                        help='another copy of the package (a folder) to time in turns with it')
     args = parser.parse_args(argv)
     from ..errors import GurdyError
     from ..tools import ros_master
