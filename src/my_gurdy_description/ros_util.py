@@ -98,11 +98,15 @@ def sim_publisher(topic, msg_type, latch=False):
     `time.sleep(0)` to let it run: ~100 us of GIL hand-over per subscriber and message, which at
     1 kHz (/clock) or in fast mode costs more than the physics. Writing synchronously from the
     loop costs ~10 us per subscriber (local TCP, small messages; a subscriber that stops reading
-    would block the loop once the kernel's socket buffer is full, i.e. after seconds)."""
+    would block the loop once the kernel's socket buffer is full, i.e. after seconds). Inside
+    endpoints_after(), a Later made after the lock."""
     check_ros_name(topic, 'topic', private=True)
-    with warnings.catch_warnings():
-        warnings.simplefilter('ignore')   # rospy warns about queue_size=None
-        return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
+
+    def make():
+        with warnings.catch_warnings():
+            warnings.simplefilter('ignore')   # rospy warns about queue_size=None
+            return rospy.Publisher(topic, msg_type, queue_size=None, latch=latch)
+    return _endpoint(make, topic)
 
 
 def leave_clock():
@@ -143,61 +147,132 @@ def wait_for_service(service, timeout=None, poll=0.02):
     raise rospy.ROSInterruptException('rospy shutdown')
 
 
-# ------------------------------------------------------------ registrations after a lock
-_DEFERRED = threading.local()
-_BATCHES = queue.Queue()        # (master calls, done event), in the order their locks ended
+# ------------------------------------------------------------ ROS endpoints after a lock
+# rospy tells the master about a publisher, subscriber or service when it is made (and when it
+# is unregistered), synchronously, retrying while the master does not answer. A thread inside
+# endpoints_after(lock) gets a Later in their place: the endpoint is made (or unregistered) by
+# one thread after the lock is released, in the order the locks ended, with rospy's public calls.
+_COLLECTING = threading.local()
+_BATCHES = queue.Queue()        # Batches, in the order their locks ended
 _WORKER = []
 
 
-def _deferrable_registrations():
-    """rospy's registration manager (the one that tells the master about every publisher,
-    subscriber and service, synchronously, retrying while the master does not answer), made to
-    collect the calls of a thread inside registrations_deferred() instead of making them."""
-    from rospy.impl.registration import RegManager, get_registration_listeners
-    for listener in list(get_registration_listeners().listeners):
-        if not isinstance(listener, RegManager) or getattr(listener, '_deferrable', False):
-            continue
-        for attr in ('reg_added', 'reg_removed'):
-            def call(*args, direct=getattr(listener, attr)):
-                pending = getattr(_DEFERRED, 'calls', None)
-                if pending is None:
-                    return direct(*args)
-                pending.append((direct, args))
-            setattr(listener, attr, call)
-        listener._deferrable = True
-    if not _WORKER:
-        _WORKER.append(threading.Thread(target=_make_calls, name='master_calls', daemon=True))
-        _WORKER[0].start()
+class Batch:
+    """The endpoint work of one endpoints_after() block: `errors` (one line each) once done."""
 
+    def __init__(self):
+        self.work = []
+        self.errors = []
+        self.done = threading.Event()
 
-def _make_calls():
-    while True:
-        calls, done = _BATCHES.get()
-        for direct, args in calls:
+    def run(self):
+        for call, what in self.work:
             try:
-                direct(*args)
-            except Exception as exc:        # rospy's own handler logs and goes on, as here
-                rospy.logerr('master call %s%r failed: %s', direct.__name__, args, exc)
-        done.set()
+                call()
+            except Exception as exc:        # reported to the block's thread
+                self.errors.append('%s%s: %s' % (what, type(exc).__name__, exc))
+        self.done.set()
+
+
+class Later:
+    """A rospy Publisher, Subscriber or Service made after the lock (see endpoints_after): until
+    then it has no connections and what is published on it goes nowhere (nobody can be connected
+    to an endpoint the master does not know); then every call is the rospy object's."""
+
+    def __init__(self, make, name, batch):
+        self._make, self._real, self.name, self._batch = make, None, name, batch
+
+    def _made(self):
+        if self._make is not None:
+            self._real, self._make = self._make(), None
+
+    def publish(self, *args, **kwargs):
+        real = self._real
+        if real is not None:
+            real.publish(*args, **kwargs)
+
+    def get_num_connections(self):
+        real = self._real
+        return 0 if real is None else real.get_num_connections()
+
+    def _end(self, method, *args):
+        batch = getattr(_COLLECTING, 'batch', None)
+        if batch is not None and batch is self._batch:     # ended in the block that made it
+            self._make = None
+            return
+
+        def call():         # after the work of the block that made it (batches run in order)
+            if self._real is not None:
+                getattr(self._real, method)(*args)
+            self._make = None
+        if batch is None:
+            call()
+        else:
+            batch.work.append((call, '%s %s: ' % (method, self.name)))
+
+    def unregister(self):
+        self._end('unregister')
+
+    def shutdown(self, reason=''):
+        self._end('shutdown', reason)
+
+    def __getattr__(self, name):
+        if name.startswith('_') or self._real is None:
+            raise AttributeError(name)
+        return getattr(self._real, name)
+
+
+def _endpoint(make, name):
+    """make() now, or a Later for it in a thread inside endpoints_after()."""
+    batch = getattr(_COLLECTING, 'batch', None)
+    if batch is None:
+        return make()
+    later = Later(make, name, batch)
+    batch.work.append((later._made, ''))
+    return later
+
+
+def sim_service(name, service_class, handler):
+    """rospy.Service(name, service_class, handler), made after the lock inside
+    endpoints_after() (GurdyError for an illegal name, see check_ros_name)."""
+    check_ros_name(name, 'service', private=True)
+    return _endpoint(lambda: rospy.Service(name, service_class, handler), name)
+
+
+def sim_subscriber(topic, msg_type, callback, **kwargs):
+    """rospy.Subscriber(topic, msg_type, callback, **kwargs), made after the lock inside
+    endpoints_after() (GurdyError for an illegal name)."""
+    check_ros_name(topic, 'topic', private=True)
+    return _endpoint(lambda: rospy.Subscriber(topic, msg_type, callback, **kwargs), topic)
+
+
+def _make_endpoints():
+    while True:
+        _BATCHES.get().run()
 
 
 @contextlib.contextmanager
-def registrations_deferred(lock):
-    """Hold `lock` for the body; the master calls of the ROS interfaces the body makes or removes
-    (this thread's) are made after it is released, by one thread in the order the locks ended,
-    and waited for before the block ends. So a spawn or delete holds the simulation's lock only
-    for the simulation's part: a master that does not answer (stopped, busy) delays that call's
-    reply, never the loop nor the other services."""
-    _deferrable_registrations()
-    done = None
+def endpoints_after(lock):
+    """Hold `lock` for the body; the ROS endpoints the body makes (sim_publisher, sim_service,
+    sim_subscriber) or unregisters (of those) are made and unregistered after it is released,
+    by one thread in the order the locks ended, and waited for before the block ends. Yields
+    the Batch: its `errors` say what could not be made. So a spawn or delete holds the
+    simulation's lock only for the simulation's part: a master that does not answer (stopped,
+    busy) delays that call's reply, never the loop nor the other services."""
+    if not _WORKER:
+        _WORKER.append(threading.Thread(target=_make_endpoints, name='ros_endpoints',
+                                        daemon=True))
+        _WORKER[0].start()
+    batch = Batch()
     with lock:
-        _DEFERRED.calls = []
+        _COLLECTING.batch = batch
         try:
-            yield
+            yield batch
         finally:
-            calls, _DEFERRED.calls = _DEFERRED.calls, None
-            if calls:
-                done = threading.Event()
-                _BATCHES.put((calls, done))
-    while done is not None and not done.wait(0.1) and not rospy.is_shutdown():
+            _COLLECTING.batch = None
+            if batch.work:
+                _BATCHES.put(batch)
+            else:
+                batch.done.set()
+    while not batch.done.wait(0.1) and not rospy.is_shutdown():
         pass

@@ -8,7 +8,8 @@ import re
 from repo_paths import ROOT
 
 PATTERNS = re.compile(r"sys\.modules(\.setdefault|\[[^\]]+\]\s*=)|"
-                      r"rospy\.impl\.\w+\.\w+\s*=|from rospy\.impl import|simtime\._")
+                      r"rospy\.impl\.\w+\.\w+\s*=|from rospy\.impl(\.\w+)* import|"
+                      r"import rospy\.impl|simtime\._|get_registration_listeners|RegManager")
 
 
 def sources():
@@ -39,6 +40,8 @@ def test_nothing_of_rospy_or_sys_modules_is_patched():
 
 def test_the_check_catches_what_it_should():
     for text in ("sys.modules.setdefault('numpy', None)", "sys.modules['numpy'] = None",
-                 'from rospy.impl import init', 'simtime._clock_sub = None'):
+                 'from rospy.impl import init', 'simtime._clock_sub = None',
+                 'from rospy.impl.registration import RegManager, get_registration_listeners',
+                 'import rospy.impl.registration'):
         assert PATTERNS.search(text), text
     assert not PATTERNS.search("mod = sys.modules.get('numpy')")

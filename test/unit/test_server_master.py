@@ -2,7 +2,8 @@
 spawning and deleting a model through connections made before keep the sim time advancing at
 real time (a real server process; the rospy log line of a spawn asked the master each time), and
 so does spawning and deleting a model whose plugin registers a topic: its reply waits for the
-master, the loop does not. A time step below the floor the loop keeps up with: the server exits 1
+master, the loop does not. A model whose plugin's endpoint cannot be made (a service another
+model has) is not spawned. A time step below the floor the loop keeps up with: the server exits 1
 in one line."""
 import signal
 import subprocess
@@ -18,6 +19,9 @@ BOX = ('<robot name="box"><link name="b"><inertial><mass value="1"/><inertia ixx
 ODOM_BOX = BOX.replace('</robot>', '<gazebo><plugin name="p3d" filename="libgazebo_ros_p3d.so">'
                        '<bodyName>b</bodyName><topicName>odom</topicName><updateRate>50'
                        '</updateRate></plugin></gazebo></robot>')
+IMU_BOX = BOX.replace('</robot>', '<gazebo><plugin name="imu" filename="libgazebo_ros_imu.so">'
+                      '<bodyName>b</bodyName><topicName>imu</topicName><serviceName>/one_imu'
+                      '</serviceName><updateRate>50</updateRate></plugin></gazebo></robot>')
 SERVER = 'import sys; from my_gurdy_description.gazebo import server; sys.exit(server.main())'
 
 
@@ -106,3 +110,9 @@ def test_spawn_and_delete_with_the_master_stopped(master_and_server):
         assert replies and replies[0].success, (what, replies)
         assert advanced > 0.8 * elapsed, '%s: sim time %.2f s in %.2f s wall' % (
             what, advanced, elapsed)
+    # the second model's IMU service is the first one's: rospy refuses it after the lock, and
+    # the model goes again
+    assert spawn('imu_a', IMU_BOX, '', Pose(), '').success
+    reply = spawn('imu_b', IMU_BOX, '', Pose(), '')
+    assert not reply.success and 'service [/one_imu] already registered' in reply.status_message
+    assert world().model_names == ['ground_plane', 'imu_a'], world().model_names

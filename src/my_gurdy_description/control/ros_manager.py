@@ -23,7 +23,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray
 
 from ..errors import GurdyError
-from ..ros_util import check_ros_name, sim_publisher
+from ..ros_util import check_ros_name, sim_publisher, sim_service
 from .controllers import (EffortJointGroupPositionController, EffortJointPositionController,
                           ForwardCommandController,
                           JointStateController, to_nsec)
@@ -243,7 +243,7 @@ class RosControllerManager:
         self._services_lock = threading.Lock()
         prefix = self.root + '/controller_manager/'
         check_ros_name(prefix + 'list_controllers', 'controller manager service')
-        self._services = [rospy.Service(prefix + name, srv, self._serialised(handler))
+        self._services = [sim_service(prefix + name, srv, self._serialised(handler))
                           for name, srv, handler in (
                               ('list_controllers', ListControllers, self._list),
                               ('list_controller_types', ListControllerTypes, self._types),

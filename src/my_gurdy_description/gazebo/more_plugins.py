@@ -33,7 +33,7 @@ from sensor_msgs.msg import JointState
 
 from ..control.ros_manager import sim_stamp
 from ..errors import GurdyError
-from ..ros_util import sim_publisher
+from ..ros_util import sim_publisher, sim_subscriber
 from ..sensors.camera import tf_resolve
 from ..sim.readings import ContactSensor, enable_joint_wrench, joint_wrench
 from ..timing import period_of_rate
@@ -125,8 +125,8 @@ class ForcePlugin(_Plugin):
         self.index = robot.link_index[spec.body_name]
         self.cluster = rigid_cluster(robot, spec.body_name)
         self.wrench = None
-        self.sub = rospy.Subscriber(ns_join(spec.robot_namespace, spec.topic_name), Wrench,
-                                    self._on_wrench, queue_size=1)
+        self.sub = sim_subscriber(ns_join(spec.robot_namespace, spec.topic_name), Wrench,
+                                  self._on_wrench, queue_size=1)
         self.hook = self.sim.add_control(robot, self.update, 0.0, what='force ' + spec.name)
 
     def _on_wrench(self, msg):

@@ -22,7 +22,7 @@ from std_srvs.srv import Empty, EmptyResponse
 
 from .. import sim_math
 from ..errors import GurdyError
-from ..ros_util import check_ros_name, sim_publisher
+from ..ros_util import check_ros_name, sim_publisher, sim_service
 from ..control.ros_manager import RosControllerManager, sim_stamp
 from ..sensors.camera_worker import CameraFrames, snapshot
 from ..sensors.imu import Imu
@@ -82,7 +82,7 @@ class ImuPlugin(_Plugin):
         # gazebo_ros_imu_sensor.cpp: topic_name = robot_namespace + topicName (string joined)
         topic = spec.topic_name.lstrip('/') if spec.rep145 else spec.topic_name
         self.pub = sim_publisher(ns_join(ns, topic), ImuMsg)
-        self.srv = rospy.Service(service, Empty, lambda _req: EmptyResponse())
+        self.srv = sim_service(service, Empty, lambda _req: EmptyResponse())
         self.msg = ImuMsg()
         self.hook = server.sim.add_sensor(robot, self.imu, self.publish)
 

@@ -19,9 +19,9 @@ their own ROS interfaces (see gazebo/plugins.py).
 
 Lockstep: sim time advances only with physics steps; while paused nothing steps or publishes, but
 the services answer. Services and the stepping loop share one lock, so a service sees a whole step;
-the loop holds it for one batch of steps at most (FAST_BATCH), a step request too. The master
-calls of the ROS interfaces a service makes or removes (a spawned model's plugins) are made after
-the lock is released (ros_util.registrations_deferred): the loop never waits on the master.
+the loop holds it for one batch of steps at most (FAST_BATCH), a step request too. The ROS
+endpoints a service makes or removes (a spawned model's plugins) are made and unregistered after
+the lock is released (ros_util.endpoints_after): the loop never waits on the master.
 """
 import logging
 import os
@@ -39,7 +39,7 @@ from ..errors import GurdyError
 from ..sim.world import World, give_back_memory
 from ..sim.simulation import Simulation
 from .. import sim_math
-from ..ros_util import (check_model_name, check_ros_name, init_node, registrations_deferred,
+from ..ros_util import (check_model_name, check_ros_name, endpoints_after, init_node,
                         sim_publisher)
 from . import conversions as conv
 from .plugins import attach_plugins
@@ -153,13 +153,22 @@ class GazeboServer:
         ]
 
     def _locked(self, handler):
-        """handler under the lock; the master calls of the ROS interfaces it makes or removes
-        (a spawned model's plugins, a deleted one's) are made after the lock is released."""
+        """handler under the lock; the ROS endpoints it makes or removes (a spawned model's
+        plugins, a deleted one's) are made and unregistered after the lock is released. A
+        spawned model whose endpoints cannot be made is removed again: the spawn fails."""
         def call(req):
-            with registrations_deferred(self.lock):
+            with endpoints_after(self.lock) as batch:
                 if self.verbose:
                     rospy.loginfo('service %s', handler.__name__)
-                return handler(req)
+                resp = handler(req)
+            if batch.errors and handler == self.spawn_urdf_model and resp.success:
+                with endpoints_after(self.lock):
+                    if req.model_name in self.world.models:
+                        self._remove(req.model_name)
+                return self._spawn_failed(req.model_name, batch.errors[0])
+            for error in batch.errors:
+                rospy.logerr('%s: %s', handler.__name__, error)
+            return resp
         return call
 
     def spawn_urdf_model(self, req):
