@@ -12,6 +12,17 @@ COURSE_SCRIPT_MISSING = ("the course's script ../shared/course/course_joint_move
                          'this checkout (%s)' % COURSE_SCRIPT)
 
 
+def package_sources():
+    """Paths (from ROOT) of the package's Python sources: src/, scripts/, compat/ (a script is
+    an executable file without a dot in its name)."""
+    for top in ('src', 'scripts', 'compat'):
+        for folder, _, files in os.walk(os.path.join(ROOT, top)):
+            for name in files:
+                path = os.path.join(folder, name)
+                if name.endswith('.py') or (os.access(path, os.X_OK) and '.' not in name):
+                    yield os.path.relpath(path, ROOT)
+
+
 def fixture(name):
     """The path of test/fixtures/<name>."""
     return os.path.join(FIXTURES, name)

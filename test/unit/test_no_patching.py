@@ -5,20 +5,11 @@ in KNOWN (ros_util.leave_clock: rospy has no call to leave /clock)."""
 import os
 import re
 
-from repo_paths import ROOT
+from repo_paths import ROOT, package_sources
 
 PATTERNS = re.compile(r"sys\.modules(\.setdefault|\[[^\]]+\]\s*=)|"
                       r"rospy\.impl\.\w+\.\w+\s*=|from rospy\.impl(\.\w+)* import|"
                       r"import rospy\.impl|simtime\._|get_registration_listeners|RegManager")
-
-
-def sources():
-    for top in ('src', 'scripts', 'compat'):
-        for folder, _, files in os.walk(os.path.join(ROOT, top)):
-            for name in files:
-                path = os.path.join(folder, name)
-                if name.endswith('.py') or (os.access(path, os.X_OK) and '.' not in name):
-                    yield path
 
 
 # the places that reach into rospy where it has no public call, each with its reason beside it
@@ -28,13 +19,11 @@ KNOWN = {('src/my_gurdy_description/ros_util.py', 'from rospy.impl import simtim
 
 def test_nothing_of_rospy_or_sys_modules_is_patched():
     found = []
-    for path in sources():
-        rel = os.path.relpath(path, ROOT)
-        with open(path, encoding='utf-8', errors='replace') as f:
+    for rel in package_sources():
+        with open(os.path.join(ROOT, rel), encoding='utf-8', errors='replace') as f:
             for number, line in enumerate(f, 1):
                 if PATTERNS.search(line) and (rel, line.strip()) not in KNOWN:
-                    found.append('%s:%d: %s' % (os.path.relpath(path, ROOT), number,
-                                                line.strip()))
+                    found.append('%s:%d: %s' % (rel, number, line.strip()))
     assert not found, 'patched internals:\n' + '\n'.join(found)
 
 

@@ -5,7 +5,7 @@ reads instead, or the test fails."""
 import os
 import re
 
-from repo_paths import ROOT
+from repo_paths import ROOT, package_sources
 
 XML_LIBRARY = re.compile(r'^\s*(?:import|from)\s+(?:xml|lxml|defusedxml)\b|\bminidom\b|'
                          r'\bElementTree\b|\betree\b|\bET\.')
@@ -16,15 +16,6 @@ OTHER_FORMATS = {
     'src/my_gurdy_description/tools/etc_ros.py': "roslaunch's roscore.xml",
 }
 DESCRIPTION = 'src/my_gurdy_description/description/'
-
-
-def sources():
-    for top in ('src', 'scripts', 'compat'):
-        for folder, _, files in os.walk(os.path.join(ROOT, top)):
-            for name in files:
-                path = os.path.join(folder, name)
-                if name.endswith('.py') or (os.access(path, os.X_OK) and '.' not in name):
-                    yield os.path.relpath(path, ROOT)
 
 
 def xml_lines(text):
@@ -42,7 +33,7 @@ def xml_lines(text):
 
 def test_only_description_reads_urdf_xml():
     found = []
-    for rel in sources():
+    for rel in package_sources():
         if rel.startswith(DESCRIPTION) or rel in OTHER_FORMATS:
             continue
         with open(os.path.join(ROOT, rel), encoding='utf-8', errors='replace') as f:
