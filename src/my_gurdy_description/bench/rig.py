@@ -1,6 +1,6 @@
-"""A measuring rig for the simulator (ROS-free): one Gurdy in a World, driven through Simulation
-by six effort_controllers/JointPositionController with the course's gains, as
-config/gurdy_control.yaml loads them.
+"""A measuring rig for the simulator (ROS-free): the harness (sim/harness.py: one Gurdy in a World
+and its controller manager) with six effort_controllers/JointPositionController and the course's
+gains, as config/gurdy_control.yaml loads them.
 
 The moves are the joint mover's own (gait/mover.py plans them from config/gait/hop.yaml, and
 gait/runner.py runs them, here on the simulation's clock): the rig adds no gait of its own, it
@@ -18,7 +18,6 @@ import sys
 
 from .. import sim_math
 from ..angles import angle_error, normalize_angle
-from ..control.controllers import EffortJointPositionController
 from ..gait.config import load_gait_config, load_poses
 from ..gait.joints import JointTable
 from ..gait.legs import LegMap
@@ -26,8 +25,7 @@ from ..gait.mover import Move, MovePlanner
 from ..gait.runner import run_move
 from ..description import urdf_edit
 from ..resources import gurdy_urdf_text
-from ..sim.simulation import Simulation
-from ..sim.world import World
+from ..sim.harness import Harness
 from ..timing import steps_in
 
 COURSE_PID = {'p': 3.0, 'i': 1.0, 'd': 0.0}
@@ -57,37 +55,30 @@ def with_joint_friction(urdf_xml, friction=SERVO_FRICTION):
 with_joint_dynamics = urdf_edit.with_joint_dynamics
 
 
-class GurdyRig:
-    """World + Simulation + Gurdy + the course's position controllers (+ a tilt sampler)."""
+class GurdyRig(Harness):
+    """The harness (sim/harness.py) with Gurdy and the course's position controllers, one per
+    effort joint, started at time 0 (+ a tilt sampler)."""
 
     def __init__(self, urdf_xml=None, z=DEFAULT_SPAWN_Z, pid=None, world=None, name='gurdy',
                  joint_positions=None, control_period=None):
-        self.world = world or World()
-        self.sim = Simulation(self.world)
         self.urdf_xml = urdf_xml or gurdy_urdf_text()
-        self.robot = self.world.spawn(name, self.urdf_xml, pose=((0.0, 0.0, z), (0.0, 0.0, 0.0)),
-                                      joint_positions=joint_positions)
-        self.controllers = {}
+        super().__init__(self.urdf_xml, name=name, pose=((0.0, 0.0, z), (0.0, 0.0, 0.0)),
+                         joint_positions=joint_positions, world=world,
+                         control_period=control_period)
+        names = {}
         for joint in self.robot.joints.values():
-            if joint.interface != 'effort':
-                continue
-            c = EffortJointPositionController()
-            c.init(joint.name + '_position_controller', {'joint': joint.name,
-                                                         'pid': dict(pid or COURSE_PID)},
-                   self.robot.hw)
-            c.starting(self.world.time)
-            self.controllers[joint.name] = c
-        self._list = list(self.controllers.values())
-        self.hook = self.sim.add_control(self.robot, self._update, control_period)
+            if joint.interface == 'effort':
+                names[joint.name] = joint.name + '_position_controller'
+                self.set_params('%s/%s' % (self.namespace, names[joint.name]), {
+                    'type': 'effort_controllers/JointPositionController', 'joint': joint.name,
+                    'pid': dict(pid or COURSE_PID)})
+        self.load(*names.values())
+        self.manager.switch_now(list(names.values()), [], self.world.time)
+        self.controllers = {j: self.controller(c) for j, c in names.items()}
         self.samples = []          # (time, tilt) while sampling
 
-    def _update(self, time, period):
-        # as the controller manager does: the hardware's bank updates the six controllers
-        self.robot.hw.bank.mark_due(self.robot.hw.bank_columns.row, time, period)
-
     def restart_controllers(self):
-        for c in self._list:
-            c.starting(self.world.time)
+        self.manager.restart_now(self.world.time)
 
     def command(self, targets):
         for joint, value in targets.items():
@@ -153,9 +144,6 @@ class GurdyRig:
 
     def upside_down(self):
         return math.degrees(self.tilt()) > 90.0
-
-    def close(self):
-        self.world.close()
 
 
 # --------------------------------------------------------------------------------- figures

@@ -38,7 +38,7 @@ class Harness:
     """World + Simulation + one robot + its ControllerManager (see the module docstring)."""
 
     def __init__(self, urdf_xml, namespace=None, name='gurdy', pose=((0.0, 0.0, SPAWN_Z), (0, 0, 0)),
-                 joint_positions=None, world=None, params=None):
+                 joint_positions=None, world=None, params=None, control_period=None):
         self.world = world or World()
         self.sim = Simulation(self.world)
         self.robot = self.world.spawn(name, urdf_xml, pose=pose, joint_positions=joint_positions,
@@ -47,7 +47,7 @@ class Harness:
         self.param_tree = copy.deepcopy(params or {})
         self.log = RecordingLog()
         self.manager = ControllerManager(self.robot.hw, self.namespace, self.params, self.log)
-        self.hook = self.sim.add_control(self.robot, self.manager.update)
+        self.hook = self.sim.add_control(self.robot, self.manager.update, control_period)
 
     # -- parameters ---------------------------------------------------------------------------
     def params(self, namespace):
