@@ -154,7 +154,8 @@ def wait_for_service(service, timeout=None, poll=0.02):
 # one thread after the lock is released, in the order the locks ended, with rospy's public calls.
 _COLLECTING = threading.local()
 _BATCHES = queue.Queue()        # Batches, in the order their locks ended
-_WORKER = []
+_WORKER = []                    # the one thread that runs them
+_WORKER_LOCK = threading.Lock()
 
 
 class Batch:
@@ -177,7 +178,8 @@ class Batch:
 class Later:
     """A rospy Publisher, Subscriber or Service made after the lock (see endpoints_after): until
     then it has no connections and what is published on it goes nowhere (nobody can be connected
-    to an endpoint the master does not know); then every call is the rospy object's."""
+    to an endpoint the master does not know; nor is a latched message kept); then every call is
+    the rospy object's."""
 
     def __init__(self, make, name, batch):
         self._make, self._real, self.name, self._batch = make, None, name, batch
@@ -259,10 +261,11 @@ def endpoints_after(lock):
     the Batch: its `errors` say what could not be made. So a spawn or delete holds the
     simulation's lock only for the simulation's part: a master that does not answer (stopped,
     busy) delays that call's reply, never the loop nor the other services."""
-    if not _WORKER:
-        _WORKER.append(threading.Thread(target=_make_endpoints, name='ros_endpoints',
-                                        daemon=True))
-        _WORKER[0].start()
+    with _WORKER_LOCK:
+        if not _WORKER:
+            _WORKER.append(threading.Thread(target=_make_endpoints, name='ros_endpoints',
+                                            daemon=True))
+            _WORKER[0].start()
     batch = Batch()
     with lock:
         _COLLECTING.batch = batch
