@@ -234,6 +234,16 @@ def _endpoint(make, name):
     return later
 
 
+def after_lock(call, what):
+    """call() now, or, in a thread inside endpoints_after(), after the lock with the block's
+    endpoints, in the order given (a parameter read: the master's answer)."""
+    batch = getattr(_COLLECTING, 'batch', None)
+    if batch is None:
+        call()
+    else:
+        batch.work.append((call, what + ': '))
+
+
 def sim_service(name, service_class, handler):
     """rospy.Service(name, service_class, handler), made after the lock inside
     endpoints_after() (GurdyError for an illegal name, see check_ros_name)."""
@@ -256,11 +266,11 @@ def _make_endpoints():
 @contextlib.contextmanager
 def endpoints_after(lock):
     """Hold `lock` for the body; the ROS endpoints the body makes (sim_publisher, sim_service,
-    sim_subscriber) or unregisters (of those) are made and unregistered after it is released,
-    by one thread in the order the locks ended, and waited for before the block ends. Yields
-    the Batch: its `errors` say what could not be made. So a spawn or delete holds the
-    simulation's lock only for the simulation's part: a master that does not answer (stopped,
-    busy) delays that call's reply, never the loop nor the other services."""
+    sim_subscriber) or unregisters (of those), and its after_lock() calls, are made after it is
+    released, by one thread in the order the locks ended, and waited for before the block ends.
+    Yields the Batch: its `errors` say what failed. So a spawn or delete holds the simulation's
+    lock only for the simulation's part: a master that does not answer (stopped, busy) delays
+    that call's reply, never the loop nor the other services."""
     with _WORKER_LOCK:
         if not _WORKER:
             _WORKER.append(threading.Thread(target=_make_endpoints, name='ros_endpoints',

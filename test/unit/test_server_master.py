@@ -1,10 +1,10 @@
 """The simulation loop never waits on the ROS master: with a real master stopped (SIGSTOP),
 spawning and deleting a model through connections made before keep the sim time advancing at
 real time (a real server process; the rospy log line of a spawn asked the master each time), and
-so does spawning and deleting a model whose plugin registers a topic: its reply waits for the
-master, the loop does not. A model whose plugin's endpoint cannot be made (a service another
-model has) is not spawned. A time step below the floor the loop keeps up with: the server exits 1
-in one line."""
+so does spawning and deleting a model whose plugins register topics and read a parameter (a
+contact sensor's tf_prefix): its reply waits for the master, the loop does not. A model whose
+plugin's endpoint cannot be made (a service another model has) is not spawned. A time step below
+the floor the loop keeps up with: the server exits 1 in one line."""
 import signal
 import subprocess
 import sys
@@ -18,7 +18,10 @@ BOX = ('<robot name="box"><link name="b"><inertial><mass value="1"/><inertia ixx
        'size="0.1 0.1 0.1"/></geometry></collision></link></robot>')
 ODOM_BOX = BOX.replace('</robot>', '<gazebo><plugin name="p3d" filename="libgazebo_ros_p3d.so">'
                        '<bodyName>b</bodyName><topicName>odom</topicName><updateRate>50'
-                       '</updateRate></plugin></gazebo></robot>')
+                       '</updateRate></plugin></gazebo><gazebo reference="b"><sensor name="bump" '
+                       'type="contact"><contact><collision>b_collision</collision></contact><plugin '
+                       'name="bp" filename="libgazebo_ros_bumper.so"><bumperTopicName>bump'
+                       '</bumperTopicName></plugin></sensor></gazebo></robot>')
 IMU_BOX = BOX.replace('</robot>', '<gazebo><plugin name="imu" filename="libgazebo_ros_imu.so">'
                       '<bodyName>b</bodyName><topicName>imu</topicName><serviceName>/one_imu'
                       '</serviceName><updateRate>50</updateRate></plugin></gazebo></robot>')
@@ -92,7 +95,7 @@ def test_spawn_and_delete_with_the_master_stopped(master_and_server):
     for what, call in (
             ('spawn a box', lambda: spawn('box', BOX, '', Pose(), '')),
             ('delete it', lambda: delete('box')),
-            ('spawn a box whose plugin registers a topic',
+            ('spawn a box whose plugins register topics and read a parameter',
              lambda: spawn('odom_box', ODOM_BOX, '/odom_box', Pose(), '')),
             ('delete that one', lambda: delete('odom_box'))):
         replies = []

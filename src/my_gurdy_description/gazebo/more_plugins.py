@@ -33,7 +33,7 @@ from sensor_msgs.msg import JointState
 
 from ..control.ros_manager import sim_stamp
 from ..errors import GurdyError
-from ..ros_util import sim_publisher, sim_subscriber
+from ..ros_util import after_lock, sim_publisher, sim_subscriber
 from ..sensors.camera import tf_resolve
 from ..sim.readings import ContactSensor, enable_joint_wrench, joint_wrench
 from ..timing import period_of_rate
@@ -90,12 +90,18 @@ class BumperPlugin(_Plugin):
     def __init__(self, server, robot, spec):
         super().__init__(server, robot)
         self.sensor = ContactSensor(self.world, robot, spec.name, spec.link, spec.collision)
-        prefix = rospy.get_param(ns_join(spec.robot_namespace, 'tf_prefix'), '')
-        self.frame_id = tf_resolve(prefix, spec.frame_name)
+        self.frame_id = tf_resolve('', spec.frame_name)
+        after_lock(lambda: self._frame(spec), 'read %s/tf_prefix' % spec.robot_namespace)
         self.pub = sim_publisher(ns_join(spec.robot_namespace, spec.topic_name), ContactsState)
         self.hook = self.sim.add_control(robot, self.update,
                                          period_of_rate(spec.update_rate, 'contact sensor'),
                                          schedule=True, what='contact sensor %s' % spec.name)
+
+    def _frame(self, spec):
+        # the frame with the robot's tf_prefix parameter: read from the master after the lock,
+        # before the topic is advertised (nothing is sent in the frame without it)
+        prefix = rospy.get_param(ns_join(spec.robot_namespace, 'tf_prefix'), '')
+        self.frame_id = tf_resolve(prefix, spec.frame_name)
 
     def update(self, time, period):
         if self.pub.get_num_connections() == 0:       # gazebo_ros_bumper.cpp OnContact
