@@ -36,15 +36,17 @@ def _checkout():
 
 
 def _tree_key(tree):
-    """A name for the baseline's build: its folder and its message definitions (what the build
-    makes; the Python code is used from the folder as it is)."""
+    """A name for the baseline's build: its folder and its packages' definitions (what the
+    build makes; the Python code is used from the folder as it is)."""
     digest = hashlib.sha1(os.path.realpath(tree).encode())
-    for folder, dirs, files in sorted(os.walk(os.path.join(tree, 'msgs'))):
-        dirs.sort()
-        for name in sorted(files):
-            if name.endswith(('.msg', '.srv', '.action', 'package.xml', 'CMakeLists.txt')):
-                with open(os.path.join(folder, name), 'rb') as f:
-                    digest.update(name.encode() + f.read())
+    for group in ('msgs', 'compat'):
+        for folder, dirs, files in sorted(os.walk(os.path.join(tree, group))):
+            dirs.sort()
+            for name in sorted(files):
+                if name.endswith(('.msg', '.srv', '.action', '.cfg', 'package.xml',
+                                  'CMakeLists.txt')):
+                    with open(os.path.join(folder, name), 'rb') as f:
+                        digest.update(name.encode() + f.read())
     return digest.hexdigest()[:12]
 
 
@@ -64,15 +66,21 @@ def baseline_setup(tree, root=None):
     setup = os.path.join(base, 'ws', 'devel', 'setup.bash')
     if os.path.exists(os.path.join(base, 'built')):
         return setup
+    # the workspace as make setup lays it out (setup/setup.sh): the package a folder of links to
+    # the tree's entries but build/, .git and compat/, whose packages go beside it with msgs/'s
     src = os.path.join(base, 'ws', 'src')
-    os.makedirs(src, exist_ok=True)
-    links = {'my_gurdy_description': tree}
-    for name in os.listdir(os.path.join(tree, 'msgs')):
-        if os.path.exists(os.path.join(tree, 'msgs', name, 'package.xml')):
-            links[name] = os.path.join(tree, 'msgs', name)
-    for name, target in links.items():
-        if not os.path.lexists(os.path.join(src, name)):
-            os.symlink(target, os.path.join(src, name))
+    package = os.path.join(src, 'my_gurdy_description')
+    os.makedirs(package, exist_ok=True)
+    links = {os.path.join(package, name): os.path.join(tree, name) for name in os.listdir(tree)
+             if name not in ('build', '.git', 'compat')}
+    for group in ('msgs', 'compat'):
+        folder = os.path.join(tree, group)
+        for name in os.listdir(folder) if os.path.isdir(folder) else ():
+            if os.path.exists(os.path.join(folder, name, 'package.xml')):
+                links[os.path.join(src, name)] = os.path.join(folder, name)
+    for link, target in links.items():
+        if not os.path.lexists(link):
+            os.symlink(target, link)
     # a workspace of its own: no underlay of this checkout's
     env = {k: v for k, v in os.environ.items() if k not in ('CMAKE_PREFIX_PATH', 'ROS_PACKAGE_PATH',
                                                            'PYTHONPATH', 'LD_LIBRARY_PATH',
