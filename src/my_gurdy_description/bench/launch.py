@@ -115,10 +115,13 @@ def _launch(setup, log):
     if setup:
         # the other workspace, this venv's interpreter (pybullet, numba), the environment of
         # then: PyPI's xacro command, setuptools' distutils shim, the system's roscore.xml
-        command = ('unset SETUPTOOLS_USE_DISTUTILS ROS_ETC_DIR; source %s && export PATH=%s:%s:$PATH '
-                   '&& %s') % (
-            shlex.quote(setup), shlex.quote(_baseline_bin(setup)),
-            shlex.quote(os.path.dirname(sys.executable)), command)
+        # (a copy with its own xacro package, compat/xacro, runs that one)
+        ws = os.path.dirname(os.path.dirname(setup))
+        path = [os.path.dirname(sys.executable)]
+        if not os.path.exists(os.path.join(ws, 'src', 'xacro')):
+            path.insert(0, _baseline_bin(setup))
+        command = ('unset SETUPTOOLS_USE_DISTUTILS ROS_ETC_DIR; source %s && export PATH=%s:$PATH '
+                   '&& %s') % (shlex.quote(setup), ':'.join(shlex.quote(d) for d in path), command)
     return subprocess.Popen(['bash', '-c', command], stdout=log, stderr=subprocess.STDOUT,
                             start_new_session=True)
 
