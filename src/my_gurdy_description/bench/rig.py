@@ -1,12 +1,12 @@
-"""A measuring rig for the simulator (ROS-free): one Gurdy in a World, driven through Simulation
-by six effort_controllers/JointPositionController with the course's gains, as
-config/gurdy_control.yaml loads them.
+"""A measuring rig for the simulator (ROS-free): the harness (sim/harness.py: one Gurdy in a World
+and its controller manager) with six effort_controllers/JointPositionController and the course's
+gains, as config/gurdy_control.yaml loads them.
 
 The moves are the joint mover's own (gait/mover.py plans them from config/gait/hop.yaml, and
 gait/runner.py runs them, here on the simulation's clock): the rig adds no gait of its own, it
 measures. Used by the physics tests, the benchmarks (bench/) and
 
-    python3 -m my_gurdy_description.sim.rig [--hops 15] [--changes 0.2 0.45 0.7]
+    python3 -m my_gurdy_description.bench.rig [--hops 15] [--changes 0.2 0.45 0.7]
 
 which prints the figures: standing drift, step-response times, hop statistics.
 """
@@ -15,22 +15,19 @@ import logging
 import math
 import random
 import sys
-import xml.etree.ElementTree as ET
 
 from .. import sim_math
 from ..angles import angle_error, normalize_angle
-from ..control.controllers import EffortJointPositionController
 from ..gait.config import load_gait_config, load_poses
 from ..gait.joints import JointTable
 from ..gait.legs import LegMap
 from ..gait.mover import Move, MovePlanner
 from ..gait.runner import run_move
-from ..resources import resource
+from ..description import urdf_edit
+from ..resources import gurdy_urdf_text
+from ..sim.harness import Harness
 from ..timing import steps_in
-from .simulation import Simulation
-from .world import World
 
-GURDY_URDF = resource('urdf', 'gurdy.urdf')
 COURSE_PID = {'p': 3.0, 'i': 1.0, 'd': 0.0}
 # Spawn height that lands Gurdy on its feet with every joint at 0: the leg map's standing height
 # (the legs hanging straight down, the feet touching), plus 1 mm.
@@ -39,12 +36,6 @@ SPAWN_CLEARANCE = 0.001
 # when asked (with_joint_friction), the URDF's own <dynamics> otherwise.
 SERVO_FRICTION = 0.05
 TILT_SAMPLE = 0.01       # s of sim time between tilt samples
-
-
-def gurdy_urdf_text():
-    """The package's urdf/gurdy.urdf."""
-    with open(GURDY_URDF, encoding='utf-8') as f:
-        return f.read()
 
 
 def spawn_z(urdf_xml):
@@ -56,64 +47,38 @@ DEFAULT_SPAWN_Z = spawn_z(gurdy_urdf_text())
 
 
 def with_joint_friction(urdf_xml, friction=SERVO_FRICTION):
-    """The URDF with `<dynamics friction=...>` on every revolute/continuous joint that has no
-    <dynamics> (what a URDF author would add for servo friction; Gazebo honours it too)."""
-    robot = ET.fromstring(urdf_xml)
-    for joint in robot.findall('joint'):
-        if joint.get('type') in ('revolute', 'continuous') and joint.find('dynamics') is None:
-            ET.SubElement(joint, 'dynamics', damping='0', friction=repr(float(friction)))
-    return ET.tostring(robot, encoding='unicode')
+    """The URDF with `<dynamics friction=...>` on every revolute/continuous joint that has none
+    (description/urdf_edit.py)."""
+    return urdf_edit.with_joint_friction(urdf_xml, friction)
 
 
-def with_joint_dynamics(urdf_xml, damping, friction=0.0, implicit=True):
-    """The URDF with `<dynamics damping friction>` on every revolute/continuous joint (replacing
-    its own) and, with `implicit`, `<implicitSpringDamper>true` in a `<gazebo reference>` for
-    each: a user's robot package as written for Gazebo (sim/joint_dynamics.py)."""
-    robot = ET.fromstring(urdf_xml)
-    for joint in robot.findall('joint'):
-        if joint.get('type') not in ('revolute', 'continuous'):
-            continue
-        for old in joint.findall('dynamics'):
-            joint.remove(old)
-        ET.SubElement(joint, 'dynamics', damping=repr(float(damping)),
-                      friction=repr(float(friction)))
-        if implicit:
-            gazebo = ET.SubElement(robot, 'gazebo', reference=joint.get('name'))
-            ET.SubElement(gazebo, 'implicitSpringDamper').text = 'true'
-    return ET.tostring(robot, encoding='unicode')
+with_joint_dynamics = urdf_edit.with_joint_dynamics
 
 
-class GurdyRig:
-    """World + Simulation + Gurdy + the course's position controllers (+ a tilt sampler)."""
+class GurdyRig(Harness):
+    """The harness (sim/harness.py) with Gurdy and the course's position controllers, one per
+    effort joint, started at time 0 (+ a tilt sampler)."""
 
     def __init__(self, urdf_xml=None, z=DEFAULT_SPAWN_Z, pid=None, world=None, name='gurdy',
                  joint_positions=None, control_period=None):
-        self.world = world or World()
-        self.sim = Simulation(self.world)
         self.urdf_xml = urdf_xml or gurdy_urdf_text()
-        self.robot = self.world.spawn(name, self.urdf_xml, pose=((0.0, 0.0, z), (0.0, 0.0, 0.0)),
-                                      joint_positions=joint_positions)
-        self.controllers = {}
+        super().__init__(self.urdf_xml, name=name, pose=((0.0, 0.0, z), (0.0, 0.0, 0.0)),
+                         joint_positions=joint_positions, world=world,
+                         control_period=control_period)
+        names = {}
         for joint in self.robot.joints.values():
-            if joint.interface != 'effort':
-                continue
-            c = EffortJointPositionController()
-            c.init(joint.name + '_position_controller', {'joint': joint.name,
-                                                         'pid': dict(pid or COURSE_PID)},
-                   self.robot.hw)
-            c.starting(self.world.time)
-            self.controllers[joint.name] = c
-        self._list = list(self.controllers.values())
-        self.hook = self.sim.add_control(self.robot, self._update, control_period)
+            if joint.interface == 'effort':
+                names[joint.name] = joint.name + '_position_controller'
+                self.set_params('%s/%s' % (self.namespace, names[joint.name]), {
+                    'type': 'effort_controllers/JointPositionController', 'joint': joint.name,
+                    'pid': dict(pid or COURSE_PID)})
+        self.load(*names.values())
+        self.manager.switch_now(list(names.values()), [], self.world.time)
+        self.controllers = {j: self.controller(c) for j, c in names.items()}
         self.samples = []          # (time, tilt) while sampling
 
-    def _update(self, time, period):
-        # as the controller manager does: the hardware's bank updates the six controllers
-        self.robot.hw.bank.mark_due(self.robot.hw.bank_columns.row, time, period)
-
     def restart_controllers(self):
-        for c in self._list:
-            c.starting(self.world.time)
+        self.manager.restart_now(self.world.time)
 
     def command(self, targets):
         for joint, value in targets.items():
@@ -180,9 +145,6 @@ class GurdyRig:
     def upside_down(self):
         return math.degrees(self.tilt()) > 90.0
 
-    def close(self):
-        self.world.close()
-
 
 # --------------------------------------------------------------------------------- figures
 def standing_drift(seconds=60.0, settle=2.0, **kw):
@@ -243,7 +205,7 @@ def hop_session(hops=15, change=None, seed=0, move_period=None, **kw):
 
 def build_parser():
     parser = argparse.ArgumentParser(
-        prog='python3 -m my_gurdy_description.sim.rig',
+        prog='python3 -m my_gurdy_description.bench.rig',
         description='Measure Gurdy in the simulator without ROS: the drift while standing, the '
                     "arrival times of the course's steps, and the joint mover's init and hop "
                     'sequence for several angle changes.')
