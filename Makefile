@@ -50,7 +50,7 @@ meshes: setup
 ## (EVAL_ARGS) and through ROS in fast mode and at real time (EVAL_ROS_ARGS: fewer episodes, the
 ## real-time ones at 20 s wall each)
 EVAL_ARGS ?= --episodes 100 --workers 2
-EVAL_ROS_ARGS ?= --episodes 12
+EVAL_ROS_ARGS ?=
 bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.speed $(ARGS)
 	@$(ENV) { test -f build/artifacts/demo.bag || python3 -m my_gurdy_description.tools.demo --no-pictures >/dev/null; } && python3 -m my_gurdy_description.bench.render
@@ -60,8 +60,8 @@ bench: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.rl $(RL_ARGS)
 	@$(ENV) for policy in config/policy/*.npz; do \
 	  python3 -m my_gurdy_description.rl.evaluate --policy $$policy $(EVAL_ARGS) && \
-	  python3 -m my_gurdy_description.rl.evaluate --policy $$policy --ros fast $(EVAL_ROS_ARGS) && \
-	  python3 -m my_gurdy_description.rl.evaluate --policy $$policy --ros real $(EVAL_ROS_ARGS) || exit 1; done
+	  python3 -m my_gurdy_description.bench.policy_ros --policy $$policy --mode fast $(EVAL_ROS_ARGS) && \
+	  python3 -m my_gurdy_description.bench.policy_ros --policy $$policy --mode real $(EVAL_ROS_ARGS) || exit 1; done
 
 ## tuning: measure what config/sim.yaml and config/gait/walk.yaml are tuned for, rewrite docs/tuning.md
 tuning: setup

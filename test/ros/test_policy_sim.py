@@ -74,7 +74,7 @@ class PolicySim(unittest.TestCase):
         self.assertEqual(diff, 0.0, 'max |odom - env| %.3g m' % diff)
 
     def test_c_an_evaluation_episode_through_ros(self):
-        """rl.evaluate --ros's episode (bench/policy_ros.py) on this launch: from the env's
+        """An evaluation episode through ROS (bench/policy_ros.py) on this launch: from the env's
         start state, the command held, the figures of rl/metrics.py from /gurdy/odom."""
         policy = LinearPolicy.load(rospy.get_param(NS + '/policy'))
         runner = policy_ros.RosPolicyRunner(self.driver, policy.env_config['settle_seconds'],

@@ -7,17 +7,25 @@ the episode's command for `seconds` s sim. The trajectory is /gurdy/odom's
 (rl/metrics.py computes the figures, as for the environment), a fall is /gurdy/fall_state in the
 fall configuration's fallen states, which ends the episode as it ends the environment's.
 
-    python3 -m my_gurdy_description.rl.evaluate --policy FILE --ros fast|real [--episodes N] ...
+    python3 -m my_gurdy_description.bench.policy_ros --policy FILE [--mode fast|real]
+        [--episodes 12] [--seconds 20] [--seed 0] [--check]
 
 fast: real_time_factor 0 and the world stepped with /gazebo/step_physics (the same inputs at
 the same sim times every run); real: real time, cmd_vel sent on the running world. There is no
 domain randomisation through ROS: compare with the environment's --no-randomisation.
 """
+import argparse
+import math
+import os
+import sys
+
 from my_gurdy_description.errors import GurdyError
-from my_gurdy_description.bench.ros_bench import ODOM_PERIOD, RosBench, mode_args, say
+from my_gurdy_description.bench.ros_bench import SYNC_PERIOD, RosBench, mode_args, say
 from my_gurdy_description.gait.fall import load_fall_config
 from my_gurdy_description.resources import artifacts_dir
+from my_gurdy_description.rl import evaluate as env_evaluate
 from my_gurdy_description.rl.metrics import walk_metrics
+from my_gurdy_description.rl.policy import LinearPolicy
 
 SEND_EVERY = 0.1     # s sim between cmd_vel messages (the controller's cmd_vel timeout is 0.5 s)
 
@@ -75,7 +83,7 @@ class RosPolicyRunner:
         # acceleration limits ramp it up while the policy stands its settle time
         d.advance(self.settle, publish, chunk=self.settle)
         start = d.time
-        d.wait_for(lambda: d.odom.header.stamp.to_sec() >= start - ODOM_PERIOD,
+        d.wait_for(lambda: d.odom.header.stamp.to_sec() >= start - SYNC_PERIOD,
                    '/gurdy/odom of the episode')
         record()
         d.advance(seconds, publish, record, SEND_EVERY)
@@ -125,3 +133,40 @@ def evaluate(policy_path, policy, plan, seconds, stepped, say=say):
                 % (k + 1, len(plan), command[0], command[1], command[2],
                    rows[-1]['speed_along'], ', fell' if rows[-1]['fell'] else ''))
         return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        prog='python3 -m my_gurdy_description.bench.policy_ros',
+        description='Evaluate a walking policy file through ROS (gurdy_policy.launch): '
+                    'rl.evaluate\'s seeded episodes, figures and goals, from /gurdy/odom.')
+    ap.add_argument('--policy', required=True, help='the policy file (.npz).')
+    ap.add_argument('--mode', choices=('fast', 'real'), default='fast',
+                    help='fast: stepped at real_time_factor 0; real: real time (default: fast).')
+    ap.add_argument('--episodes', type=int, default=12, help='episodes in all (default: 12).')
+    ap.add_argument('--seconds', type=float, default=20.0, help='s of sim each (default: 20).')
+    ap.add_argument('--seed', type=int, default=0, help='the evaluation\'s seed (default: 0).')
+    ap.add_argument('--check', action='store_true', help='exit 1 when the goal is not met.')
+    args = ap.parse_args(argv)
+    if args.episodes < 1:
+        ap.error('--episodes must be >= 1')
+    if not (args.seconds > 0 and math.isfinite(args.seconds)):
+        ap.error('--seconds must be > 0')
+    try:
+        policy = LinearPolicy.load(args.policy)
+        plan = env_evaluate.episode_plan(args.episodes, args.seed,
+                                         env_evaluate.GOALS[policy.variant]['speed'])
+        rows = evaluate(os.path.abspath(args.policy), policy, plan, args.seconds,
+                        args.mode == 'fast')
+    except GurdyError as exc:
+        print('policy_ros: error: %s' % exc, file=sys.stderr)
+        return 1
+    print('%s (%s), %d episodes of %g s, seed %d, through ROS (%s)' % (
+        args.policy, policy.variant, args.episodes, args.seconds, args.seed,
+        'fast mode, stepped' if args.mode == 'fast' else 'real time'))
+    overall = env_evaluate.report(policy, rows)
+    return 1 if args.check and not overall['passed'] else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

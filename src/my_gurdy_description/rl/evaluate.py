@@ -13,7 +13,6 @@ the base's planar positions and heading at every env step), a fall is the env's 
 """
 import argparse
 import math
-import os
 import sys
 
 import numpy as np
@@ -88,15 +87,10 @@ def _run_job(job):
     return run_episode(_WORKER['env'], _WORKER['policy'], *job)
 
 
-def evaluate(path, episodes=100, seconds=20.0, seed=0, workers=1, randomise=True, ros=None):
-    """(policy, rows) of the evaluation episodes, in the plan's order; ros 'fast' or 'real' runs
-    them through gurdy_policy.launch instead (bench/policy_ros.py)."""
+def evaluate(path, episodes=100, seconds=20.0, seed=0, workers=1, randomise=True):
+    """(policy, rows) of the evaluation episodes, in the plan's order."""
     policy = LinearPolicy.load(path)
     plan = episode_plan(episodes, seed, GOALS[policy.variant]['speed'])
-    if ros:
-        from ..bench import policy_ros
-        return policy, policy_ros.evaluate(os.path.abspath(path), policy, plan, seconds,
-                                           stepped=ros == 'fast')
     if workers <= 1:
         env = make_env(policy, seconds, randomise)
         try:
@@ -142,10 +136,6 @@ def build_parser():
                     help='processes running episodes side by side (default: 1).')
     ap.add_argument('--no-randomisation', action='store_true',
                     help='no domain randomisation (the world users run through ROS).')
-    ap.add_argument('--ros', choices=('fast', 'real'), default=None,
-                    help='run the episodes through ROS instead (gurdy_policy.launch on a private '
-                         'master, /gurdy/cmd_vel in, /gurdy/odom out): fast = stepped at '
-                         'real_time_factor 0, real = real time; no randomisation there.')
     ap.add_argument('--check', action='store_true', help='exit 1 when the goal is not met.')
     return ap
 
@@ -159,15 +149,13 @@ def main(argv=None):
         parser.error('--seconds must be > 0')
     try:
         policy, rows = evaluate(args.policy, args.episodes, args.seconds, args.seed,
-                                args.workers, not args.no_randomisation and not args.ros,
-                                args.ros)
+                                args.workers, not args.no_randomisation)
     except GurdyError as exc:
         print('error: %s' % exc, file=sys.stderr)
         return 1
-    print('%s (%s), %d episodes of %g s, seed %d, %s' % (
+    print('%s (%s), %d episodes of %g s, seed %d, randomisation %s' % (
         args.policy, policy.variant, args.episodes, args.seconds, args.seed,
-        'through ROS (%s)' % ('fast mode, stepped' if args.ros == 'fast' else 'real time')
-        if args.ros else 'randomisation %s' % ('off' if args.no_randomisation else 'as trained')))
+        'off' if args.no_randomisation else 'as trained'))
     overall = report(policy, rows)
     return 1 if args.check and not overall['passed'] else 0
 
