@@ -1,6 +1,6 @@
 """The simulation loop never waits on the ROS master: with a real master stopped (SIGSTOP),
 spawning and deleting a model through connections made before keep the sim time advancing at
-real time (a real server process; the rospy log line of a spawn asked the master each time), and
+the pace it has with the master up (a real server process; the rospy log line of a spawn asked the master each time), and
 so does spawning and deleting a model whose plugins register topics and read a parameter (a
 contact sensor's tf_prefix): its reply waits for the master, the loop does not. A model whose
 plugin's endpoint cannot be made (a service another model has) is not spawned. A time step below
@@ -92,6 +92,12 @@ def test_spawn_and_delete_with_the_master_stopped(master_and_server):
     assert world().success                                   # every connection made
     assert spawn('before', BOX, '', Pose(), '').success
     assert delete('before').success
+    # the loop's pace on this machine now, the master running: the bound below is relative to it
+    # (a loaded machine runs the real-time loop slower; a loop waiting on the master not at all)
+    start, wall = answer(world).sim_time, time.monotonic()
+    time.sleep(0.5)
+    pace = (answer(world).sim_time - start) / (time.monotonic() - wall)
+    assert pace > 0.1, 'the loop runs at %.2fx real time with the master up' % pace
     for what, call in (
             ('spawn a box', lambda: spawn('box', BOX, '', Pose(), '')),
             ('delete it', lambda: delete('box')),
@@ -111,8 +117,8 @@ def test_spawn_and_delete_with_the_master_stopped(master_and_server):
             master.send_signal(signal.SIGCONT)
         thread.join(10)
         assert replies and replies[0].success, (what, replies)
-        assert advanced > 0.8 * elapsed, '%s: sim time %.2f s in %.2f s wall' % (
-            what, advanced, elapsed)
+        assert advanced > 0.5 * pace * elapsed, '%s: sim time %.2f s in %.2f s wall (%.2fx ' \
+            'real time with the master up)' % (what, advanced, elapsed, pace)
     # the second model's IMU service is the first one's: rospy refuses it after the lock, and
     # the model goes again
     assert spawn('imu_a', IMU_BOX, '', Pose(), '').success
