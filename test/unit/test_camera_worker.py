@@ -146,10 +146,15 @@ def test_a_crash_is_one_log_line_and_the_camera_stops(scene, caplog):
         assert [r.getMessage() for r in caplog.records] == [
             'camera cam: the rendering process was killed (signal 9); the camera stops, the '
             'simulation runs on']
-        assert len(out) == 1 and frames.failed
+        # the frame before the kill, and at most one the other process had rendered by then
+        assert frames.failed and 1 <= len(out) <= 2, out
+        seen = list(out)
+        steps(world, 100)
+        frames.due(world.time, snapshot(world, robot, camera.link), wait=True)
+        assert out == seen                    # stopped: nothing more comes out
     finally:
         frames.close()
-    assert world.steps == 300
+    assert world.steps == 400
 
 
 def test_the_worker_exits_with_the_server(tmp_path):
