@@ -63,6 +63,12 @@ class RosFallBench:
         command = trial.walk[:3] if trial.walk else (0.0, 0.0, 0.0)
         if trial.walk:
             walker.send(*trial.walk)
+        if not driver.stepped:
+            # the legs and the pose set at one sim instant, as the ROS-free trial sets them: at
+            # real time the world would otherwise step in between, and legs set into the
+            # ground spring the robot about before the pose is set (seed 19 flipped from
+            # upside down to its feet in 0.1 s sim)
+            driver.pause()
         if trial.legs:
             names, values = zip(*trial.legs)
             reply = self.configure('gurdy', '', list(names), list(values))
@@ -74,6 +80,8 @@ class RosFallBench:
         self.model.set_joint_positions(positions)
         z = bench_fall.drop_height(self.model, trial)
         self.put(z, trial.orientation)
+        if not driver.stepped:
+            driver.unpause()
         watch = bench_fall.Watch(('upside_down', 'on_side'), driver.time)
         done = []
 
