@@ -36,6 +36,7 @@ UPRIGHT_DEG = 30.0        # fall.yaml's 'tilted' bound
 MAX_DROP = 0.3            # m, lowest point of the robot above the ground when the pose is set
 KINDS = (('upside_down', 150.0, 180.0), ('on_side', 70.0, 110.0), ('any', 30.0, 180.0))
 COUNT, QUICK_COUNT = 200, 20
+KEPT_PACE = 0.9           # sim s / wall s at or above which a real-time trial kept real time
 
 
 class FallTrial(NamedTuple):
@@ -72,6 +73,7 @@ class FallResult(NamedTuple):
     time: float              # s until back on its feet (nan if not within the limit)
     attempts: object          # recovery attempts (None: not known, through ROS)
     final_tilt: float        # deg
+    pace: Optional[float] = None   # sim s / wall s of the trial at real time (None: stepped)
 
 
 def leg_joints(legs):
@@ -197,20 +199,34 @@ def report(results, limit, verbose=False):
     slow = sorted((r for r in results if r.recovered), key=lambda r: -r.time)[:3]
     for r in (results if verbose else failed + slow):
         lines.append('fall seed %4d %-62s detected %-11s at %4.1f s  %s  attempts %s  final '
-                     'tilt %5.1f deg' % (r.case.seed, r.case.name, r.detected, r.detect_time,
-                                         ('upright at %4.1f s' % r.time) if r.recovered
-                                         else 'NOT RECOVERED     ',
-                                         '-' if r.attempts is None else r.attempts, r.final_tilt))
+                     'tilt %5.1f deg%s' % (r.case.seed, r.case.name, r.detected, r.detect_time,
+                                           ('upright at %4.1f s' % r.time) if r.recovered
+                                           else 'NOT RECOVERED     ',
+                                           '-' if r.attempts is None else r.attempts,
+                                           r.final_tilt, pace_text(r.pace)))
     ok = len(results) - len(failed)
     times = [r.time for r in results if r.recovered]
     lines.append('fall recovery: %d/%d upright within %.0f s sim (%.1f %%, goal >= 99 %%), '
                  'mean %.1f s, max %.1f s' % (ok, len(results), limit, 100.0 * ok / len(results),
                                                sum(times) / len(times) if times else math.nan,
                                                max(times) if times else math.nan))
+    paces = [r.pace for r in results if r.pace is not None]
+    if paces:
+        lines.append('fall recovery: the loop kept real time (factor >= %.1f) in %d/%d trials, '
+                     'lowest factor %.2f' % (KEPT_PACE, sum(p >= KEPT_PACE for p in paces),
+                                             len(paces), min(paces)))
     if failed:
         lines.append('fall recovery: replay a failed trial with --seed N --count 1: N in %s'
                      % ' '.join(str(r.case.seed) for r in failed))
     return lines
+
+
+def pace_text(pace):
+    """A trial's real-time factor, and whether the loop kept real time in it (a trial lost
+    while the loop fell behind tells of the machine's load, not of the recovery)."""
+    if pace is None:
+        return ''
+    return '  real-time factor %.2f%s' % (pace, '' if pace >= KEPT_PACE else ' (behind)')
 
 
 def rows(results, limit):

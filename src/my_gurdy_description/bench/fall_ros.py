@@ -12,6 +12,7 @@ The ROS runs take trials seed .. seed + count - 1, 20 by default (at real time a
 ~10 s wall, 200 trials ~35 min); --count 200 runs the ROS-free benchmark's full set.
 """
 import sys
+import time
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.bench import fall as bench_fall
@@ -83,6 +84,7 @@ class RosFallBench:
         if not driver.stepped:
             driver.unpause()
         watch = bench_fall.Watch(('upside_down', 'on_side'), driver.time)
+        wall = time.monotonic()
         done = []
 
         def look():
@@ -90,7 +92,10 @@ class RosFallBench:
                 done.append(True)
         while not done and driver.time - watch.t0 < limit - 1e-9:
             walker.send(*command, seconds=0.1 if not driver.stepped else 0.25, each=look)
-        return watch.result(trial, self.state[0], attempts=None, tilt=walker.pose()[3])
+        result = watch.result(trial, self.state[0], attempts=None, tilt=walker.pose()[3])
+        if driver.stepped:
+            return result
+        return result._replace(pace=(driver.time - watch.t0) / (time.monotonic() - wall))
 
     def put(self, z, q):
         """/gazebo/set_model_state: Gurdy at (0, 0, z) in orientation q (xyzw), at rest."""
