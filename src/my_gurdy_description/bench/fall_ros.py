@@ -114,7 +114,7 @@ class RosFallBench:
 
 def run(stepped, count=ROS_COUNT, limit=10.0, seed=0, log_path=None):
     """([FallResult], (sim s, wall s, ratio)) of one run through gurdy_walk.launch."""
-    log_path = log_path or artifacts_dir('bench_fall_ros.log')
+    log_path = log_path or artifacts_dir('bench_fall_ros_%s.log' % ('fast' if stepped else 'real'))
     with RosBench('gurdy_walk.launch', mode_args(stepped), log_path, stepped,
                   'walk_controller') as driver:
         bench = RosFallBench(driver)
