@@ -30,7 +30,7 @@ class RosFallBench:
 
     def __init__(self, driver):
         import rospy
-        from gazebo_msgs.srv import SetModelConfiguration
+        from gazebo_msgs.srv import GetWorldProperties, SetModelConfiguration
         from sensor_msgs.msg import JointState
         from std_msgs.msg import Bool, String
         from my_gurdy_description.bench.walk import XACRO
@@ -46,6 +46,9 @@ class RosFallBench:
         rospy.wait_for_service('/gazebo/set_model_configuration', timeout=60.0)
         self.configure = rospy.ServiceProxy('/gazebo/set_model_configuration',
                                             SetModelConfiguration)
+        rospy.wait_for_service('/gazebo/get_world_properties', timeout=60.0)
+        self.world_properties = rospy.ServiceProxy('/gazebo/get_world_properties',
+                                                   GetWorldProperties)
         urdf = run_xacro(XACRO, {'yaw_joints': 'true'})
         self.world = World()                 # the model posed to measure its lowest point
         self.model = self.world.spawn('gurdy', urdf)
@@ -70,6 +73,9 @@ class RosFallBench:
             # ground spring the robot about before the pose is set (seed 19 flipped from
             # upside down to its feet in 0.1 s sim)
             driver.pause()
+            # the world ran on until the pause was served (~0.1 s sim on a loaded machine): the
+            # trial's clock starts at the paused world's time, not at the last /clock seen
+            driver.time = self.world_properties().sim_time
         if trial.legs:
             names, values = zip(*trial.legs)
             reply = self.configure('gurdy', '', list(names), list(values))
