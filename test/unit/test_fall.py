@@ -120,7 +120,7 @@ def test_retries_with_another_odd_leg_then_cooldown_then_again():
     commands = _run(m, lambda t: 'upside_down', t_end)
     assert len(commands) == cfg.max_attempts * len(cfg.steps)
     odd_legs = [m.odd_leg(k) for k in range(1, cfg.max_attempts + 1)]
-    assert odd_legs == ['M1', 'M2', 'M3'][:cfg.max_attempts]
+    assert odd_legs == [('M1', 'M2', 'M3')[k % 3] for k in range(cfg.max_attempts)]
     first_push = [targets for _, targets in commands[1::len(cfg.steps)]]
     assert [min(leg.name for leg in LEGS if targets[leg.hip.name] == 0.0)
             for targets in first_push] == odd_legs       # the odd leg stays straight in 'push'
@@ -159,3 +159,44 @@ def test_yaw_joints_are_centred_while_recovering():
     targets = fall.RecoveryMachine(CONFIG.recovery, legs).targets(0, attempt=1)
     assert len(targets) == 9
     assert all(targets[leg.yaw.name] == 0.0 for leg in legs)
+
+
+# ------------------------------------------------------------------------------ odd leg choice
+def _machine(odd_leg):
+    import dataclasses
+    return fall.RecoveryMachine(dataclasses.replace(CONFIG.recovery, odd_leg=odd_leg), LEGS)
+
+
+@pytest.mark.parametrize('leg', ['M1', 'M2', 'M3'])
+def test_lowest_odd_leg_is_the_side_the_body_leans_to(leg):
+    # upside down (180 deg about x), then 20 deg more towards the leg's side: that side is lowest
+    d = LEGS[leg].direction
+    flipped = sim_math.quaternion_from_rpy(math.pi, 0.0, 0.0)
+    world_dir = sim_math.rotate(flipped, (math.cos(d), math.sin(d), 0.0))
+    axis = (-world_dir[1], world_dir[0])          # horizontal, across the leg's direction
+    s = math.sin(math.radians(20) / 2)
+    lean = (axis[0] * s, axis[1] * s, 0.0, math.cos(math.radians(20) / 2))
+    q = sim_math.quaternion_multiply(lean, flipped)
+    heights = _machine('lowest').leg_heights(q)
+    assert min(heights, key=heights.get) == leg and heights[leg] < -0.3
+    for choice, expected in (('lowest', leg), ('highest', max(heights, key=heights.get))):
+        m = _machine(choice)
+        m.update(0.0, 'upside_down', q)
+        assert m.odd_leg() == expected
+        order = [m.odd_leg(k) for k in (1, 2, 3)]
+        assert sorted(order) == ['M1', 'M2', 'M3']      # the retries still take each leg once
+        first = m.targets(1)                             # 'push': the odd leg stays straight
+        assert (first[LEGS[expected].hip.name], first[LEGS[expected].knee.name]) == \
+            CONFIG.recovery.steps[1].odd
+
+
+def test_in_turn_or_no_orientation_starts_with_the_first_leg():
+    q = sim_math.quaternion_from_rpy(math.pi, 0.3, 0.0)
+    for m, orientation in ((_machine('in_turn'), q), (_machine('lowest'), None)):
+        m.update(0.0, 'upside_down', orientation)
+        assert [m.odd_leg(k) for k in (1, 2, 3)] == ['M1', 'M2', 'M3']
+
+
+def test_unknown_odd_leg_choice_is_an_error():
+    with pytest.raises(GurdyError, match='odd_leg'):
+        fall.parse_fall_config(with_value(DATA, ('recovery', 'odd_leg'), 'random'), 'fall.yaml')

@@ -64,8 +64,9 @@ class FallMode:
 
     def update(self, time):
         """(state, targets to command now or None) at sim `time`."""
-        self.state = self.classifier.update(self.imu.orientation, time)
-        return self.state, self.machine.update(time, self.state)
+        q = self.imu.orientation
+        self.state = self.classifier.update(q, time)
+        return self.state, self.machine.update(time, self.state, q)
 
 
 class LeggedController(Controller):

@@ -5,7 +5,8 @@ from the tilt of the body's Z axis, with hysteresis (a bound must be crossed by 
 the current state) and a hold time (a new state must persist before it is reported).
 
 RecoveryMachine: idle -> recovering (attempts of timed joint-target steps, the odd leg rotating
-between attempts) -> idle once upright after an attempt, or -> cooldown after max_attempts. The
+between attempts; the first one picked by `odd_leg` from the body's orientation when the
+recovery starts) -> idle once upright after an attempt, or -> cooldown after max_attempts. The
 steps drive the hips and knees; a leg's yaw joint (the yaw_joints model) is held at 0 throughout,
 so each leg swings in its own plane as the steps assume (a leg turned by the gait or by
 set_model_configuration otherwise pushes askew: bench_fall's 200 trials, 39 of the first 50
@@ -17,11 +18,13 @@ import math
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
+from my_gurdy_description import sim_math
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.gait.config import CONFIG_DIR, _Reader, number, read_yaml
 
 FALL_YAML = CONFIG_DIR / 'fall.yaml'
 STATES = ('upright', 'tilted', 'on_side', 'upside_down')
+ODD_LEG_CHOICES = ('in_turn', 'lowest', 'highest')
 
 
 # ------------------------------------------------------------------------------ configuration
@@ -46,6 +49,7 @@ class RecoveryConfig:
     steps: Tuple[RecoveryStep, ...]
     max_attempts: int
     cooldown: float
+    odd_leg: str = 'in_turn'
 
     def attempt_duration(self):
         return sum(s.duration for s in self.steps)
@@ -94,8 +98,11 @@ def parse_fall_config(data, source='<dict>'):
     cooldown = rec.number('cooldown')
     if cooldown < 0:
         raise GurdyError('%s.cooldown: must be >= 0, got %r' % (rec.where, cooldown))
+    odd_leg = str(rec.get('odd_leg', 'in_turn'))
+    if odd_leg not in ODD_LEG_CHOICES:
+        raise GurdyError('%s.odd_leg: %r is not one of %s' % (rec.where, odd_leg, ODD_LEG_CHOICES))
     return FallConfig(ClassifierConfig(b, hyst, hold),
-                      RecoveryConfig(fallen, tuple(steps), attempts, cooldown), source)
+                      RecoveryConfig(fallen, tuple(steps), attempts, cooldown, odd_leg), source)
 
 
 def load_fall_config(path=FALL_YAML):
@@ -163,7 +170,8 @@ class RecoveryMachine:
     """The recovery routine's state machine; see the module docstring.
 
     phase: 'idle' | 'recovering' | 'cooldown'; `recovering` is True in 'recovering'. `legs` is
-    the robot's leg map: attempt k leaves out (as the odd leg) its k-th leg, in name order."""
+    the robot's leg map: attempt k leaves out (as the odd leg) the (k-1)-th leg after the first
+    attempt's, in name order."""
 
     def __init__(self, config: RecoveryConfig, legs):
         self.config = config
@@ -171,6 +179,7 @@ class RecoveryMachine:
         self.phase = 'idle'
         self.attempt = 0           # attempts made in this recovery (1-based while recovering)
         self.step = 0
+        self.first_odd = 0         # index (name order) of the first attempt's odd leg
         self._step_end = None
         self._cooldown_end = None
         self.log = []              # (time, event) for reports and tests
@@ -181,7 +190,25 @@ class RecoveryMachine:
 
     def odd_leg(self, attempt=None):
         names = self.legs.names
-        return names[((self.attempt if attempt is None else attempt) - 1) % len(names)]
+        k = (self.attempt if attempt is None else attempt) - 1
+        return names[(self.first_odd + k) % len(names)]
+
+    def leg_heights(self, orientation):
+        """{leg: world z of its outward horizontal direction (base_link frame) in the body
+        turned by `orientation` (x, y, z, w)}: the lowest leg is on the side the body leans to."""
+        return {leg.name: sim_math.rotate(orientation, (math.cos(leg.direction),
+                                                        math.sin(leg.direction), 0.0))[2]
+                for leg in self.legs}
+
+    def choose_first_odd(self, orientation):
+        """The first attempt's odd leg, by config.odd_leg: 'in_turn' the first in name order,
+        'lowest' / 'highest' the leg on the low / high side of the body (needs `orientation`)."""
+        choice, names = self.config.odd_leg, self.legs.names
+        if choice == 'in_turn' or orientation is None:
+            return 0
+        heights = self.leg_heights(orientation)
+        pick = min if choice == 'lowest' else max
+        return names.index(pick(names, key=lambda n: heights[n]))
 
     def targets(self, step_index, attempt=None) -> Dict[str, float]:
         """Joint targets of step `step_index` in attempt `attempt` (default: the current one)."""
@@ -201,9 +228,9 @@ class RecoveryMachine:
                          % (self.attempt, self.config.steps[index].name, self.odd_leg())))
         return self.targets(index)
 
-    def update(self, time, state) -> Optional[Dict[str, float]]:
-        """Advance to sim `time` with the classifier's `state`; the targets to command now, if
-        any."""
+    def update(self, time, state, orientation=None) -> Optional[Dict[str, float]]:
+        """Advance to sim `time` with the classifier's `state` (and the body's orientation,
+        which picks the first odd leg); the targets to command now, if any."""
         if state is not None and state not in STATES:
             raise GurdyError('unknown fall state %r' % state)
         fallen = state in self.config.fallen_states
@@ -215,6 +242,7 @@ class RecoveryMachine:
             if not fallen:
                 return None
             self.phase, self.attempt = 'recovering', 1
+            self.first_odd = self.choose_first_odd(orientation)
             self.log.append((time, 'fallen (%s): recovering' % state))
             return self._start_step(time, 0)
         if time < self._step_end:
