@@ -2,14 +2,17 @@
 seeded trials as a user would make them: /gazebo/reset_simulation, 1.5 s standing, walking on
 /gurdy/cmd_vel, the legs set with /gazebo/set_model_configuration, the drop pose with
 /gazebo/set_model_state (its height from a ROS-free copy of the model posed the same way, the
-joints read on /gurdy/joint_states); then /gurdy/fall_state and /gurdy/recovering watched until
+joints read on /gurdy/joint_states; at real time both set with the world paused, so they take
+effect at one sim instant as in the ROS-free trial); then /gurdy/fall_state and /gurdy/recovering watched until
 Gurdy is back on its feet (tilt from /gurdy/odom). Goals and report are bench/fall.py's.
 
     python3 -m my_gurdy_description.bench.fall_ros [--mode fast|real] [--count 20] [--seed 0]
         [--limit 10] [--quick]
 
 The ROS runs take trials seed .. seed + count - 1, 20 by default (at real time a trial takes
-~10 s wall, 200 trials ~35 min); --count 200 runs the ROS-free benchmark's full set.
+~6 s wall, 200 trials ~20 min); --count 200 runs the ROS-free benchmark's full set. At real
+time each trial's real-time factor is printed with it (--verbose: every trial), '(behind)'
+where the loop fell behind real time.
 """
 import sys
 import time
