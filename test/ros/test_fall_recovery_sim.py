@@ -19,11 +19,12 @@ from my_gurdy_description.bench.walk_ros import RosWalker
 from my_gurdy_description.bench.ros_bench import SimDriver
 
 LIMIT = 10.0        # s sim
-# bench_fall's trials (python3 -m my_gurdy_description.bench.fall --seed N --count 1 replays one
-# without ROS): 123 upside down, standing, up at the third attempt (9.0 s sim, here as without
-# ROS); 143 the same while walking; 8 upside down while walking, legs anywhere, dropped from
-# 0.27 m (6.0 s sim here)
-HARD_SEEDS = (123, 143, 8)
+# Among the slowest of bench_fall's 200 trials that the routine recovers, up at the third attempt
+# (python3 -m my_gurdy_description.bench.fall_ros --mode fast --count 200 --verbose: 7.0-7.2 s
+# sim; --seed N --count 1 replays one, bench.fall the same without ROS): 123 upside down,
+# standing; 49 upside down while walking (mid-gait legs); 160 upside down while walking, legs
+# anywhere, dropped from 0.29 m
+HARD_SEEDS = (123, 49, 160)
 
 
 class FallRecoverySim(unittest.TestCase):
