@@ -19,11 +19,12 @@ from my_gurdy_description.bench.walk_ros import RosWalker
 from my_gurdy_description.bench.ros_bench import SimDriver
 
 LIMIT = 10.0        # s sim
-# Among the slowest of bench_fall's 200 trials that the routine recovers, up at the third attempt
-# (python3 -m my_gurdy_description.bench.fall_ros --mode fast --count 200 --verbose: 7.0-7.2 s
-# sim; --seed N --count 1 replays one, bench.fall the same without ROS): 123 upside down,
-# standing; 49 upside down while walking (mid-gait legs); 160 upside down while walking, legs
-# anywhere, dropped from 0.29 m
+# Among the slowest of bench_fall's 200 trials through ROS that the routine recovers, up at the
+# third attempt (python3 -m my_gurdy_description.bench.fall_ros --mode fast --count 200
+# --verbose: 7.0-7.2 s sim; --seed N --count 1 replays one): 123 upside down, standing; 49
+# upside down while walking (mid-gait legs); 160 upside down while walking, legs anywhere,
+# dropped from 0.29 m. Without ROS (bench.fall) 123 takes 7.2 s too, 49 and 160 are up sooner
+# (4.9 s, 2.6 s): through ROS a trial starts from a slightly different walking state.
 HARD_SEEDS = (123, 49, 160)
 
 
