@@ -2,16 +2,20 @@
 seeded trials as a user would make them: /gazebo/reset_simulation, 1.5 s standing, walking on
 /gurdy/cmd_vel, the legs set with /gazebo/set_model_configuration, the drop pose with
 /gazebo/set_model_state (its height from a ROS-free copy of the model posed the same way, the
-joints read on /gurdy/joint_states); then /gurdy/fall_state and /gurdy/recovering watched until
+joints read on /gurdy/joint_states; at real time both set with the world paused, so they take
+effect at one sim instant as in the ROS-free trial); then /gurdy/fall_state and /gurdy/recovering watched until
 Gurdy is back on its feet (tilt from /gurdy/odom). Goals and report are bench/fall.py's.
 
     python3 -m my_gurdy_description.bench.fall_ros [--mode fast|real] [--count 20] [--seed 0]
         [--limit 10] [--quick]
 
 The ROS runs take trials seed .. seed + count - 1, 20 by default (at real time a trial takes
-~10 s wall, 200 trials ~35 min); --count 200 runs the ROS-free benchmark's full set.
+~6 s wall, 200 trials ~20 min); --count 200 runs the ROS-free benchmark's full set. At real
+time each trial's real-time factor is printed with it (--verbose: every trial), '(behind)'
+where the loop fell behind real time.
 """
 import sys
+import time
 
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.bench import fall as bench_fall
@@ -29,7 +33,7 @@ class RosFallBench:
 
     def __init__(self, driver):
         import rospy
-        from gazebo_msgs.srv import SetModelConfiguration
+        from gazebo_msgs.srv import GetWorldProperties, SetModelConfiguration
         from sensor_msgs.msg import JointState
         from std_msgs.msg import Bool, String
         from my_gurdy_description.bench.walk import XACRO
@@ -45,6 +49,9 @@ class RosFallBench:
         rospy.wait_for_service('/gazebo/set_model_configuration', timeout=60.0)
         self.configure = rospy.ServiceProxy('/gazebo/set_model_configuration',
                                             SetModelConfiguration)
+        rospy.wait_for_service('/gazebo/get_world_properties', timeout=60.0)
+        self.world_properties = rospy.ServiceProxy('/gazebo/get_world_properties',
+                                                   GetWorldProperties)
         urdf = run_xacro(XACRO, {'yaw_joints': 'true'})
         self.world = World()                 # the model posed to measure its lowest point
         self.model = self.world.spawn('gurdy', urdf)
@@ -63,6 +70,15 @@ class RosFallBench:
         command = trial.walk[:3] if trial.walk else (0.0, 0.0, 0.0)
         if trial.walk:
             walker.send(*trial.walk)
+        if not driver.stepped:
+            # the legs and the pose set at one sim instant, as the ROS-free trial sets them: at
+            # real time the world would otherwise step in between, and legs set into the
+            # ground spring the robot about before the pose is set (seed 19 flipped from
+            # upside down to its feet in 0.1 s sim)
+            driver.pause()
+            # the world ran on until the pause was served (~0.1 s sim on a loaded machine): the
+            # trial's clock starts at the paused world's time, not at the last /clock seen
+            driver.time = self.world_properties().sim_time
         if trial.legs:
             names, values = zip(*trial.legs)
             reply = self.configure('gurdy', '', list(names), list(values))
@@ -74,7 +90,10 @@ class RosFallBench:
         self.model.set_joint_positions(positions)
         z = bench_fall.drop_height(self.model, trial)
         self.put(z, trial.orientation)
+        if not driver.stepped:
+            driver.unpause()
         watch = bench_fall.Watch(('upside_down', 'on_side'), driver.time)
+        wall = time.monotonic()
         done = []
 
         def look():
@@ -82,7 +101,10 @@ class RosFallBench:
                 done.append(True)
         while not done and driver.time - watch.t0 < limit - 1e-9:
             walker.send(*command, seconds=0.1 if not driver.stepped else 0.25, each=look)
-        return watch.result(trial, self.state[0], attempts=None, tilt=walker.pose()[3])
+        result = watch.result(trial, self.state[0], attempts=None, tilt=walker.pose()[3])
+        if driver.stepped:
+            return result
+        return result._replace(pace=(driver.time - watch.t0) / (time.monotonic() - wall))
 
     def put(self, z, q):
         """/gazebo/set_model_state: Gurdy at (0, 0, z) in orientation q (xyzw), at rest."""
@@ -101,7 +123,7 @@ class RosFallBench:
 
 def run(stepped, count=ROS_COUNT, limit=10.0, seed=0, log_path=None):
     """([FallResult], (sim s, wall s, ratio)) of one run through gurdy_walk.launch."""
-    log_path = log_path or artifacts_dir('bench_fall_ros.log')
+    log_path = log_path or artifacts_dir('bench_fall_ros_%s.log' % ('fast' if stepped else 'real'))
     with RosBench('gurdy_walk.launch', mode_args(stepped), log_path, stepped,
                   'walk_controller') as driver:
         bench = RosFallBench(driver)
