@@ -16,7 +16,9 @@ from my_gurdy_description.control.bank import J_EFFORT_LIMIT
 from my_gurdy_description.errors import GurdyError
 from my_gurdy_description.rl import randomise
 from my_gurdy_description.rl.env import GurdyWalkEnv
+from my_gurdy_description.gait.legs import LegMap
 from my_gurdy_description.rl.policy import LinearPolicy
+from my_gurdy_description.rl.policy_io import PolicyIO
 
 SHORT = dict(episode_seconds=0.4)
 
@@ -123,6 +125,13 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
         scaled = np.array((0.01, 0.02, 0.3)) / io.command_scale
         assert obs[-11:-6] == pytest.approx(io.clock(0.25) + tuple(scaled))
         assert obs[-6:] == pytest.approx(np.outer(scaled, io.clock(0.25)).ravel())
+    # a policy file's config from before the observation section: 3n + 11 entries, command as is
+    old = PolicyIO(LegMap.from_urdf(env.urdf_xml), {k: v for k, v in env.config.items()
+                                                     if k != 'observation'})
+    assert old.obs_size == len(old.observation_names()) == 3 * io.n + 11
+    obs = old.observation(np.zeros(io.n), np.ones(io.n), (0, 0, 0, 1), (1.0, 2.0, 3.0),
+                          np.zeros(io.n), 0.25, (0.01, 0.02, 0.3))
+    assert obs[-5:] == pytest.approx(io.clock(0.25) + (0.01, 0.02, 0.3))
 
 
 def test_policy_file_round_trip(tmp_path, env):
