@@ -292,10 +292,10 @@ def raw_pybullet_growth(cycles, warm):
 def _raw_pybullet(cycles, warm):
     import logging
     import pybullet as p
-    from ..sim.rig import gurdy_urdf_text
-    from ..sim.urdf_loader import parse_urdf, written
+    from ..resources import gurdy_urdf_text
+    from ..sim.urdf_loader import prepare_for_pybullet, written
     logging.basicConfig(level=logging.ERROR)
-    parsed = parse_urdf(gurdy_urdf_text())
+    parsed = prepare_for_pybullet(gurdy_urdf_text())
     cid = p.connect(p.DIRECT)
     p.createMultiBody(0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid),
                       physicsClientId=cid)
@@ -394,8 +394,10 @@ def part_flood(session, seconds, rate):
     rss1 = sg.rss(pid)
     timed = '' if not session.fast else ' (fast mode: not judged)'
     return [
-        Row('flood', 'commands sent', '%.0f per s on %s' % (sent, topic), '>= %d per s' % rate,
-            sent >= 0.9 * rate),
+        # The send rate is the sender's (this process's share of the CPU): judged at real time,
+        # where the full run measures it on a quiet machine.
+        Row('flood', 'commands sent', '%.0f per s on %s%s' % (sent, topic, timed),
+            '>= %d per s' % rate, sent > 0 and (session.fast or sent >= 0.9 * rate)),
         Row('flood', 'the last command is the one applied', 'set point %.3f' % last.set_point,
             '-0.050 or -0.060', round(last.set_point, 3) in (-0.05, -0.06)),
         Row('flood', 'real-time factor', '%.3f (baseline %.3f)%s' % (rtf, base_rtf, timed),
