@@ -1,10 +1,10 @@
 """The simulation loop never waits on the ROS master: with a real master stopped (SIGSTOP),
 spawning and deleting a model through connections made before keep the sim time advancing at
-the pace it has with the master up (a real server process; the rospy log line of a spawn asked the master each time), and
-so does spawning and deleting a model whose plugins register topics and read a parameter (a
-contact sensor's tf_prefix): its reply waits for the master, the loop does not. A model whose
-plugin's endpoint cannot be made (a service another model has) is not spawned. A time step below
-the floor the loop keeps up with: the server exits 1 in one line."""
+the pace it has with the master up (a real server process; the rospy log line of a spawn asked
+the master each time), and so does spawning and deleting a model whose plugins register topics
+and read a parameter (a contact sensor's tf_prefix): its reply waits for the master, the loop
+does not. A model whose plugin's endpoint cannot be made (a service another model has) is not
+spawned. A time step below the floor the loop keeps up with: the server exits 1 in one line."""
 import signal
 import subprocess
 import sys
