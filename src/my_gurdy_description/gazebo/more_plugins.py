@@ -120,15 +120,19 @@ class BumperPlugin(_Plugin):
         self.pub.publish(msg)
 
 
+def _named(table, name, kind, spec, robot):
+    """table[name] (a link's or joint's index), or one line naming the plugin and what is missing."""
+    if name not in table:
+        raise GurdyError("%s: model '%s' has no %s '%s'" % (spec.name, robot.name, kind, name))
+    return table[name]
+
+
 class ForcePlugin(_Plugin):
     """gazebo_ros_force: see the module docstring."""
 
     def __init__(self, server, robot, spec):
         super().__init__(server, robot)
-        if spec.body_name not in robot.link_index:
-            raise GurdyError("%s: model '%s' has no link '%s'"
-                             % (spec.name, robot.name, spec.body_name))
-        self.index = robot.link_index[spec.body_name]
+        self.index = _named(robot.link_index, spec.body_name, 'link', spec, robot)
         self.cluster = rigid_cluster(robot, spec.body_name)
         self.wrench = None
         self.sub = sim_subscriber(ns_join(spec.robot_namespace, spec.topic_name), Wrench,
@@ -158,11 +162,8 @@ class FtSensorPlugin(_Plugin):
 
     def __init__(self, server, robot, spec):
         super().__init__(server, robot)
-        if spec.joint_name not in robot.joint_index:
-            raise GurdyError("%s: model '%s' has no joint '%s'"
-                             % (spec.name, robot.name, spec.joint_name))
         self.spec = spec
-        self.joint = robot.joint_index[spec.joint_name]
+        self.joint = _named(robot.joint_index, spec.joint_name, 'joint', spec, robot)
         enable_joint_wrench(robot, self.joint)
         self.gauss = noise_rng(server, robot.name, spec.name).gauss
         self.msg = WrenchStamped()
