@@ -10,8 +10,6 @@ import numpy as np
 import rospy
 import rostest
 from controller_manager_msgs.srv import ListControllers
-from gazebo_msgs.msg import ModelState
-from gazebo_msgs.srv import SetModelConfiguration
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 
@@ -121,15 +119,7 @@ class PolicySim(unittest.TestCase):
         pub = rospy.Publisher('/gurdy/cmd_vel', Twist, queue_size=1)
         d.subscriber_ready(pub)
         d.restart()
-        state = ModelState(model_name='gurdy', reference_frame='world')
-        (state.pose.position.x, state.pose.position.y, state.pose.position.z), q = pose
-        o = state.pose.orientation
-        o.x, o.y, o.z, o.w = q
-        self.assertTrue(d.set_model_state(state).success)
-        names = sorted(joints)
-        reply = st.service('/gazebo/set_model_configuration', SetModelConfiguration)(
-            'gurdy', '', names, [joints[n] for n in names])
-        self.assertTrue(reply.success, reply.status_message)
+        policy_ros.RosPolicyRunner(d, 0.0).put(pose, joints)   # GurdyError if refused
         recorder.clear()
         sent = [None]
 
