@@ -173,9 +173,9 @@ def test_async_vector_env_matches_single_envs(env):
 
 def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     """gymnasium.make_vec gives rl/vector.py's GurdyVectorEnv (an AsyncVectorEnv with a lighter
-    step): the same observations, rewards, flags and infos as the envs stepped alone, across the
-    automatic reset after truncation (next-step and same-step modes), and a worker's error raised
-    here."""
+    step, env 0 in this process): the same observations, rewards, flags and infos as the envs
+    stepped alone, across the automatic reset after truncation (next-step mode with env 0 here,
+    same-step mode with a worker per env), and the envs' errors raised here."""
     from gymnasium.vector import AutoresetMode
     from my_gurdy_description.rl.vector import GurdyVectorEnv, make_vec
     steps = env.max_steps + 2                     # truncated at max_steps, reset on the next
@@ -184,6 +184,7 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     vec = gym.make_vec('GurdyWalk-v0', num_envs=2, **SHORT)
     try:
         assert isinstance(vec, GurdyVectorEnv) and isinstance(vec, gym.vector.AsyncVectorEnv)
+        assert len(vec.processes) == 1            # env 1's worker; env 0 steps here
         obs, _ = vec.reset(seed=[21, 22])
         got = [(obs.copy(), None, None, None)]
         for a in actions:
@@ -212,8 +213,9 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
         assert np.array([g[0][i] for g in got]).tobytes() == np.array([a[0] for a in alone]).tobytes()
         assert [(g[1][i], g[2][i], g[3][i]) for g in got[1:]] == [a[1:] for a in alone[1:]]
     assert any(a[2] for a in alone)
-    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, **SHORT)
+    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, in_process=False, **SHORT)
     try:
+        assert len(same.processes) == 1
         same.reset(seed=23)
         for a in actions[:env.max_steps, :1]:
             obs, _, _, truncated, info = same.step(a)

@@ -2,18 +2,19 @@
 
   1. one env in this process: env steps per wall s (the stand action) against the simulator's own
      loop stepping the same world with the same controllers (Harness.step of as many physics
-     steps), timed in turns, best of `repeat`; also per CPU s of this thread (which other
+     steps), an env step and a loop step in turn; also per CPU s of this thread (which other
      processes' load does not stretch). The goal: the env keeps >= 0.9 of the loop's rate.
-  2. vector envs of 2 envs (2 worker processes) against the one env of 1, timed in turns with it:
-     rl/vector.py's make_vec (GurdyVectorEnv, the one the README recommends: the goal) and
-     gymnasium's own AsyncVectorEnv; with each, the CPU time per env step of its workers (against
-     the one env's) and of this process (which merges their results between steps).
+  2. vector envs of 2 envs against the one env, timed in the same turns: rl/vector.py's make_vec
+     (GurdyVectorEnv, env 0 in this process and one worker: the one the README recommends, the
+     goal), the same with a worker per env (in_process=False) and gymnasium's own
+     AsyncVectorEnv; with each, the CPU time per env step of all its processes (against the one
+     env's) and of this process per vector step.
   3. the trainer's rollouts (rl/workers.py) on 1, 2 and 4 Ray workers against the same rollouts
      in this process (LocalPool): env steps per wall s, the scaling table. The goal on a 2-core
      machine: 2 workers (and 2 vector envs) >= 1.8 x one process.
 The machine's load average is printed beside the figures: other processes share its cores.
 
-    python3 -m my_gurdy_description.bench.rl [--quick] [--repeat 3] [--workers 1 2 4]
+    python3 -m my_gurdy_description.bench.rl [--quick] [--repeat 10] [--workers 1 2 4]
 """
 import argparse
 import logging
@@ -27,24 +28,33 @@ import numpy as np
 GOALS = {'env_vs_loop': 0.9, 'parallel_x': 1.8}
 
 
-def _best(fns, repeat):
-    """Best (wall, thread CPU) seconds of each function, timed in turns."""
-    wall = [float('inf')] * len(fns)
-    cpu = [float('inf')] * len(fns)
-    for _ in range(repeat):
+def _turns(fns, turns):
+    """Wall and thread-CPU seconds of each function in each turn, timed in turns:
+    (wall[fn][turn], cpu[fn][turn])."""
+    wall = [[] for _ in fns]
+    cpu = [[] for _ in fns]
+    for _ in range(turns):
         for n, fn in enumerate(fns):
             c0, t0 = time.thread_time(), time.perf_counter()
             fn()
-            wall[n] = min(wall[n], time.perf_counter() - t0)
-            cpu[n] = min(cpu[n], time.thread_time() - c0)
+            wall[n].append(time.perf_counter() - t0)
+            cpu[n].append(time.thread_time() - c0)
     return wall, cpu
 
 
-def single(steps, repeat):
-    """One env in this process against the loop alone, and the vector envs of `vector_runs`,
-    timed in turns: {'env', 'loop': env steps per wall s; *_cpu: per CPU s of this thread;
-    name: (env steps per wall s, CPU s of its workers per env step, of this process per
-    vector step)}."""
+def _median_ratio(base, other, scale=1.0):
+    """The median over the turns of base / other time (x scale): how much faster `other` ran
+    than `base` in the same turn. This machine's speed changes from second to second; turns a
+    fraction of a second apart see the same speed."""
+    return float(np.median([scale * b / o for b, o in zip(base, other)]))
+
+
+def single(steps, turns):
+    """One env in this process against the loop alone, and the vector envs of VECTORS, timed in
+    turns of `steps` env steps: {'env', 'loop': env steps per wall s (median turn);
+    'env_vs_loop', 'env_vs_loop_cpu': the env's rate / the loop's, by wall and thread-CPU time
+    (median of the turns); name: (env steps per wall s, x one env, CPU s of all its processes per
+    env step, of this process per vector step)}."""
     from ..rl.workers import make_env
     env = make_env('base', _long_config())
     vecs = {}
@@ -58,22 +68,37 @@ def single(steps, repeat):
             for _ in range(steps):
                 env.step(zero)
 
-        def run_loop():
-            env.harness.step(steps * n)
-        runs = [run_env, run_loop]
+        times = np.zeros((2, 2))             # (env, loop) x (wall, CPU) s
+
+        def run_pairs():
+            """An env step, then the loop alone over as many physics steps, in turn: each pair
+            a millisecond or two apart sees the same machine speed."""
+            clock, cpu_clock = time.perf_counter, time.thread_time
+            for _ in range(steps):
+                c0, t0 = cpu_clock(), clock()
+                env.step(zero)
+                c1, t1 = cpu_clock(), clock()
+                env.harness.step(n)
+                times[:, 0] += (t1 - t0, clock() - t1)
+                times[:, 1] += (c1 - c0, cpu_clock() - c1)
+        runs = [run_env, run_pairs]
         for name, make in VECTORS:
             vecs[name] = _VectorRun(make(), steps)
             runs.append(vecs[name].run)
-        wall, cpu = _best(runs, repeat)
+        wall, cpu = _turns(runs, turns)
     finally:
         env.close()
         for v in vecs.values():
             v.close()
-    out = {'env': steps / wall[0], 'loop': steps / wall[1], 'env_cpu': steps / cpu[0],
-           'loop_cpu': steps / cpu[1],
-           'sample': sample}
+    pairs = steps * turns
+    out = {'env': pairs / times[0, 0], 'loop': pairs / times[1, 0],
+           'env_vs_loop': times[1, 0] / times[0, 0], 'env_vs_loop_cpu': times[1, 1] / times[0, 1],
+           'env_cpu': float(np.median(cpu[0])) / steps, 'sample': sample}
     for k, (name, v) in enumerate(vecs.items()):
-        out[name] = (v.vec.num_envs * steps / wall[2 + k], v.worker_cpu(), cpu[2 + k] / steps)
+        w, c, envs = wall[2 + k], cpu[2 + k], v.vec.num_envs
+        total = [(here + there) / (envs * steps) for here, there in zip(c, v.cpu)]
+        out[name] = (envs * steps / float(np.median(w)), _median_ratio(wall[0], w, envs),
+                     float(np.median(total)), float(np.median(c)) / steps)
     return out
 
 
@@ -82,10 +107,10 @@ def _long_config():
     return load_env_config(episode_seconds=3600.0, randomisation={'enabled': False})
 
 
-def _make_vec(n=2):
+def _make_vec(n=2, in_process=True):
     """The vector env the README recommends (rl/vector.py)."""
     from ..rl.vector import make_vec
-    return make_vec(n, config=_long_config())
+    return make_vec(n, config=_long_config(), in_process=in_process)
 
 
 def _gym_async(n=2):
@@ -95,7 +120,9 @@ def _gym_async(n=2):
     return gym.vector.AsyncVectorEnv([lambda: gym.make('GurdyWalk-v0', config=config)] * n)
 
 
-VECTORS = (('make_vec', _make_vec), ('AsyncVectorEnv', _gym_async))
+VECTORS = (('make_vec', _make_vec),
+           ('in_process=False', lambda: _make_vec(in_process=False)),
+           ('AsyncVectorEnv', _gym_async))
 
 
 class NoWorkEnv(gym.Env):
@@ -119,19 +146,21 @@ class NoWorkEnv(gym.Env):
 
 def round_trips(sample, steps):
     """{name: (wall s, CPU s of this process per vector step, CPU s of its workers per env step)}
-    of both vector envs of 2 over envs that do no work; sample: (observation size, action size,
-    a step's info) of GurdyWalk-v0."""
+    of both vector envs of 2, a worker per env, over envs that do no work (least of 3 runs);
+    sample: (observation size, action size, a step's info) of GurdyWalk-v0."""
     import functools
     from ..rl.vector import GurdyVectorEnv
     out = {}
-    for name, cls in (('make_vec', GurdyVectorEnv), ('AsyncVectorEnv', gym.vector.AsyncVectorEnv)):
+    kinds = (('make_vec', functools.partial(GurdyVectorEnv, in_process=False)),
+             ('AsyncVectorEnv', gym.vector.AsyncVectorEnv))
+    for name, cls in kinds:
         vec = cls([functools.partial(NoWorkEnv, *sample)] * 2)
         try:
             run = _VectorRun(vec, steps)
-            wall, cpu = _best([run.run], 3)
+            wall, cpu = _turns([run.run], 3)
         finally:
             vec.close()
-        out[name] = (wall[0] / steps, cpu[0] / steps, run.worker_cpu())
+        out[name] = (min(wall[0]) / steps, min(cpu[0]) / steps, run.worker_cpu())
     return out
 
 
@@ -199,7 +228,7 @@ def rollouts(worker_counts, jobs, seconds, repeat):
             c0 = pool.cpu_seconds()
             steps.append(sum(r.steps for r in pool.run(batch)))
             cpu.append(pool.cpu_seconds() - c0)
-        wall = _best([run], repeat)[0][0]
+        wall = min(_turns([run], repeat)[0][0])
         return steps[0] / wall, steps[0] / min(cpu)
     local = workers.LocalPool('base', config)
     try:
@@ -230,38 +259,41 @@ def main(argv=None):
                     "simulator's own loop, AsyncVectorEnv and Ray workers against one process, "
                     'measured in one run.')
     ap.add_argument('--quick', action='store_true', help='shorter timings (a smoke run).')
-    ap.add_argument('--repeat', type=int, default=3,
-                    help='turns of each timing (the best counts; default: 3).')
+    ap.add_argument('--repeat', type=int, default=10,
+                    help='turns of the env and vector timings (their median counts; default: 10,'
+                         ' 4 with --quick); the rollouts take the best of 2 runs.')
     ap.add_argument('--workers', type=int, nargs='+', default=[1, 2, 4],
                     help='Ray worker counts of the scaling table (default: 1 2 4).')
     args = ap.parse_args(argv)
     logging.getLogger('my_gurdy_description').setLevel(logging.ERROR)
-    steps = 100 if args.quick else 500
+    steps = 100 if args.quick else 200
+    turns = min(args.repeat, 4) if args.quick else args.repeat
     print('GurdyWalk-v0 throughput (cores: %d, load average before: %s)'
           % (os.cpu_count(), load()))
-    s = single(steps, args.repeat)
-    ratio, ratio_cpu = s['env'] / s['loop'], s['env_cpu'] / s['loop_cpu']
-    print('  one env       %7.0f env steps/s   the loop alone %7.0f /s (x20 physics steps)'
+    s = single(steps, turns)
+    ratio, ratio_cpu = s['env_vs_loop'], s['env_vs_loop_cpu']
+    print('  one env       %7.0f env steps/s   the loop alone %7.0f /s (x20 physics steps, a step'
+          ' of each in turn)'
           % (s['env'], s['loop']))
     print('  env / loop    %.3f wall, %.3f CPU  (goal >= %.1f) %s'
           % (ratio, ratio_cpu, GOALS['env_vs_loop'], 'ok' if ratio >= GOALS['env_vs_loop']
              else 'MISSED'))
-    one_cpu = 1e3 / s['env_cpu']
-    print('  vector envs of 2, timed in turns with the one env (CPU per env step: one env %.3f ms):'
-          % one_cpu)
+    one_cpu = 1e3 * s['env_cpu']
+    print('  vector envs of 2, timed in %d turns of %d steps with the one env (median turn;'
+          ' CPU per env step: one env %.3f ms):' % (turns, steps, one_cpu))
     for name, _ in VECTORS:
-        wall, workers, parent = s[name]
-        x = wall / s['env']
+        wall, x, total, here = s[name]
         goal = (' (goal >= %.1f) %s' % (GOALS['parallel_x'], 'ok' if x >= GOALS['parallel_x']
                                        else 'MISSED')) if name == 'make_vec' else ''
-        print('    %-15s %5.0f env steps/s = %.2f x one env%s' % (name, wall, x, goal))
-        print('    %15s CPU: workers %.3f ms per env step (%.2f x one env), this process %.3f ms'
-              ' per vector step' % ('', 1e3 * workers, 1e3 * workers / one_cpu, 1e3 * parent))
+        print('    %-16s %5.0f env steps/s = %.2f x one env%s' % (name, wall, x, goal))
+        print('    %16s CPU: %.3f ms per env step in all its processes (%.2f x one env), this'
+              ' process %.3f ms per vector step' % ('', 1e3 * total, 1e3 * total / one_cpu,
+                                                    1e3 * here))
     trips = round_trips(s['sample'], 4 * steps)
-    print('    the round trip alone (envs that do no work), CPU per vector step here and per env step'
-          ' in the workers:')
+    print('    the round trip alone (envs that do no work, a worker per env), CPU per vector step'
+          ' here and per env step in the workers:')
     for name, (wall, cpu, workers) in trips.items():
-        print('    %-15s %4.0f us here, %4.0f us in the workers (%4.0f us wall)'
+        print('    %-16s %4.0f us here, %4.0f us in the workers (%4.0f us wall)'
               % (name, 1e6 * cpu, 1e6 * workers, 1e6 * wall))
     jobs, seconds = (4, 1.0) if args.quick else (8, 4.0)
     table = rollouts(args.workers, jobs, seconds, 1 if args.quick else 2)

@@ -1,11 +1,18 @@
-"""GurdyWalk-v0 envs in worker processes, stepped together: an AsyncVectorEnv with a light step.
+"""GurdyWalk-v0 envs stepped together: an AsyncVectorEnv with a light step, env 0 in this process.
 
     import gymnasium, my_gurdy_description.rl
     vec = gymnasium.make_vec('GurdyWalk-v0', num_envs=2)          # = rl.vector.make_vec(2)
     vec = my_gurdy_description.rl.vector.make_vec(4, variant='yaw_joints', context='forkserver')
+    vec = my_gurdy_description.rl.vector.make_vec(2, in_process=False)   # a process per env
 
-`GurdyVectorEnv` is a `gymnasium.vector.AsyncVectorEnv` (one process per env; the same reset,
-call, get_attr, set_attr, close, autoreset modes and error reporting) with a cheaper step.
+`GurdyVectorEnv` is a `gymnasium.vector.AsyncVectorEnv` (the same reset, call, get_attr,
+set_attr, close, autoreset modes and error reporting) with a cheaper step, whose env 0 runs in
+the calling process: a step sends the other envs their actions, steps env 0 here, then reads
+the workers' replies. With n envs that is n - 1 worker processes, and the caller's share of a
+step (sending, merging) overlaps the workers' physics instead of adding to it. On 2 cores, 2
+envs as 1 + 1 ran 1.70x a lone env against 1.57x with a worker per env, timed in turns in one
+run (`python3 -m my_gurdy_description.bench.rl` prints both). `in_process=False` keeps a worker
+per env (an env that may crash the process it runs in).
 
 Why: one env step is 20 ms of simulated time, about 1.35 ms of CPU, and a vector env steps its
 envs in lockstep: every step is a round trip to every worker, and what the round trip costs is
@@ -38,6 +45,8 @@ import numpy as np
 from gymnasium.error import AlreadyPendingCallError, NoAsyncCallError
 from gymnasium.spaces.utils import is_space_dtype_shape_equiv
 from gymnasium.vector.async_vector_env import AsyncState, AsyncVectorEnv
+from gymnasium.vector.utils import (CloudpickleWrapper, batch_space, clear_mpi_env_vars,
+                                    create_shared_memory, read_from_shared_memory)
 from gymnasium.vector.vector_env import AutoresetMode
 
 from ..errors import GurdyError
@@ -47,18 +56,56 @@ STEP = b's'       # first byte of a step message, both ways (a pickle starts wit
 
 
 class GurdyVectorEnv(AsyncVectorEnv):
-    """AsyncVectorEnv(env_fns, copy=, context=, daemon=, autoreset_mode=) with the light step of
-    the module docstring; observations always go through shared memory."""
+    """AsyncVectorEnv(env_fns, copy=, context=, daemon=, autoreset_mode=, in_process=) with the
+    light step of the module docstring; observations always go through shared memory.
+    in_process=True (the default): env 0 runs in this process and the others in worker
+    processes; False: one worker process per env, as in gymnasium's AsyncVectorEnv."""
 
     def __init__(self, env_fns, copy=True, context=None, daemon=True,
-                 autoreset_mode=AutoresetMode.NEXT_STEP):
-        super().__init__(env_fns, shared_memory=True, copy=copy, context=context, daemon=daemon,
-                         worker=_worker, autoreset_mode=autoreset_mode)
+                 autoreset_mode=AutoresetMode.NEXT_STEP, in_process=True):
+        # AsyncVectorEnv's attributes, set here: its __init__ starts a process for every env
+        # (and builds env 0 once more to read the spaces); every other method is its own.
+        self.env_fns = env_fns
+        self.shared_memory, self.copy, self.context, self.daemon = True, copy, context, daemon
+        self.worker, self.observation_mode, self.max_concurrency = _worker, 'same', None
+        self.autoreset_mode = AutoresetMode(autoreset_mode)
+        self.num_envs = len(env_fns)
+        first = env_fns[0]()
+        self.metadata = dict(first.metadata, autoreset_mode=self.autoreset_mode)
+        self.render_mode = first.render_mode
+        self.single_action_space = first.action_space
+        self.single_observation_space = first.observation_space
         for space in (self.single_action_space, self.single_observation_space):
             if not isinstance(space, gym.spaces.Box):
-                self.close()
+                first.close()
                 raise GurdyError('GurdyVectorEnv needs Box spaces, got %s' % (space,))
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self._action_shape = (self.num_envs,) + self.single_action_space.shape
+        ctx = multiprocessing.get_context(context)
+        buffer = create_shared_memory(self.single_observation_space, n=self.num_envs, ctx=ctx)
+        self.observations = read_from_shared_memory(self.single_observation_space, buffer,
+                                                    n=self.num_envs)
+        self.error_queue = ctx.Queue()
+        self.parent_pipes, self.processes = [], []
+        if in_process:
+            self.parent_pipes.append(_LocalPipe(_EnvServer(0, first, buffer, self.error_queue,
+                                                           self.autoreset_mode)))
+        else:
+            first.close()
+        self._state = AsyncState.DEFAULT
+        with clear_mpi_env_vars():
+            for index in range(len(self.parent_pipes), self.num_envs):
+                parent_pipe, child_pipe = ctx.Pipe()
+                process = ctx.Process(
+                    target=_worker, name='Worker<%s>-%d' % (type(self).__name__, index),
+                    args=(index, CloudpickleWrapper(env_fns[index]), child_pipe, parent_pipe,
+                          buffer, self.error_queue, self.autoreset_mode, None), daemon=daemon)
+                self.parent_pipes.append(parent_pipe)
+                self.processes.append(process)
+                process.start()
+                child_pipe.close()
+        self._check_spaces()
 
     def step_async(self, actions):
         self._assert_is_running()
@@ -75,6 +122,8 @@ class GurdyVectorEnv(AsyncVectorEnv):
         self._state = AsyncState.WAITING_STEP
 
     def step_wait(self, timeout=None):
+        """The replies in env order: env 0's step (in this process) runs while the workers
+        step theirs."""
         self._assert_is_running()
         if self._state != AsyncState.WAITING_STEP:
             raise NoAsyncCallError('Calling `step_wait` without any prior call to `step_async`.',
@@ -125,84 +174,149 @@ class GurdyVectorEnv(AsyncVectorEnv):
         return vector_infos
 
 
+class _EnvServer:
+    """One env behind the worker protocol: handle(message) -> reply, both bytes. A step is
+    STEP + action bytes, answered with STEP + pickle of (reward, terminated, truncated, info),
+    the observation written into the shared buffer; every other command is gymnasium's
+    (async_vector_env._async_worker: a pickled (command, data), answered with a pickled
+    (result, success)). An error is put on error_queue and answered (None, False); the env is
+    closed then, as on 'close' (done)."""
+
+    def __init__(self, index, env, shared_memory, error_queue, autoreset_mode):
+        self.index, self.env, self.error_queue = index, env, error_queue
+        self.autoreset_mode = autoreset_mode
+        space = env.observation_space
+        size = int(np.prod(space.shape))
+        self.own = np.frombuffer(shared_memory.get_obj(), space.dtype)[index * size:
+                                                                       (index + 1) * size]
+        self.obs_dtype = space.dtype
+        self.act_dtype, self.act_shape = env.action_space.dtype, env.action_space.shape
+        self.autoreset = False
+        self.done = False
+
+    def _put(self, observation):
+        self.own[:] = np.asarray(observation, self.obs_dtype).reshape(-1)
+
+    def handle(self, message):
+        try:
+            if message[:1] == STEP:
+                return self._step(message)
+            return pickle.dumps(self._command(*pickle.loads(message)), pickle.HIGHEST_PROTOCOL)
+        except (KeyboardInterrupt, Exception):
+            error_type, error_message, _ = sys.exc_info()
+            self.error_queue.put((self.index, error_type, error_message, traceback.format_exc()))
+            self.close()
+            return pickle.dumps((None, False), pickle.HIGHEST_PROTOCOL)
+
+    def _step(self, message):
+        env = self.env
+        action = np.frombuffer(message, self.act_dtype, offset=1).reshape(self.act_shape).copy()
+        if self.autoreset_mode == AutoresetMode.NEXT_STEP and self.autoreset:
+            observation, info = env.reset()
+            reward, terminated, truncated = 0.0, False, False
+        else:
+            observation, reward, terminated, truncated, info = env.step(action)
+            if self.autoreset_mode == AutoresetMode.SAME_STEP and (terminated or truncated):
+                final, final_info = observation, info
+                observation, info = env.reset()
+                info = {'final_info': final_info, 'final_obs': final, **info}
+        self.autoreset = bool(terminated or truncated)
+        self._put(observation)
+        return STEP + pickle.dumps((reward, terminated, truncated, info), pickle.HIGHEST_PROTOCOL)
+
+    def _command(self, command, data):
+        env = self.env
+        if command == 'reset':
+            observation, info = env.reset(**data)
+            self._put(observation)
+            self.autoreset = False
+            return (None, info), True
+        if command == 'reset-noop':
+            return (None, {}), True
+        if command == 'close':
+            self.close()
+            return None, True
+        if command == '_call':
+            name, args, kwargs = data
+            if name in ('reset', 'step', 'close', '_setattr', '_check_spaces'):
+                raise ValueError('Trying to call function `%s` with `call`, use `%s` '
+                                 'directly instead.' % (name, name))
+            attr = env.get_wrapper_attr(name)
+            return (attr(*args, **kwargs) if callable(attr) else attr), True
+        if command == '_setattr':
+            name, value = data
+            env.set_wrapper_attr(name, value)
+            return None, True
+        if command == '_check_spaces':
+            mode, single_obs, single_act = data
+            same = (single_obs == env.observation_space if mode == 'same' else
+                    is_space_dtype_shape_equiv(single_obs, env.observation_space))
+            return (same, single_act == env.action_space), True
+        raise RuntimeError('Received unknown command `%s`.' % (command,))
+
+    def close(self):
+        if not self.done:
+            self.done = True
+            self.env.close()
+
+
+class _LocalPipe:
+    """The parent's end of a pipe to an env in this process (_EnvServer): what is sent is
+    carried out when its reply is read, so env 0's step runs while the workers step theirs."""
+
+    def __init__(self, server):
+        self.server = server
+        self.closed = False
+        self._pending = None
+
+    def send_bytes(self, message):
+        self._pending = message
+
+    def send(self, obj):
+        self._pending = pickle.dumps(obj, pickle.HIGHEST_PROTOCOL)
+
+    def poll(self, timeout=0.0):
+        return self._pending is not None
+
+    def recv_bytes(self):
+        message, self._pending = self._pending, None
+        return self.server.handle(message)
+
+    def recv(self):
+        return pickle.loads(self.recv_bytes())
+
+    def close(self):
+        self.closed = True
+        self.server.close()
+
+
 def _worker(index, env_fn, pipe, parent_pipe, shared_memory, error_queue, autoreset_mode,
             semaphore):
-    """A worker process: gymnasium's worker protocol (async_vector_env._async_worker: a
-    pickled (command, data), answered with a pickled (result, success)) for every command, and
-    the light step (STEP + action bytes, answered with STEP + pickle of (reward, terminated,
-    truncated, info), the observation written into the shared buffer)."""
-    env = env_fn()
-    obs_space, act_space = env.observation_space, env.action_space
+    """A worker process: its env behind _EnvServer, answering the parent over the pipe."""
     parent_pipe.close()
-    size = int(np.prod(obs_space.shape))
-    own = np.frombuffer(shared_memory.get_obj(), obs_space.dtype)[index * size:(index + 1) * size]
-    autoreset = False
-
-    def put(observation):
-        own[:] = np.asarray(observation, obs_space.dtype).reshape(-1)
     try:
-        while True:
-            message = pipe.recv_bytes()
-            if message[:1] == STEP:
-                action = np.frombuffer(message, act_space.dtype, offset=1).reshape(
-                    act_space.shape).copy()
-                if autoreset_mode == AutoresetMode.NEXT_STEP and autoreset:
-                    observation, info = env.reset()
-                    reward, terminated, truncated = 0.0, False, False
-                else:
-                    observation, reward, terminated, truncated, info = env.step(action)
-                    if autoreset_mode == AutoresetMode.SAME_STEP and (terminated or truncated):
-                        final, final_info = observation, info
-                        observation, info = env.reset()
-                        info = {'final_info': final_info, 'final_obs': final, **info}
-                autoreset = bool(terminated or truncated)
-                put(observation)
-                pipe.send_bytes(STEP + pickle.dumps((reward, terminated, truncated, info),
-                                                    pickle.HIGHEST_PROTOCOL))
-                continue
-            command, data = pickle.loads(message)
-            if command == 'reset':
-                observation, info = env.reset(**data)
-                put(observation)
-                autoreset = False
-                pipe.send(((None, info), True))
-            elif command == 'reset-noop':
-                pipe.send(((None, {}), True))
-            elif command == 'close':
-                pipe.send((None, True))
-                break
-            elif command == '_call':
-                name, args, kwargs = data
-                if name in ('reset', 'step', 'close', '_setattr', '_check_spaces'):
-                    raise ValueError('Trying to call function `%s` with `call`, use `%s` '
-                                     'directly instead.' % (name, name))
-                attr = env.get_wrapper_attr(name)
-                pipe.send((attr(*args, **kwargs) if callable(attr) else attr, True))
-            elif command == '_setattr':
-                name, value = data
-                env.set_wrapper_attr(name, value)
-                pipe.send((None, True))
-            elif command == '_check_spaces':
-                mode, single_obs, single_act = data
-                same = (single_obs == obs_space if mode == 'same' else
-                        is_space_dtype_shape_equiv(single_obs, obs_space))
-                pipe.send(((same, single_act == act_space), True))
-            else:
-                raise RuntimeError('Received unknown command `%s`.' % (command,))
+        env = env_fn()
     except (KeyboardInterrupt, Exception):
         error_type, error_message, _ = sys.exc_info()
         error_queue.put((index, error_type, error_message, traceback.format_exc()))
         pipe.send((None, False))
+        return
+    server = _EnvServer(index, env, shared_memory, error_queue, autoreset_mode)
+    try:
+        while not server.done:
+            pipe.send_bytes(server.handle(pipe.recv_bytes()))
     finally:
-        env.close()
+        server.close()
 
 
 def make_vec(num_envs=2, context=None, copy=True, autoreset_mode=AutoresetMode.NEXT_STEP,
-             **env_kwargs):
+             in_process=True, **env_kwargs):
     """GurdyVectorEnv of `num_envs` GurdyWalk-v0 envs, each gymnasium.make(ENV_ID, **env_kwargs)
-    (variant=, config=, render_mode=, overrides); also the id's vector entry point:
+    (variant=, config=, render_mode=, overrides), env 0 in this process unless
+    in_process=False; also the id's vector entry point:
     gymnasium.make_vec('GurdyWalk-v0', num_envs=n, **env_kwargs)."""
     if int(num_envs) < 1:
         raise GurdyError('num_envs must be at least 1, got %r' % (num_envs,))
     return GurdyVectorEnv([partial(gym.make, ENV_ID, **env_kwargs)] * int(num_envs),
-                          copy=copy, context=context, autoreset_mode=autoreset_mode)
+                          copy=copy, context=context, autoreset_mode=autoreset_mode,
+                          in_process=in_process)
