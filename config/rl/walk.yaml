@@ -20,10 +20,17 @@ command:
   yaw_joints: {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.06, 0.07]}
 # What a policy sees besides the robot's own state (rl/policy_io.py): the command divided by
 # command_scale (so it is of order 1, as the other entries are), and with clock_command the command
-# times the gait clock, which lets a linear policy reverse its gait with the command.
+# times the gait clock, which lets a linear policy reverse its gait with the command. bias: a
+# constant 1. command_parts: each command entry's positive and negative part, and those times the
+# clock, so each direction has a gait of its own. heading_gain: the policy's wz command is less
+# this times the heading error (rad, at most heading_limit), so it holds its heading by turning.
 observation:
   command_scale: [0.03, 0.03, 0.3]
   clock_command: true
+  bias: true
+  command_parts: true
+  heading_gain: 5.0
+  heading_limit: 0.3
 # Reward per env step, v the base's planar velocity over the last velocity_window s in its own frame
 # (a gait's speed varies within a cycle), cmd the command, drift the heading gained against wz t:
 #   tracking * (1 - min(3, |v - cmd| / max(|cmd|, velocity_scale)))     (0 standing, 1 on command)

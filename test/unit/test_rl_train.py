@@ -1,6 +1,7 @@
-"""The ARS trainer (rl/train.py, rl/ars.py) for real: one short iteration on a private Ray instance
-with 2 workers (every Ray server on loopback, nothing left running afterwards), then --resume in
-this process, which goes on from the saved iteration."""
+"""The trainer (rl/train.py with rl/ars.py or rl/cmaes.py) for real: one short iteration on a
+private Ray instance with 2 workers (every Ray server on loopback, nothing left running
+afterwards), then --resume in this process, which goes on from the saved iteration exactly as an
+uninterrupted run."""
 import numpy as np
 import psutil
 import pytest
@@ -8,8 +9,10 @@ import pytest
 from my_gurdy_description.rl import train, workers
 from my_gurdy_description.rl.policy import LinearPolicy
 
-TINY = ['--iterations', '1', '--directions', '1', '--top', '1', '--eval-episodes', '1',
-        '--episode-seconds', '0.2', '--quiet']
+TINY = ['--iterations', '1', '--method', 'ars', '--directions', '1', '--top', '1',
+        '--eval-episodes', '1', '--episode-seconds', '0.2', '--quiet']
+TINY_CMA = ['--method', 'cma', '--popsize', '3', '--eval-episodes', '1', '--episode-seconds', '0.2',
+            '--quiet', '--workers', '0']
 
 
 def ray_processes():
@@ -74,3 +77,30 @@ def test_inputs_pick_the_searched_weights():
     deltas, jobs = ars.iteration_jobs(weights, stats, 0, 0, 3, 0.1, 0, mask)
     assert not deltas[:, :, :2].any() and deltas[:, :, 2:].all()
     assert all((w[:, :2] == 1).all() for w, *_ in jobs)
+
+
+def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
+    def run(out, iterations, resume=False):
+        args = train.build_parser().parse_args(
+            ['--iterations', str(iterations), '--out', out, '--direction-iterations', '1']
+            + TINY_CMA + (['--resume'] if resume else []))
+        return train.train(args, say=lambda text: None)
+    first = run(str(tmp_path / 'c.npz'), 1)
+    names = first.obs_names
+    searched = {names[i] for i in np.flatnonzero(first.weights.any(axis=0))}
+    assert searched == {'command_parts/vx+', 'command_parts/vx+_sin', 'command_parts/vx+_cos'}
+    straight = run(str(tmp_path / 'a.npz'), 6)
+    run(str(tmp_path / 'b.npz'), 4)
+    resumed = run(str(tmp_path / 'b.npz'), 6, resume=True)
+    t = straight.training
+    assert t['method'] == 'CMA-ES' and t['iteration'] == 6
+    assert [c['stage'] for c in t['curve']] == ['forward alone', 'backward alone', 'left alone',
+                                                'right alone', 'all together', 'all together']
+    assert t['env_steps'] == 6 * 4 * 10     # 3 candidates and one evaluation, 10 steps each
+    assert not straight.obs_mean.any() and (straight.obs_std == 1).all()
+    assert straight.weights.tobytes() == resumed.weights.tobytes()
+    searched = {names[i].split('/')[0] for i in np.flatnonzero(straight.weights.any(axis=0))}
+    assert searched == {'bias', 'clock', 'command_parts'}
+    (tmp_path / 'b.cma.pickle').unlink()
+    with pytest.raises(Exception, match='no search state'):
+        run(str(tmp_path / 'b.npz'), 7, resume=True)

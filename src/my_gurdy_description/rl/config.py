@@ -106,7 +106,15 @@ def check_env_config(data, source='<dict>'):
     out['observation'] = {
         'command_scale': [_number(v, '%s: observation.command_scale' % source, positive=True)
                           for v in scale],
-        'clock_command': bool(observation.get('clock_command', False))}
+        'clock_command': bool(observation.get('clock_command', False)),
+        'bias': bool(observation.get('bias', False)),
+        'command_parts': bool(observation.get('command_parts', False)),
+        'heading_gain': _number(observation.get('heading_gain', 0.0),
+                                '%s: observation.heading_gain' % source),
+        'heading_limit': _number(observation.get('heading_limit', 1.0),
+                                 '%s: observation.heading_limit' % source, positive=True)}
+    if out['observation']['heading_gain'] < 0:
+        raise GurdyError('%s: observation.heading_gain must be >= 0' % source)
     rand = data.get('randomisation') or {}
     out['randomisation'] = {'enabled': bool(rand.get('enabled', False))}
     for key in RANDOMISED:

@@ -21,6 +21,17 @@ Observation (float32), in this order (`observation_names()` spells each entry):
       depends on the command: walking backward needs the hips' swing reversed against the knees',
       which a constant added to every joint's target does not do. Without the section (a policy
       file made before it), scale 1 and no products.
+  with observation.bias: 1 (a linear policy's constant term: a gait's mean pose need not flip
+      with the command, which matters where a joint stands at its limit, as Gurdy's hips do),
+  with observation.command_parts (18 more): the positive and negative parts of each scaled
+      command entry (vx+, vx-, vy+, vy-, wz+, wz-), then each part times the clock (sin, cos):
+      every direction gets a gait of its own, not the mirror image of the opposite one.
+The command in every command entry is the one the policy is to follow: with
+observation.heading_gain k > 0 its scaled wz is less k times the heading error (rad, clipped to
++-heading_limit), the IMU's heading less a reference that starts at the heading of the first
+observation (time 0) and turns with the commanded wz. So the policy holds its heading with the
+turns it learns for wz, a yaw rate command in proportion to the error (as a heading-hold loop of
+a walking controller).
 """
 import math
 
@@ -63,7 +74,13 @@ class PolicyIO:
         observation = config.get('observation') or {}
         self.command_scale = tuple(float(v) for v in observation.get('command_scale', (1, 1, 1)))
         self.clock_command = bool(observation.get('clock_command', False))
-        self.obs_size = 3 * self.n + 11 + (6 if self.clock_command else 0)
+        self.bias = bool(observation.get('bias', False))
+        self.command_parts = bool(observation.get('command_parts', False))
+        self.heading_gain = float(observation.get('heading_gain', 0.0))
+        self.heading_limit = float(observation.get('heading_limit', 1.0))
+        self.obs_size = (3 * self.n + 11 + (6 if self.clock_command else 0)
+                         + (1 if self.bias else 0) + (18 if self.command_parts else 0))
+        self._reference = self._last_time = None
 
     def observation_names(self):
         n = self.joints
@@ -72,7 +89,11 @@ class PolicyIO:
                 + [j + '/previous_action' for j in n] + ['clock/sin', 'clock/cos']
                 + ['command/vx', 'command/vy', 'command/wz']
                 + (['clock_command/%s_%s' % (a, f) for a in ('vx', 'vy', 'wz') for f in ('sin', 'cos')]
-                   if self.clock_command else []))
+                   if self.clock_command else [])
+                + (['bias'] if self.bias else [])
+                + (['command_parts/%s%s' % (a, s) for a in ('vx', 'vy', 'wz') for s in '+-']
+                   + ['command_parts/%s%s_%s' % (a, s, f) for a in ('vx', 'vy', 'wz')
+                      for s in '+-' for f in ('sin', 'cos')] if self.command_parts else []))
 
     def targets(self, action):
         """Joint position targets (float64, self.joints' order) for an action."""
@@ -100,7 +121,31 @@ class PolicyIO:
         out[2 * n:2 * n + 6] = gravity + tuple(angular_velocity)
         clock = self.clock(time)
         scaled = [c / k for c, k in zip(command, self.command_scale)]
+        if self.heading_gain:
+            scaled[2] -= self.heading_gain * self.heading_error(orientation, time, command[2])
         out[3 * n + 6:3 * n + 11] = clock + tuple(scaled)
+        k = 3 * n + 11
         if self.clock_command:
-            out[3 * n + 11:] = [c * f for c in scaled for f in clock]
+            out[k:k + 6] = [c * f for c in scaled for f in clock]
+            k += 6
+        if self.bias:
+            out[k] = 1.0
+            k += 1
+        if self.command_parts:
+            parts = [p for c in scaled for p in (max(c, 0.0), max(-c, 0.0))]
+            out[k:k + 6] = parts
+            out[k + 6:k + 18] = [p * f for p in parts for f in clock]
         return out
+
+    def heading_error(self, orientation, time, wz):
+        """rad in [-heading_limit, heading_limit]: the heading of orientation (x, y, z, w) less the
+        reference (see the module docstring), which this call moves on to `time` at `wz`."""
+        x, y, z, w = orientation
+        heading = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        if time <= 0.0 or self._reference is None:
+            self._reference = heading
+        else:
+            self._reference += wz * (time - self._last_time)
+        self._last_time = time
+        error = math.remainder(heading - self._reference, 2.0 * math.pi)
+        return min(max(error, -self.heading_limit), self.heading_limit)

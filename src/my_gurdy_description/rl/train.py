@@ -1,8 +1,10 @@
-"""Train a linear walking policy for GurdyWalk-v0 with Augmented Random Search (rl/ars.py), its
-rollouts spread over Ray actors, each holding its own simulated world (rl/workers.py).
+"""Train a linear walking policy for GurdyWalk-v0 with CMA-ES (rl/cmaes.py, the default) or
+Augmented Random Search (rl/ars.py), its rollouts spread over Ray actors, each holding its own
+simulated world (rl/workers.py).
 
     python3 -m my_gurdy_description.rl.train [--variant base|yaw_joints] [--iterations N]
-        [--workers 2] [--address auto|HOST:PORT] [--out FILE.npz] [--resume] [--seed 0] ...
+        [--method cma|ars] [--workers 2] [--address auto|HOST:PORT] [--out FILE.npz] [--resume]
+        [--seed 0] ...
 
 Without --address a private Ray instance starts in this process, every server on 127.0.0.1, and
 stops at the end; --address joins a running Ray cluster (one actor per --workers). --workers 0
@@ -21,42 +23,73 @@ import numpy as np
 from ..errors import GurdyError
 from ..resources import artifacts_dir
 from . import ENV_ID, ars
+from .cmaes import CmaSearch
 from .config import VARIANTS, load_env_config
+from .metrics import direction_name
 from .policy import LinearPolicy
 from .workers import LocalPool, RayPool, start_ray, stop_ray
 
-METHOD = 'ARS V2-t'
-# The default recipe searches an open-loop gait set by the command (66 weights on the base model
-# rather than 210): the runs behind this choice are in docs/learning.md.
-DEFAULT_INPUTS = 'clock,command,clock_command'
-HYPER = ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed', 'inputs')
+METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
+# The observations each method searches by default (the others' weights stay 0). CMA-ES: an
+# open-loop gait of its own per commanded direction (bias, clock, the command's parts times the
+# clock), with the heading held through the command's wz (config/rl/walk.yaml observation);
+# ARS: the former recipe, the gait as a linear function of the command. The runs behind these
+# choices are in docs/learning.md.
+# The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches each goal
+# direction's gait on its own (DIRECTION_ITERATIONS generations each, that direction's command
+# held), then every searched weight together on episodes that ask for all of them in turn.
+DIRECTION_ITERATIONS = 40
+ITERATIONS = 4 * DIRECTION_ITERATIONS + 100
+DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts', 'ars': 'clock,command,clock_command'}
+HYPER = {'cma': ('sigma', 'refine_sigma', 'direction_iterations', 'popsize', 'episodes',
+                 'eval_episodes', 'seed', 'inputs'),
+         'ars': ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed', 'inputs')}
 
 
 def build_parser():
     ap = argparse.ArgumentParser(
         prog='python3 -m my_gurdy_description.rl.train',
-        description='Train a linear policy for GurdyWalk-v0 with Augmented Random Search, '
-                    'rollouts on Ray workers. The policy file is written after every iteration; '
-                    '--resume continues from it.')
+        description='Train a linear policy for GurdyWalk-v0 with CMA-ES or Augmented Random '
+                    'Search, rollouts on Ray workers. The policy file is written after every '
+                    'iteration; --resume continues from it.')
     ap.add_argument('--variant', choices=VARIANTS, default='base',
                     help='the course model (base) or the yaw_joints variant (default: base).')
-    ap.add_argument('--iterations', type=int, default=40,
-                    help='iterations in all, a resumed run included (default: 40).')
+    ap.add_argument('--method', choices=sorted(METHODS), default='cma',
+                    help='cma: CMA-ES (rl/cmaes.py); ars: Augmented Random Search (rl/ars.py) '
+                         '(default: cma).')
+    ap.add_argument('--iterations', type=int, default=ITERATIONS,
+                    help='iterations (CMA-ES generations) in all, a resumed run included '
+                         '(default: %d).' % ITERATIONS)
+    ap.add_argument('--direction-iterations', type=int, default=DIRECTION_ITERATIONS,
+                    help='CMA-ES: generations searching each goal direction\'s gait alone, '
+                         'before all weights together (0: all together from the start; '
+                         'default: %d).' % DIRECTION_ITERATIONS)
+    ap.add_argument('--sigma', type=float, default=0.2,
+                    help='CMA-ES: the initial step size on a direction\'s weights (default: 0.2).')
+    ap.add_argument('--refine-sigma', type=float, default=0.05,
+                    help='CMA-ES: the initial step size on all weights together (default: 0.05).')
+    ap.add_argument('--popsize', type=int, default=0,
+                    help="CMA-ES: candidates per generation (default 0: cma's 4 + 3 ln n).")
+    ap.add_argument('--episodes', type=int, default=1,
+                    help='CMA-ES: episodes scoring each candidate (default: 1; each episode asks '
+                         'for every goal direction).')
     ap.add_argument('--directions', type=int, default=8,
-                    help='random directions per iteration, two rollouts each (default: 8).')
+                    help='ARS: random directions per iteration, two rollouts each (default: 8).')
     ap.add_argument('--top', type=int, default=4,
-                    help='best directions that make the step (default: 4).')
-    ap.add_argument('--step-size', type=float, default=0.03, help='ARS step size (default: 0.03).')
+                    help='ARS: best directions that make the step (default: 4).')
+    ap.add_argument('--step-size', type=float, default=0.03,
+                    help='ARS step size (default: 0.03).')
     ap.add_argument('--noise', type=float, default=0.05,
-                    help='exploration noise on the weights (default: 0.05).')
+                    help='ARS: exploration noise on the weights (default: 0.05).')
     ap.add_argument('--eval-episodes', type=int, default=1,
                     help='episodes of the current policy per iteration, for the learning curve '
                          '(default: 1: each episode asks for every goal direction).')
-    ap.add_argument('--inputs', default=DEFAULT_INPUTS,
+    ap.add_argument('--inputs', default=None,
                     help='the observations the policy uses: all, or a comma-separated list of '
                          'their name prefixes (rl/policy_io.py observation_names(), e.g. '
                          'clock,command,clock_command: an open-loop gait set by the command); the '
-                         'weights of the others stay 0 (default: %s).' % DEFAULT_INPUTS)
+                         'weights of the others stay 0 (default: %s with cma, %s with ars).'
+                         % (DEFAULT_INPUTS['cma'], DEFAULT_INPUTS['ars']))
     ap.add_argument('--episode-seconds', type=float, default=None,
                     help='episode length in s of sim (default: the env config\'s).')
     ap.add_argument('--config', default=None,
@@ -136,43 +169,131 @@ def input_mask(names, inputs):
     return mask
 
 
+def search_path(policy_path):
+    """Where CMA-ES keeps its search state beside the policy file (rl/cmaes.py)."""
+    return policy_path[:-len('.npz')] + '.cma.pickle'
+
+
 def _state(args, config, policy_path):
-    """(weights, ObsStats, training dict) to start from: fresh, or the file's with --resume."""
+    """(PolicyIO, search, training dict, env config) to start from: fresh, or the file's with
+    --resume. The search is a CmaSearch, or ARS's (weights, ObsStats)."""
     from .env import model_xml
     from ..gait.legs import LegMap
     from .policy_io import PolicyIO
-    io = PolicyIO(LegMap.from_urdf(model_xml(args.variant)), config)
+    method = METHODS[args.method]
     if args.resume:
         if not os.path.exists(policy_path):
             raise GurdyError('--resume: no policy file %s' % policy_path)
         policy = LinearPolicy.load(policy_path)
         t = policy.training
-        if t.get('method') != METHOD or policy.variant != args.variant:
-            raise GurdyError('--resume: %s is not an %s run of variant %s'
-                             % (policy_path, METHOD, args.variant))
-        for key in HYPER:
+        if t.get('method') != method or policy.variant != args.variant:
+            raise GurdyError('--resume: %s is not a %s run of variant %s'
+                             % (policy_path, method, args.variant))
+        for key in HYPER[args.method]:
             before = t['hyper'].get(key, 'all' if key == 'inputs' else None)
             if before != getattr(args, key):
                 raise GurdyError('--resume: %s was trained with --%s %s'
                                  % (policy_path, key.replace('_', '-'), before))
-        stats = ars.ObsStats(io.obs_size, t['obs_count'], t['obs_sum'], t['obs_sumsq'])
-        return io, policy.weights, stats, t, policy.env_config
-    training = {'method': METHOD, 'hyper': {k: getattr(args, k) for k in HYPER},
+        io = PolicyIO(LegMap.from_urdf(model_xml(args.variant)), policy.env_config)
+        if args.method == 'cma':
+            path = search_path(policy_path)
+            if not os.path.exists(path):
+                raise GurdyError('--resume: no search state %s beside the policy' % path)
+            search = CmaSearch.load(path)
+            if search.iteration != t['iteration']:
+                raise GurdyError('--resume: %s is of iteration %d, the policy of %d'
+                                 % (path, search.iteration, t['iteration']))
+        else:
+            search = (policy.weights,
+                      ars.ObsStats(io.obs_size, t['obs_count'], t['obs_sum'], t['obs_sumsq']))
+        return io, search, t, policy.env_config
+    io = PolicyIO(LegMap.from_urdf(model_xml(args.variant)), config)
+    training = {'method': method, 'hyper': {k: getattr(args, k) for k in HYPER[args.method]},
                 'iteration': 0, 'env_steps': 0, 'curve': [], 'wall_seconds': 0.0}
-    return io, np.zeros((io.n, io.obs_size)), ars.ObsStats(io.obs_size), training, config
+    mask = input_mask(io.observation_names(), args.inputs)
+    if args.method == 'cma':
+        search = None                   # made by the first iteration's stage
+    else:
+        search = (np.zeros((io.n, io.obs_size)), ars.ObsStats(io.obs_size))
+    return io, search, training, config
+
+
+def _ars_iteration(args, search, mask, it, pool):
+    """One ARS iteration: (search, policy weights, mean, std, results, evaluation results, the
+    rollouts' mean return)."""
+    weights, stats = search
+    deltas, jobs = ars.iteration_jobs(weights, stats, args.seed, it, args.directions, args.noise,
+                                      args.eval_episodes, mask)
+    results = pool.run(jobs)
+    pairs = results[:2 * args.directions]
+    rp = [r.total for r in pairs[0::2]]
+    rm = [r.total for r in pairs[1::2]]
+    weights = ars.update(weights, deltas, rp, rm, args.top, args.step_size)
+    for r in results:
+        stats.add(r.steps, r.obs_sum, r.obs_sumsq)
+    return ((weights, stats), weights, stats.mean, stats.std, results,
+            results[2 * args.directions:], float(np.mean(rp + rm)))
+
+
+def cma_stages(args, config, names):
+    """The CMA-ES schedule: [(stage name, first iteration, mask, sigma, direction or None)]: each
+    goal direction of the variant's command section alone (its command_parts entries searched,
+    its command held), then all of --inputs together up to --iterations."""
+    spec = config['command'][args.variant]
+    stages = []
+    if args.direction_iterations and 'directions' in spec:
+        for k, d in enumerate(spec['directions']):
+            parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
+                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
+            mask = np.array([float(any(n.startswith(p) for p in parts)) for n in names])
+            if not mask.any():
+                raise GurdyError('--direction-iterations needs observation.command_parts')
+            stages.append(('%s alone' % direction_name(d), k * args.direction_iterations, mask,
+                           args.sigma, d))
+    stages.append(('all together', len(stages) * args.direction_iterations,
+                   input_mask(names, args.inputs), args.refine_sigma, None))
+    return stages
+
+
+def _cma_iteration(args, search, it, pool, stages, speeds):
+    k = max(i for i, stage in enumerate(stages) if stage[1] <= it)
+    name, _, mask, sigma, direction = stages[k]
+    if search is None or search.stage != name:
+        base = None if search is None else search.weights()
+        search = CmaSearch(args.shape, mask, sigma, args.seed + 1000 * k, args.popsize, base, name)
+    commands = None
+    if direction is not None:
+        commands = []
+        for e in range(args.episodes):
+            rng = np.random.default_rng(ars.episode_seed(args.seed, it, e))
+            commands.append(tuple(float(rng.uniform(*speeds)) * v for v in direction))
+    jobs = search.iteration_jobs(args.seed, it, args.episodes, args.eval_episodes, commands)
+    results = pool.run(jobs)
+    scored = search.popsize * args.episodes
+    returns = search.update([r.total for r in results[:scored]])
+    n = search.shape[1]
+    return (search, search.weights(), np.zeros(n), np.ones(n), results, results[scored:],
+            float(np.mean(returns)))
 
 
 def train(args, say=print):
     """Run the training args describe; returns the LinearPolicy written to the output file."""
+    if args.inputs is None:
+        args.inputs = DEFAULT_INPUTS[args.method]
     overrides = {} if args.episode_seconds is None else {'episode_seconds': args.episode_seconds}
     config = load_env_config(args.config, **overrides)
     out = args.out or artifacts_dir('rl', 'gurdy_walk_%s.npz' % args.variant)
     if not out.endswith('.npz'):
         out += '.npz'
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    io, weights, stats, training, config = _state(args, config, out)
+    io, search, training, config = _state(args, config, out)
     start = training['iteration']
     mask = input_mask(io.observation_names(), args.inputs)
+    method = METHODS[args.method]
+    if args.method == 'cma':
+        args.shape = (io.n, io.obs_size)
+        stages = cma_stages(args, config, io.observation_names())
+        speeds = config['command'][args.variant].get('speed')
     started_ray = False
     if args.workers > 0:
         start_ray(args.address, args.workers)
@@ -180,8 +301,8 @@ def train(args, say=print):
         pool = RayPool(args.variant, config, args.workers)
     else:
         pool = LocalPool(args.variant, config)
-    say('training %s, variant %s: iterations %d..%d, %d directions, %s' % (
-        ENV_ID, args.variant, start + 1, args.iterations, args.directions,
+    say('training %s, variant %s with %s: iterations %d..%d, %s' % (
+        ENV_ID, args.variant, method, start + 1, args.iterations,
         'in this process' if args.workers == 0 else '%d Ray workers%s' % (
             args.workers, ' on ' + args.address if args.address else '')))
     bar = Bar(args.iterations, start, args.quiet)
@@ -189,16 +310,11 @@ def train(args, say=print):
     try:
         for it in range(start, args.iterations):
             t0 = time.monotonic()
-            deltas, jobs = ars.iteration_jobs(weights, stats, args.seed, it, args.directions,
-                                              args.noise, args.eval_episodes, mask)
-            results = pool.run(jobs)
-            pairs = results[:2 * args.directions]
-            rp = [r.total for r in pairs[0::2]]
-            rm = [r.total for r in pairs[1::2]]
-            weights = ars.update(weights, deltas, rp, rm, args.top, args.step_size)
-            for r in results:
-                stats.add(r.steps, r.obs_sum, r.obs_sumsq)
-            evals = results[2 * args.directions:]
+            if args.method == 'cma':
+                step = _cma_iteration(args, search, it, pool, stages, speeds)
+            else:
+                step = _ars_iteration(args, search, mask, it, pool)
+            search, weights, mean, std, results, evals, mean_return = step
             training['iteration'] = it + 1
             training['env_steps'] += sum(r.steps for r in results)
             training['wall_seconds'] += time.monotonic() - t0
@@ -206,14 +322,22 @@ def train(args, say=print):
                      'eval_return': float(np.mean([r.total for r in evals])) if evals else
                      float('nan'),
                      'eval_steps': float(np.mean([r.steps for r in evals])) if evals else 0.0,
-                     'mean_return': float(np.mean(rp + rm)),
-                     'wall_seconds': training['wall_seconds']}
+                     'mean_return': mean_return, 'wall_seconds': training['wall_seconds']}
+            if args.method == 'cma':
+                point['stage'] = search.stage
             training['curve'].append(point)
-            training.update(obs_count=stats.count, obs_sum=stats.total.tolist(),
-                            obs_sumsq=stats.total_sq.tolist())
-            policy = LinearPolicy(weights, stats.mean, stats.std, stats.count,
+            count = 0.0                 # CMA-ES: no statistics (rl/cmaes.py)
+            if args.method == 'ars':
+                stats = search[1]
+                count = stats.count
+                training.update(obs_count=stats.count, obs_sum=stats.total.tolist(),
+                                obs_sumsq=stats.total_sq.tolist())
+            policy = LinearPolicy(weights, mean, std, count,
                                   io.observation_names(), io.joints, ENV_ID, args.variant, config,
                                   training)
+            if args.method == 'cma':
+                search.iteration = it + 1
+                search.save(search_path(out))
             policy.save(out)
             bar.update('return %.1f (eval %.1f, %d steps)'
                        % (point['mean_return'], point['eval_return'], point['eval_steps']))
@@ -224,7 +348,7 @@ def train(args, say=print):
             stop_ray()
         if training['curve']:
             png = out[:-len('.npz')] + '.png'
-            plot_curve(training['curve'], png, '%s %s, %s' % (ENV_ID, args.variant, METHOD))
+            plot_curve(training['curve'], png, '%s %s, %s' % (ENV_ID, args.variant, method))
             say('policy: %s\nlearning curve: %s' % (out, png))
     return policy or LinearPolicy.load(out)
 
@@ -232,13 +356,16 @@ def train(args, say=print):
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
-    for key in ('iterations', 'directions', 'top'):
+    for key in ('iterations', 'directions', 'top', 'episodes'):
         if getattr(args, key) < 1:
             parser.error('--%s must be >= 1' % key)
-    if args.eval_episodes < 0 or args.workers < 0:
-        parser.error('--eval-episodes and --workers must be >= 0')
-    if not (args.step_size > 0 and args.noise > 0 and math.isfinite(args.step_size + args.noise)):
-        parser.error('--step-size and --noise must be > 0')
+    if args.eval_episodes < 0 or args.workers < 0 or args.popsize < 0:
+        parser.error('--eval-episodes, --workers and --popsize must be >= 0')
+    if args.popsize == 1:
+        parser.error('--popsize must be 0 (the default) or >= 2')
+    numbers = (args.step_size, args.noise, args.sigma)
+    if not all(v > 0 and math.isfinite(v) for v in numbers):
+        parser.error('--step-size, --noise and --sigma must be > 0')
     status = 0
     try:
         train(args)

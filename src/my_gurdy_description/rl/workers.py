@@ -1,8 +1,8 @@
 """Rollouts: one episode of a linear policy in an environment, and the pools that run many.
 
-`rollout(env, weights, obs_mean, obs_std, seed)` -> Rollout (return, steps, and the sum and sum
-of squares of every observation seen, for the running normalisation). A job is
-(weights, obs_mean, obs_std, seed). `LocalPool` runs jobs in this process; `RayPool` spreads
+`rollout(env, weights, obs_mean, obs_std, seed[, command])` -> Rollout (return, steps, and the sum
+and sum of squares of every observation seen, for the running normalisation). A job is
+(weights, obs_mean, obs_std, seed[, command]). `LocalPool` runs jobs in this process; `RayPool` spreads
 them over Ray actors (`RolloutWorker`), each holding its own environment (its own World), jobs
 dealt out in turn (job k to worker k mod n) and results returned in job order, so the outcome
 does not depend on how many workers there are.
@@ -33,9 +33,11 @@ class Rollout(NamedTuple):
     obs_sumsq: np.ndarray
 
 
-def rollout(env, weights, obs_mean, obs_std, seed):
-    """One episode from reset(seed=seed) until terminated or truncated (see the module docstring)."""
-    obs, _ = env.reset(seed=int(seed))
+def rollout(env, weights, obs_mean, obs_std, seed, command=None):
+    """One episode from reset(seed=seed) until terminated or truncated (see the module docstring),
+    with `command` (vx, vy, wz) held throughout, or the command the reset draws (None)."""
+    obs, _ = env.reset(seed=int(seed), options=None if command is None else
+                       {'command': tuple(command)})
     policy = LinearPolicy(weights, obs_mean, obs_std)
     total, steps = 0.0, 0
     s = np.zeros(obs.shape, np.float64)
