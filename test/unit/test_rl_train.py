@@ -82,25 +82,27 @@ def test_inputs_pick_the_searched_weights():
 def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
     def run(out, iterations, resume=False):
         args = train.build_parser().parse_args(
-            ['--iterations', str(iterations), '--out', out, '--direction-iterations', '1']
+            ['--iterations', str(iterations), '--out', out, '--direction-iterations', '1',
+             '--turn-iterations', '1']
             + TINY_CMA + (['--resume'] if resume else []))
         return train.train(args, say=lambda text: None)
     first = run(str(tmp_path / 'c.npz'), 1)
     names = first.obs_names
     searched = {names[i] for i in np.flatnonzero(first.weights.any(axis=0))}
     assert searched == {'command_parts/vx+', 'command_parts/vx+_sin', 'command_parts/vx+_cos'}
-    straight = run(str(tmp_path / 'a.npz'), 6)
-    run(str(tmp_path / 'b.npz'), 4)
-    resumed = run(str(tmp_path / 'b.npz'), 6, resume=True)
+    straight = run(str(tmp_path / 'a.npz'), 8)
+    run(str(tmp_path / 'b.npz'), 5)
+    resumed = run(str(tmp_path / 'b.npz'), 8, resume=True)
     t = straight.training
-    assert t['method'] == 'CMA-ES' and t['iteration'] == 6
+    assert t['method'] == 'CMA-ES' and t['iteration'] == 8
     assert [c['stage'] for c in t['curve']] == ['forward alone', 'backward alone', 'left alone',
-                                                'right alone', 'all together', 'all together']
-    assert t['env_steps'] == 6 * 4 * 10     # 3 candidates and one evaluation, 10 steps each
+                                                'right alone', 'turning left', 'turning right',
+                                                'all together', 'all together']
+    assert t['env_steps'] == 8 * 4 * 10     # 3 candidates and one evaluation, 10 steps each
     assert not straight.obs_mean.any() and (straight.obs_std == 1).all()
     assert straight.weights.tobytes() == resumed.weights.tobytes()
     searched = {names[i].split('/')[0] for i in np.flatnonzero(straight.weights.any(axis=0))}
     assert searched == {'bias', 'clock', 'command_parts'}
     (tmp_path / 'b.cma.pickle').unlink()
     with pytest.raises(Exception, match='no search state'):
-        run(str(tmp_path / 'b.npz'), 7, resume=True)
+        run(str(tmp_path / 'b.npz'), 9, resume=True)

@@ -38,10 +38,12 @@ METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
 # The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches each goal
 # direction's gait on its own (DIRECTION_ITERATIONS generations each, that direction's command
 # held), then every searched weight together on episodes that ask for all of them in turn.
-DIRECTION_ITERATIONS = 40
-ITERATIONS = 4 * DIRECTION_ITERATIONS + 100
+DIRECTION_ITERATIONS = 30
+TURN_ITERATIONS = 30
+ITERATIONS = 4 * DIRECTION_ITERATIONS + 2 * TURN_ITERATIONS + 80
 DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts', 'ars': 'clock,command,clock_command'}
-HYPER = {'cma': ('sigma', 'refine_sigma', 'direction_iterations', 'popsize', 'episodes',
+HYPER = {'cma': ('sigma', 'refine_sigma', 'direction_iterations', 'turn_iterations', 'popsize',
+                 'episodes',
                  'eval_episodes', 'seed', 'inputs'),
          'ars': ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed', 'inputs')}
 
@@ -64,6 +66,9 @@ def build_parser():
                     help='CMA-ES: generations searching each goal direction\'s gait alone, '
                          'before all weights together (0: all together from the start; '
                          'default: %d).' % DIRECTION_ITERATIONS)
+    ap.add_argument('--turn-iterations', type=int, default=TURN_ITERATIONS,
+                    help='CMA-ES: generations searching each way of turning on the spot alone, '
+                         'after the directions (0: none; default: %d).' % TURN_ITERATIONS)
     ap.add_argument('--sigma', type=float, default=0.2,
                     help='CMA-ES: the initial step size on a direction\'s weights (default: 0.2).')
     ap.add_argument('--refine-sigma', type=float, default=0.05,
@@ -236,37 +241,53 @@ def _ars_iteration(args, search, mask, it, pool):
 
 
 def cma_stages(args, config, names):
-    """The CMA-ES schedule: [(stage name, first iteration, mask, sigma, direction or None)]: each
+    """The CMA-ES schedule: [(stage name, first iteration, mask, sigma, command or None)]: each
     goal direction of the variant's command section alone (its command_parts entries searched,
-    its command held), then all of --inputs together up to --iterations."""
+    its command held: a speed drawn from the goal range times the direction), then turning each
+    way on the spot (the wz parts, wz held at observation.command_scale's: the turns the heading
+    hold uses), then all of --inputs together up to --iterations."""
     spec = config['command'][args.variant]
     stages = []
+    first = 0
+
+    def add(name, count, parts, sigma, command):
+        nonlocal first
+        mask = np.array([float(any(n.startswith(p) for p in parts)) for n in names])
+        if not mask.any():
+            raise GurdyError('--direction-iterations and --turn-iterations need '
+                             'observation.command_parts')
+        stages.append((name, first, mask, sigma, command))
+        first += count
     if args.direction_iterations and 'directions' in spec:
-        for k, d in enumerate(spec['directions']):
+        for d in spec['directions']:
             parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
                      for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
-            mask = np.array([float(any(n.startswith(p) for p in parts)) for n in names])
-            if not mask.any():
-                raise GurdyError('--direction-iterations needs observation.command_parts')
-            stages.append(('%s alone' % direction_name(d), k * args.direction_iterations, mask,
-                           args.sigma, d))
-    stages.append(('all together', len(stages) * args.direction_iterations,
-                   input_mask(names, args.inputs), args.refine_sigma, None))
+            add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
+                ('speed', tuple(d)))
+    if args.turn_iterations:
+        rate = config['observation']['command_scale'][2]
+        for sign, name in ((1, 'turning left'), (-1, 'turning right')):
+            add(name, args.turn_iterations, ['command_parts/wz' + '+-'[sign < 0]], args.sigma,
+                ('held', (0.0, 0.0, sign * rate)))
+    stages.append(('all together', first, input_mask(names, args.inputs), args.refine_sigma,
+                   None))
     return stages
 
 
 def _cma_iteration(args, search, it, pool, stages, speeds):
     k = max(i for i, stage in enumerate(stages) if stage[1] <= it)
-    name, _, mask, sigma, direction = stages[k]
+    name, _, mask, sigma, command = stages[k]
     if search is None or search.stage != name:
         base = None if search is None else search.weights()
         search = CmaSearch(args.shape, mask, sigma, args.seed + 1000 * k, args.popsize, base, name)
     commands = None
-    if direction is not None:
+    if command is not None:
+        kind, value = command
         commands = []
         for e in range(args.episodes):
             rng = np.random.default_rng(ars.episode_seed(args.seed, it, e))
-            commands.append(tuple(float(rng.uniform(*speeds)) * v for v in direction))
+            speed = float(rng.uniform(*speeds)) if kind == 'speed' else 1.0
+            commands.append(tuple(speed * v for v in value))
     jobs = search.iteration_jobs(args.seed, it, args.episodes, args.eval_episodes, commands)
     results = pool.run(jobs)
     scored = search.popsize * args.episodes
