@@ -35,13 +35,16 @@ METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
 # clock), with the heading held through the command's wz (config/rl/walk.yaml observation);
 # ARS: the former recipe, the gait as a linear function of the command. The runs behind these
 # choices are in docs/learning.md.
-# The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches each goal
-# direction's gait on its own (DIRECTION_ITERATIONS generations each, that direction's command
-# held), then every searched weight together on episodes that ask for all of them in turn.
-DIRECTION_ITERATIONS = 30
-TURN_ITERATIONS = 30
-ITERATIONS = 4 * DIRECTION_ITERATIONS + 2 * TURN_ITERATIONS + 80
+# The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches the turns on
+# the spot (TURN_ITERATIONS generations each way), then each goal direction's gait on its own
+# (DIRECTION_ITERATIONS each, that direction's command held, the heading hold turning), then
+# every searched weight together (see cma_stages).
+TURN_ITERATIONS = 25
+DIRECTION_ITERATIONS = 35
+ITERATIONS = 2 * TURN_ITERATIONS + 4 * DIRECTION_ITERATIONS + 60
 DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts', 'ars': 'clock,command,clock_command'}
+# A hyperparameter a policy file does not name had this value then.
+MISSING_HYPER = {'inputs': 'all', 'turn_iterations': 0}
 HYPER = {'cma': ('sigma', 'refine_sigma', 'direction_iterations', 'turn_iterations', 'popsize',
                  'episodes',
                  'eval_episodes', 'seed', 'inputs'),
@@ -195,7 +198,7 @@ def _state(args, config, policy_path):
             raise GurdyError('--resume: %s is not a %s run of variant %s'
                              % (policy_path, method, args.variant))
         for key in HYPER[args.method]:
-            before = t['hyper'].get(key, 'all' if key == 'inputs' else None)
+            before = t['hyper'].get(key, MISSING_HYPER.get(key))
             if before != getattr(args, key):
                 raise GurdyError('--resume: %s was trained with --%s %s'
                                  % (policy_path, key.replace('_', '-'), before))
@@ -241,12 +244,18 @@ def _ars_iteration(args, search, mask, it, pool):
 
 
 def cma_stages(args, config, names):
-    """The CMA-ES schedule: [(stage name, first iteration, mask, sigma, command or None)]: each
-    goal direction of the variant's command section alone (its command_parts entries searched,
-    its command held: a speed drawn from the goal range times the direction), then turning each
-    way on the spot (the wz parts, wz held at observation.command_scale's: the turns the heading
-    hold uses), then all of --inputs together up to --iterations."""
+    """The CMA-ES schedule: [(stage name, first iteration, mask, sigma, command)]:
+      1. turning each way on the spot (the wz parts searched, wz held at
+         observation.command_scale's: the turns the heading hold calls for),
+      2. each goal direction of the variant's command section alone (its command_parts entries,
+         its command held: a speed drawn from the goal range times the direction), the heading
+         hold of stage 1 in the loop,
+      3. all of --inputs together up to --iterations, each generation's episodes holding the
+         next goal direction in turn.
+    command: ('held', (vx, vy, wz)), ('speed', direction), ('cycle', [direction, ...]) or None
+    (the env's own draw)."""
     spec = config['command'][args.variant]
+    directions = spec.get('directions')
     stages = []
     first = 0
 
@@ -258,19 +267,19 @@ def cma_stages(args, config, names):
                              'observation.command_parts')
         stages.append((name, first, mask, sigma, command))
         first += count
-    if args.direction_iterations and 'directions' in spec:
-        for d in spec['directions']:
-            parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
-                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
-            add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
-                ('speed', tuple(d)))
     if args.turn_iterations:
         rate = config['observation']['command_scale'][2]
         for sign, name in ((1, 'turning left'), (-1, 'turning right')):
             add(name, args.turn_iterations, ['command_parts/wz' + '+-'[sign < 0]], args.sigma,
                 ('held', (0.0, 0.0, sign * rate)))
+    if args.direction_iterations and directions:
+        for d in directions:
+            parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
+                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
+            add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
+                ('speed', tuple(d)))
     stages.append(('all together', first, input_mask(names, args.inputs), args.refine_sigma,
-                   None))
+                   ('cycle', [tuple(d) for d in directions]) if directions else None))
     return stages
 
 
@@ -283,6 +292,8 @@ def _cma_iteration(args, search, it, pool, stages, speeds):
     commands = None
     if command is not None:
         kind, value = command
+        if kind == 'cycle':
+            kind, value = 'speed', value[(it - stages[k][1]) % len(value)]
         commands = []
         for e in range(args.episodes):
             rng = np.random.default_rng(ars.episode_seed(args.seed, it, e))
