@@ -89,14 +89,14 @@ def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
     first = run(str(tmp_path / 'c.npz'), 1)
     names = first.obs_names
     searched = {names[i] for i in np.flatnonzero(first.weights.any(axis=0))}
-    assert searched == {'command_parts/wz+', 'command_parts/wz+_sin', 'command_parts/wz+_cos'}
+    assert searched == {'command_parts/vx+', 'command_parts/vx+_sin', 'command_parts/vx+_cos'}
     straight = run(str(tmp_path / 'a.npz'), 8)
     run(str(tmp_path / 'b.npz'), 5)
     resumed = run(str(tmp_path / 'b.npz'), 8, resume=True)
     t = straight.training
     assert t['method'] == 'CMA-ES' and t['iteration'] == 8
-    assert [c['stage'] for c in t['curve']] == ['turning left', 'turning right', 'forward alone',
-                                                'backward alone', 'left alone', 'right alone',
+    assert [c['stage'] for c in t['curve']] == ['forward alone', 'backward alone', 'left alone',
+                                                'right alone', 'turning left', 'turning right',
                                                 'all together', 'all together']
     assert t['env_steps'] == 8 * 4 * 10     # 3 candidates and one evaluation, 10 steps each
     assert not straight.obs_mean.any() and (straight.obs_std == 1).all()

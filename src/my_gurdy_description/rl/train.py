@@ -35,13 +35,14 @@ METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
 # clock), with the heading held through the command's wz (config/rl/walk.yaml observation);
 # ARS: the former recipe, the gait as a linear function of the command. The runs behind these
 # choices are in docs/learning.md.
-# The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches the turns on
-# the spot (TURN_ITERATIONS generations each way), then each goal direction's gait on its own
-# (DIRECTION_ITERATIONS each, that direction's command held, the heading hold turning), then
-# every searched weight together (see cma_stages).
-TURN_ITERATIONS = 25
-DIRECTION_ITERATIONS = 35
-ITERATIONS = 2 * TURN_ITERATIONS + 4 * DIRECTION_ITERATIONS + 60
+# The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches each goal
+# direction's gait on its own (DIRECTION_ITERATIONS generations each, that direction's command
+# held), then the turns on the spot (TURN_ITERATIONS each way: what the heading hold calls
+# for), then every searched weight together (see cma_stages). The runs behind the order are in
+# docs/learning.md.
+DIRECTION_ITERATIONS = 30
+TURN_ITERATIONS = 30
+ITERATIONS = 4 * DIRECTION_ITERATIONS + 2 * TURN_ITERATIONS + 80
 DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts', 'ars': 'clock,command,clock_command'}
 # A hyperparameter a policy file does not name had this value then.
 MISSING_HYPER = {'inputs': 'all', 'turn_iterations': 0}
@@ -245,17 +246,14 @@ def _ars_iteration(args, search, mask, it, pool):
 
 def cma_stages(args, config, names):
     """The CMA-ES schedule: [(stage name, first iteration, mask, sigma, command)]:
-      1. turning each way on the spot (the wz parts searched, wz held at
-         observation.command_scale's: the turns the heading hold calls for),
-      2. each goal direction of the variant's command section alone (its command_parts entries,
-         its command held: a speed drawn from the goal range times the direction), the heading
-         hold of stage 1 in the loop,
-      3. all of --inputs together up to --iterations, each generation's episodes holding the
-         next goal direction in turn.
-    command: ('held', (vx, vy, wz)), ('speed', direction), ('cycle', [direction, ...]) or None
-    (the env's own draw)."""
+      1. each goal direction of the variant's command section alone (its command_parts entries
+         searched, its command held: a speed drawn from the goal range times the direction),
+      2. then turning each way on the spot (the wz parts, wz held at observation.command_scale's:
+         the turns the heading hold calls for),
+      3. then all of --inputs together up to --iterations, on the env's own episodes (every
+         goal direction in turn).
+    command: ('held', (vx, vy, wz)), ('speed', direction) or None (the env's own draw)."""
     spec = config['command'][args.variant]
-    directions = spec.get('directions')
     stages = []
     first = 0
 
@@ -267,19 +265,19 @@ def cma_stages(args, config, names):
                              'observation.command_parts')
         stages.append((name, first, mask, sigma, command))
         first += count
+    if args.direction_iterations and 'directions' in spec:
+        for d in spec['directions']:
+            parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
+                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
+            add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
+                ('speed', tuple(d)))
     if args.turn_iterations:
         rate = config['observation']['command_scale'][2]
         for sign, name in ((1, 'turning left'), (-1, 'turning right')):
             add(name, args.turn_iterations, ['command_parts/wz' + '+-'[sign < 0]], args.sigma,
                 ('held', (0.0, 0.0, sign * rate)))
-    if args.direction_iterations and directions:
-        for d in directions:
-            parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
-                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
-            add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
-                ('speed', tuple(d)))
     stages.append(('all together', first, input_mask(names, args.inputs), args.refine_sigma,
-                   ('cycle', [tuple(d) for d in directions]) if directions else None))
+                   None))
     return stages
 
 
@@ -292,8 +290,6 @@ def _cma_iteration(args, search, it, pool, stages, speeds):
     commands = None
     if command is not None:
         kind, value = command
-        if kind == 'cycle':
-            kind, value = 'speed', value[(it - stages[k][1]) % len(value)]
         commands = []
         for e in range(args.episodes):
             rng = np.random.default_rng(ars.episode_seed(args.seed, it, e))
