@@ -81,8 +81,12 @@ def test_the_controller_acts_as_the_env_bit_for_bit(env, tmp_path):
     assert np.array_equal(pos, e_pos)
     # the command went through the limits into the observation, and the robot moved
     n = env.io.n
-    scaled = [[c / k for c, k in zip(cmd, env.io.command_scale)] for cmd in commands]
-    assert np.array_equal(e_obs[:, 3 * n + 8:3 * n + 11], np.array(scaled, np.float32))
+    scaled = np.array([[c / k for c, k in zip(cmd, env.io.command_scale)] for cmd in commands],
+                      np.float32)
+    assert np.array_equal(e_obs[:, 3 * n + 8:3 * n + 10], scaled[:, :2])
+    # wz: the command's less the heading hold's correction, at most gain x limit
+    hold = env.io.heading_gain * env.io.heading_limit
+    assert np.all(np.abs(e_obs[:, 3 * n + 10] - scaled[:, 2]) <= hold + 1e-6)
     assert commands[-1] != commands[0]
     assert np.abs(e_act).max() > 0.3
     assert 0.002 < np.hypot(*(e_pos[-1] - e_pos[0])[:2]) < 0.1

@@ -2,6 +2,7 @@
 the same trajectory bit for bit (again in the same env, in a fresh one and in AsyncVectorEnv's
 worker processes), domain randomisation drawn within its ranges and present in the physics, the
 observation/action layout (rl/policy_io.py) and the policy file's round trip (rl/policy.py)."""
+import math
 import warnings
 
 import gymnasium as gym
@@ -110,21 +111,31 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
     io = env.io
     assert np.array_equal(io.targets(np.zeros(io.n)), io.stand)
     assert np.all(io.targets(np.full(io.n, 5.0)) <= io.upper)
-    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 17
+    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 36
     obs, _ = env.reset(seed=1)
     assert obs[2 * io.n + 2] == pytest.approx(-1.0, abs=1e-3)     # gravity down, standing
     rng = np.random.default_rng(3)
+    names = io.observation_names()
+    k = names.index('clock/sin')
     for _ in range(20):                # gravity in the IMU frame = R(q)^T (0, 0, -1)
         q = tuple(rng.normal(size=4))
         unit = tuple(np.array(q) / np.linalg.norm(q))
-        obs = io.observation(np.zeros(io.n), np.ones(io.n), q, (1.0, 2.0, 3.0), np.zeros(io.n),
-                             0.25, (0.01, 0.02, 0.3))
+        fresh = PolicyIO(LegMap.from_urdf(env.urdf_xml), env.config)   # heading error 0 at first
+        obs = fresh.observation(np.zeros(io.n), np.ones(io.n), q, (1.0, 2.0, 3.0), np.zeros(io.n),
+                                0.25, (0.01, -0.02, 0.3))
         gravity = sim_math.rotate(sim_math.quaternion_conjugate(unit), (0.0, 0.0, -1.0))
         assert obs[2 * io.n:2 * io.n + 3] == pytest.approx(gravity, abs=1e-6)
         assert list(obs[2 * io.n + 3:2 * io.n + 6]) == [1.0, 2.0, 3.0]
-        scaled = np.array((0.01, 0.02, 0.3)) / io.command_scale
-        assert obs[-11:-6] == pytest.approx(io.clock(0.25) + tuple(scaled))
-        assert obs[-6:] == pytest.approx(np.outer(scaled, io.clock(0.25)).ravel())
+        scaled = np.array((0.01, -0.02, 0.3)) / io.command_scale
+        clock = io.clock(0.25)
+        assert obs[k:k + 5] == pytest.approx(clock + tuple(scaled))
+        assert obs[k + 5:k + 11] == pytest.approx(np.outer(scaled, clock).ravel())
+        assert obs[names.index('bias')] == 1.0
+        parts = [max(scaled[0], 0), max(-scaled[0], 0), max(scaled[1], 0), max(-scaled[1], 0),
+                 max(scaled[2], 0), max(-scaled[2], 0)]
+        j = names.index('command_parts/vx+')
+        assert obs[j:j + 6] == pytest.approx(parts)
+        assert obs[j + 6:j + 18] == pytest.approx(np.outer(parts, clock).ravel())
     # a policy file's config from before the observation section: 3n + 11 entries, command as is
     old = PolicyIO(LegMap.from_urdf(env.urdf_xml), {k: v for k, v in env.config.items()
                                                      if k != 'observation'})
@@ -173,9 +184,9 @@ def test_async_vector_env_matches_single_envs(env):
 
 def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     """gymnasium.make_vec gives rl/vector.py's GurdyVectorEnv (an AsyncVectorEnv with a lighter
-    step, env 0 in this process): the same observations, rewards, flags and infos as the envs
-    stepped alone, across the automatic reset after truncation (next-step mode with env 0 here,
-    same-step mode with a worker per env), and the envs' errors raised here."""
+    step): the same observations, rewards, flags and infos as the envs stepped alone, across the
+    automatic reset after truncation (next-step mode, a worker per env; same-step mode with env 0
+    in this process), and the envs' errors raised here."""
     from gymnasium.vector import AutoresetMode
     from my_gurdy_description.rl.vector import GurdyVectorEnv, make_vec
     steps = env.max_steps + 2                     # truncated at max_steps, reset on the next
@@ -184,7 +195,7 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     vec = gym.make_vec('GurdyWalk-v0', num_envs=2, **SHORT)
     try:
         assert isinstance(vec, GurdyVectorEnv) and isinstance(vec, gym.vector.AsyncVectorEnv)
-        assert len(vec.processes) == 1            # env 1's worker; env 0 steps here
+        assert len(vec.processes) == 2
         obs, _ = vec.reset(seed=[21, 22])
         got = [(obs.copy(), None, None, None)]
         for a in actions:
@@ -213,12 +224,17 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
         assert np.array([g[0][i] for g in got]).tobytes() == np.array([a[0] for a in alone]).tobytes()
         assert [(g[1][i], g[2][i], g[3][i]) for g in got[1:]] == [a[1:] for a in alone[1:]]
     assert any(a[2] for a in alone)
-    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, in_process=False, **SHORT)
+    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, in_process=True, **SHORT)
     try:
-        assert len(same.processes) == 1
+        assert same.processes == []              # env 0 steps here
         same.reset(seed=23)
         for a in actions[:env.max_steps, :1]:
             obs, _, _, truncated, info = same.step(a)
+        obs, truncated, info = obs.copy(), truncated.copy(), dict(info)
+        same.set_attr('latency', None)            # env 0's step fails: raised as a worker's
+        with warnings.catch_warnings(), pytest.raises(TypeError):
+            warnings.simplefilter('ignore')
+            same.step(actions[0, :1])
     finally:
         same.close()
     env.reset(seed=23)
@@ -252,3 +268,25 @@ def test_commands_go_through_the_directions_and_the_reward_follows_them():
             assert info['command'] == [0.0, 0.02, 0.0]
     finally:
         e.close()
+
+
+def test_the_heading_hold_turns_the_policys_wz_command(env):
+    """observation.heading_gain: the wz entry is the scaled wz less gain x (heading - reference),
+    the reference the first observation's heading turned on with the commanded wz, the error
+    clipped to heading_limit; an observation at time 0 starts the reference again."""
+    io = PolicyIO(LegMap.from_urdf(env.urdf_xml), env.config)
+    gain, limit, scale = io.heading_gain, io.heading_limit, io.command_scale[2]
+    assert gain > 0 and limit > 0
+    k = io.observation_names().index('command/wz')
+
+    def wz_entry(yaw, time, wz):
+        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+        return float(io.observation(np.zeros(io.n), np.zeros(io.n), q, (0, 0, 0), np.zeros(io.n),
+                                    time, (0.0, 0.0, wz))[k])
+    assert wz_entry(1.0, 0.0, 0.0) == 0.0                          # the reference: 1.0 rad
+    assert wz_entry(1.1, 0.5, 0.0) == pytest.approx(-gain * 0.1, abs=1e-6)
+    assert wz_entry(1.0 - 5 * limit, 1.0, 0.0) == pytest.approx(gain * limit, abs=1e-6)
+    # commanded 0.2 rad/s for 1 s: a robot that turned 0.2 rad is on course
+    assert wz_entry(1.2, 2.0, 0.2) == pytest.approx(0.2 / scale, abs=1e-6)
+    assert wz_entry(3.0, 0.0, 0.0) == 0.0                          # time 0: a new reference
+    assert wz_entry(3.0 - 2 * math.pi + 0.05, 0.2, 0.0) == pytest.approx(-gain * 0.05, abs=1e-5)

@@ -5,8 +5,8 @@
      steps), an env step and a loop step in turn; also per CPU s of this thread (which other
      processes' load does not stretch). The goal: the env keeps >= 0.9 of the loop's rate.
   2. vector envs of 2 envs against the one env, timed in the same turns: rl/vector.py's make_vec
-     (GurdyVectorEnv, env 0 in this process and one worker: the one the README recommends, the
-     goal), the same with a worker per env (in_process=False) and gymnasium's own
+     (GurdyVectorEnv, a worker per env: the one the README recommends, the goal), the same
+     with env 0 in this process and one worker (in_process=True) and gymnasium's own
      AsyncVectorEnv; with each, the CPU time per env step of all its processes (against the one
      env's) and of this process per vector step.
   3. the trainer's rollouts (rl/workers.py) on 1, 2 and 4 Ray workers against the same rollouts
@@ -107,7 +107,7 @@ def _long_config():
     return load_env_config(episode_seconds=3600.0, randomisation={'enabled': False})
 
 
-def _make_vec(n=2, in_process=True):
+def _make_vec(n=2, in_process=False):
     """The vector env the README recommends (rl/vector.py)."""
     from ..rl.vector import make_vec
     return make_vec(n, config=_long_config(), in_process=in_process)
@@ -121,7 +121,7 @@ def _gym_async(n=2):
 
 
 VECTORS = (('make_vec', _make_vec),
-           ('in_process=False', lambda: _make_vec(in_process=False)),
+           ('in_process=True', lambda: _make_vec(in_process=True)),
            ('AsyncVectorEnv', _gym_async))
 
 

@@ -1,18 +1,19 @@
-"""GurdyWalk-v0 envs stepped together: an AsyncVectorEnv with a light step, env 0 in this process.
+"""GurdyWalk-v0 envs stepped together: an AsyncVectorEnv with a light step.
 
     import gymnasium, my_gurdy_description.rl
     vec = gymnasium.make_vec('GurdyWalk-v0', num_envs=2)          # = rl.vector.make_vec(2)
     vec = my_gurdy_description.rl.vector.make_vec(4, variant='yaw_joints', context='forkserver')
-    vec = my_gurdy_description.rl.vector.make_vec(2, in_process=False)   # a process per env
+    vec = my_gurdy_description.rl.vector.make_vec(2, in_process=True)   # env 0 in this process
 
-`GurdyVectorEnv` is a `gymnasium.vector.AsyncVectorEnv` (the same reset, call, get_attr,
-set_attr, close, autoreset modes and error reporting) with a cheaper step, whose env 0 runs in
-the calling process: a step sends the other envs their actions, steps env 0 here, then reads
-the workers' replies. With n envs that is n - 1 worker processes, and the caller's share of a
-step (sending, merging) overlaps the workers' physics instead of adding to it. On 2 cores, 2
-envs as 1 + 1 ran 1.70x a lone env against 1.57x with a worker per env, timed in turns in one
-run (`python3 -m my_gurdy_description.bench.rl` prints both). `in_process=False` keeps a worker
-per env (an env that may crash the process it runs in).
+`GurdyVectorEnv` is a `gymnasium.vector.AsyncVectorEnv` (one process per env; the same reset,
+call, get_attr, set_attr, close, autoreset modes and error reporting) with a cheaper step. With
+in_process=True env 0 runs in the calling process instead: a step sends the other envs their
+actions, steps env 0 here, then reads the workers' replies, so the caller's share of a step
+(sending, merging) overlaps the workers' physics, with one process fewer. On this 2-core machine
+neither form was consistently the faster: in ten runs of `python3 -m
+my_gurdy_description.bench.rl` (which times both, in turns with a lone env) each was ahead about
+half the time, by as much as the machine's own speed varied from run to run. So the default stays
+a process per env, which keeps an env that crashes its process from taking the caller with it.
 
 Why: one env step is 20 ms of simulated time, about 1.35 ms of CPU, and a vector env steps its
 envs in lockstep: every step is a round trip to every worker, and what the round trip costs is
@@ -58,11 +59,11 @@ STEP = b's'       # first byte of a step message, both ways (a pickle starts wit
 class GurdyVectorEnv(AsyncVectorEnv):
     """AsyncVectorEnv(env_fns, copy=, context=, daemon=, autoreset_mode=, in_process=) with the
     light step of the module docstring; observations always go through shared memory.
-    in_process=True (the default): env 0 runs in this process and the others in worker
-    processes; False: one worker process per env, as in gymnasium's AsyncVectorEnv."""
+    in_process=False (the default): one worker process per env, as in gymnasium's
+    AsyncVectorEnv; True: env 0 runs in this process and the others in worker processes."""
 
     def __init__(self, env_fns, copy=True, context=None, daemon=True,
-                 autoreset_mode=AutoresetMode.NEXT_STEP, in_process=True):
+                 autoreset_mode=AutoresetMode.NEXT_STEP, in_process=False):
         # AsyncVectorEnv's attributes, set here: its __init__ starts a process for every env
         # (and builds env 0 once more to read the spaces); every other method is its own.
         self.env_fns = env_fns
@@ -310,10 +311,10 @@ def _worker(index, env_fn, pipe, parent_pipe, shared_memory, error_queue, autore
 
 
 def make_vec(num_envs=2, context=None, copy=True, autoreset_mode=AutoresetMode.NEXT_STEP,
-             in_process=True, **env_kwargs):
+             in_process=False, **env_kwargs):
     """GurdyVectorEnv of `num_envs` GurdyWalk-v0 envs, each gymnasium.make(ENV_ID, **env_kwargs)
-    (variant=, config=, render_mode=, overrides), env 0 in this process unless
-    in_process=False; also the id's vector entry point:
+    (variant=, config=, render_mode=, overrides), env 0 in this process with in_process=True;
+    also the id's vector entry point:
     gymnasium.make_vec('GurdyWalk-v0', num_envs=n, **env_kwargs)."""
     if int(num_envs) < 1:
         raise GurdyError('num_envs must be at least 1, got %r' % (num_envs,))
