@@ -145,14 +145,21 @@ class Bar:
 
 
 def plot_curve(curve, path, title):
-    """The learning curve (evaluation return and the rollouts' mean against env steps) as PNG."""
+    """The learning curve (evaluation return and the rollouts' mean against env steps) as PNG;
+    CMA-ES stages are marked where they begin."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 3.6), dpi=100)
     steps = [c['env_steps'] for c in curve]
     ax.plot(steps, [c['eval_return'] for c in curve], label='current policy (evaluation)')
-    ax.plot(steps, [c['mean_return'] for c in curve], alpha=0.6, label='perturbed rollouts (mean)')
+    ax.plot(steps, [c['mean_return'] for c in curve], alpha=0.6,
+            label='CMA-ES candidates (mean)' if 'stage' in curve[-1] else 'perturbed rollouts (mean)')
+    for k, c in enumerate(curve):
+        if 'stage' in c and (k == 0 or curve[k - 1].get('stage') != c['stage']):
+            ax.axvline(c['env_steps'], color='grey', lw=0.5)
+            ax.annotate(c['stage'], (c['env_steps'], 0), xycoords=('data', 'axes fraction'),
+                        rotation=90, fontsize=6, va='bottom', ha='right', color='grey')
     ax.set_xlabel('env steps')
     ax.set_ylabel('episode return')
     ax.set_title(title)
