@@ -226,7 +226,6 @@ def _state(args, config, policy_path):
     io = PolicyIO(LegMap.from_urdf(model_xml(args.variant)), config)
     training = {'method': method, 'hyper': {k: getattr(args, k) for k in HYPER[args.method]},
                 'iteration': 0, 'env_steps': 0, 'curve': [], 'wall_seconds': 0.0}
-    mask = input_mask(io.observation_names(), args.inputs)
     if args.method == 'cma':
         search = None                   # made by the first iteration's stage
     else:
