@@ -290,3 +290,27 @@ def test_the_heading_hold_turns_the_policys_wz_command(env):
     assert wz_entry(1.2, 2.0, 0.2) == pytest.approx(0.2 / scale, abs=1e-6)
     assert wz_entry(3.0, 0.0, 0.0) == 0.0                          # time 0: a new reference
     assert wz_entry(3.0 - 2 * math.pi + 0.05, 0.2, 0.0) == pytest.approx(-gain * 0.05, abs=1e-5)
+
+
+class _BoxEnv(gym.Env):
+    """The smallest env with Box spaces (no simulation)."""
+    observation_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
+    action_space = gym.spaces.Box(-1.0, 1.0, (1,), np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        return np.zeros(2, np.float32), {}
+
+    def step(self, action):
+        return np.zeros(2, np.float32), 0.0, False, False, {}
+
+
+def _broken_env():
+    raise ValueError('this env cannot be built')
+
+
+def test_a_worker_whose_env_cannot_be_built_reports_why():
+    from my_gurdy_description.rl.vector import GurdyVectorEnv
+    with warnings.catch_warnings(), pytest.raises(ValueError, match='cannot be built'):
+        warnings.simplefilter('ignore')            # gymnasium logs the worker's traceback
+        GurdyVectorEnv([_BoxEnv, _broken_env])
