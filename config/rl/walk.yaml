@@ -22,14 +22,18 @@ command:
 # command_scale (so it is of order 1, as the other entries are), and with clock_command the command
 # times the gait clock, which lets a linear policy reverse its gait with the command. bias: a
 # constant 1. command_parts: each command entry's positive and negative part, and those times the
-# clock, so each direction has a gait of its own. heading_gain: the policy's wz command is less
-# this times the heading error (rad, at most heading_limit), so it holds its heading by turning.
+# clock, so each direction has a gait of its own. heading_parts: each part times the heading error
+# over heading_limit, alone and times the clock: each direction's own heading correction.
+# heading_gain: the policy's wz command less this times the heading error (a policy that has
+# learnt to turn for wz then holds its heading with those turns; 0: off). The heading error is the
+# IMU's heading less a reference that turns with the commanded wz, at most heading_limit rad.
 observation:
   command_scale: [0.03, 0.03, 0.3]
   clock_command: true
   bias: true
   command_parts: true
-  heading_gain: 5.0
+  heading_parts: true
+  heading_gain: 0.0
   heading_limit: 0.3
 # Reward per env step, v the base's planar velocity over the last velocity_window s in its own frame
 # (a gait's speed varies within a cycle), cmd the command, drift the heading gained against wz t:

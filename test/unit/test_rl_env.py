@@ -111,7 +111,7 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
     io = env.io
     assert np.array_equal(io.targets(np.zeros(io.n)), io.stand)
     assert np.all(io.targets(np.full(io.n, 5.0)) <= io.upper)
-    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 36
+    assert len(io.observation_names()) == env.observation_space.shape[0] == 3 * io.n + 54
     obs, _ = env.reset(seed=1)
     assert obs[2 * io.n + 2] == pytest.approx(-1.0, abs=1e-3)     # gravity down, standing
     rng = np.random.default_rng(3)
@@ -136,6 +136,8 @@ def test_action_zero_is_the_stand_pose_and_names_match(env):
         j = names.index('command_parts/vx+')
         assert obs[j:j + 6] == pytest.approx(parts)
         assert obs[j + 6:j + 18] == pytest.approx(np.outer(parts, clock).ravel())
+        h = names.index('heading_parts/vx+')
+        assert not obs[h:h + 18].any()                # no heading error at the first observation
     # a policy file's config from before the observation section: 3n + 11 entries, command as is
     old = PolicyIO(LegMap.from_urdf(env.urdf_xml), {k: v for k, v in env.config.items()
                                                      if k != 'observation'})
@@ -274,7 +276,8 @@ def test_the_heading_hold_turns_the_policys_wz_command(env):
     """observation.heading_gain: the wz entry is the scaled wz less gain x (heading - reference),
     the reference the first observation's heading turned on with the commanded wz, the error
     clipped to heading_limit; an observation at time 0 starts the reference again."""
-    io = PolicyIO(LegMap.from_urdf(env.urdf_xml), env.config)
+    config = dict(env.config, observation=dict(env.config['observation'], heading_gain=5.0))
+    io = PolicyIO(LegMap.from_urdf(env.urdf_xml), config)
     gain, limit, scale = io.heading_gain, io.heading_limit, io.command_scale[2]
     assert gain > 0 and limit > 0
     k = io.observation_names().index('command/wz')
@@ -314,3 +317,23 @@ def test_a_worker_whose_env_cannot_be_built_reports_why():
     with warnings.catch_warnings(), pytest.raises(ValueError, match='cannot be built'):
         warnings.simplefilter('ignore')            # gymnasium logs the worker's traceback
         GurdyVectorEnv([_BoxEnv, _broken_env])
+
+
+def test_heading_parts_are_each_command_part_times_the_heading_error(env):
+    io = env.io
+    assert io.heading_parts and not io.heading_gain
+    names = io.observation_names()
+    h = names.index('heading_parts/vx+')
+
+    def entries(yaw, time, command):
+        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+        return io.observation(np.zeros(io.n), np.zeros(io.n), q, (0, 0, 0), np.zeros(io.n), time,
+                              command)
+    entries(0.5, 0.0, (0.03, 0.0, 0.0))                              # the reference: 0.5 rad
+    obs = entries(0.6, 0.25, (-0.015, 0.0, 0.0))
+    e = 0.1 / io.heading_limit
+    clock = io.clock(0.25)
+    assert obs[h:h + 6] == pytest.approx([0, 0, 0, 0.5 * e, 0.5 * e * clock[0],
+                                          0.5 * e * clock[1]], abs=1e-6)    # vx-: 0.5
+    assert not obs[h + 6:h + 18].any()
+    assert names.index('command/wz') < h and obs[names.index('command/wz')] == 0.0

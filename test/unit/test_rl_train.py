@@ -89,7 +89,8 @@ def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
     first = run(str(tmp_path / 'c.npz'), 1)
     names = first.obs_names
     searched = {names[i] for i in np.flatnonzero(first.weights.any(axis=0))}
-    assert searched == {'command_parts/vx+', 'command_parts/vx+_sin', 'command_parts/vx+_cos'}
+    assert searched == {'command_parts/vx+', 'command_parts/vx+_sin', 'command_parts/vx+_cos',
+                        'heading_parts/vx+', 'heading_parts/vx+_sin', 'heading_parts/vx+_cos'}
     straight = run(str(tmp_path / 'a.npz'), 8)
     run(str(tmp_path / 'b.npz'), 5)
     resumed = run(str(tmp_path / 'b.npz'), 8, resume=True)
@@ -102,7 +103,7 @@ def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
     assert not straight.obs_mean.any() and (straight.obs_std == 1).all()
     assert straight.weights.tobytes() == resumed.weights.tobytes()
     searched = {names[i].split('/')[0] for i in np.flatnonzero(straight.weights.any(axis=0))}
-    assert searched == {'bias', 'clock', 'command_parts'}
+    assert searched == {'bias', 'clock', 'command_parts', 'heading_parts'}
     (tmp_path / 'b.cma.pickle').unlink()
     with pytest.raises(Exception, match='no search state'):
         run(str(tmp_path / 'b.npz'), 9, resume=True)

@@ -109,6 +109,7 @@ def check_env_config(data, source='<dict>'):
         'clock_command': bool(observation.get('clock_command', False)),
         'bias': bool(observation.get('bias', False)),
         'command_parts': bool(observation.get('command_parts', False)),
+        'heading_parts': bool(observation.get('heading_parts', False)),
         'heading_gain': _number(observation.get('heading_gain', 0.0),
                                 '%s: observation.heading_gain' % source),
         'heading_limit': _number(observation.get('heading_limit', 1.0),

@@ -26,6 +26,9 @@ Observation (float32), in this order (`observation_names()` spells each entry):
   with observation.command_parts (18 more): the positive and negative parts of each scaled
       command entry (vx+, vx-, vy+, vy-, wz+, wz-), then each part times the clock (sin, cos):
       every direction gets a gait of its own, not the mirror image of the opposite one.
+  with observation.heading_parts (18 more): each command part (as in command_parts) times the
+      heading error over heading_limit (order 1; the error as below), alone and times the clock:
+      every direction's gait gets a heading correction of its own, learnt with it.
 The command in every command entry is the one the policy is to follow: with
 observation.heading_gain k > 0 its scaled wz is less k times the heading error (rad, clipped to
 +-heading_limit), the IMU's heading less a reference that starts at the heading of the first
@@ -78,8 +81,10 @@ class PolicyIO:
         self.command_parts = bool(observation.get('command_parts', False))
         self.heading_gain = float(observation.get('heading_gain', 0.0))
         self.heading_limit = float(observation.get('heading_limit', 1.0))
+        self.heading_parts = bool(observation.get('heading_parts', False))
         self.obs_size = (3 * self.n + 11 + (6 if self.clock_command else 0)
-                         + (1 if self.bias else 0) + (18 if self.command_parts else 0))
+                         + (1 if self.bias else 0) + (18 if self.command_parts else 0)
+                         + (18 if self.heading_parts else 0))
         self._reference = self._last_time = None
 
     def observation_names(self):
@@ -93,7 +98,9 @@ class PolicyIO:
                 + (['bias'] if self.bias else [])
                 + (['command_parts/%s%s' % (a, s) for a in ('vx', 'vy', 'wz') for s in '+-']
                    + ['command_parts/%s%s_%s' % (a, s, f) for a in ('vx', 'vy', 'wz')
-                      for s in '+-' for f in ('sin', 'cos')] if self.command_parts else []))
+                      for s in '+-' for f in ('sin', 'cos')] if self.command_parts else [])
+                + (['heading_parts/%s%s%s' % (a, s, f) for a in ('vx', 'vy', 'wz') for s in '+-'
+                    for f in ('', '_sin', '_cos')] if self.heading_parts else []))
 
     def targets(self, action):
         """Joint position targets (float64, self.joints' order) for an action."""
@@ -121,8 +128,10 @@ class PolicyIO:
         out[2 * n:2 * n + 6] = gravity + tuple(angular_velocity)
         clock = self.clock(time)
         scaled = [c / k for c, k in zip(command, self.command_scale)]
+        error = (self.heading_error(orientation, time, command[2])
+                 if self.heading_gain or self.heading_parts else 0.0)
         if self.heading_gain:
-            scaled[2] -= self.heading_gain * self.heading_error(orientation, time, command[2])
+            scaled[2] -= self.heading_gain * error
         out[3 * n + 6:3 * n + 11] = clock + tuple(scaled)
         k = 3 * n + 11
         if self.clock_command:
@@ -131,10 +140,14 @@ class PolicyIO:
         if self.bias:
             out[k] = 1.0
             k += 1
+        parts = [p for c in scaled for p in (max(c, 0.0), max(-c, 0.0))]
         if self.command_parts:
-            parts = [p for c in scaled for p in (max(c, 0.0), max(-c, 0.0))]
             out[k:k + 6] = parts
             out[k + 6:k + 18] = [p * f for p in parts for f in clock]
+            k += 18
+        if self.heading_parts:
+            e = error / self.heading_limit
+            out[k:k + 18] = [p * e * f for p in parts for f in (1.0,) + clock]
         return out
 
     def heading_error(self, orientation, time, wz):

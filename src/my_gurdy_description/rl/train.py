@@ -30,20 +30,20 @@ from .policy import LinearPolicy
 from .workers import LocalPool, RayPool, start_ray, stop_ray
 
 METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
-# The observations each method searches by default (the others' weights stay 0). CMA-ES: an
-# open-loop gait of its own per commanded direction (bias, clock, the command's parts times the
-# clock), with the heading held through the command's wz (config/rl/walk.yaml observation);
-# ARS: the former recipe, the gait as a linear function of the command. The runs behind these
-# choices are in docs/learning.md.
+# The observations each method searches by default (the others' weights stay 0). CMA-ES: a
+# gait of its own per commanded direction (bias, clock, the command's parts times the clock) and
+# that direction's heading correction (heading_parts; config/rl/walk.yaml observation); ARS: the
+# former recipe, the gait as a linear function of the command.
 # The default recipe (make train), within 30 min wall on 2 cores: CMA-ES searches each goal
-# direction's gait on its own (DIRECTION_ITERATIONS generations each, that direction's command
-# held), then the turns on the spot (TURN_ITERATIONS each way: what the heading hold calls
-# for), then every searched weight together (see cma_stages). The runs behind the order are in
-# docs/learning.md.
-DIRECTION_ITERATIONS = 30
-TURN_ITERATIONS = 30
-ITERATIONS = 4 * DIRECTION_ITERATIONS + 2 * TURN_ITERATIONS + 80
-DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts', 'ars': 'clock,command,clock_command'}
+# direction's gait and its heading correction on their own (DIRECTION_ITERATIONS generations
+# each, that direction's command held), and stops there: the turns on the spot and a last stage
+# of all weights together (--turn-iterations, --iterations beyond the directions) did worse. The
+# runs behind the choice are in docs/learning.md.
+DIRECTION_ITERATIONS = 40
+TURN_ITERATIONS = 0
+ITERATIONS = 4 * DIRECTION_ITERATIONS
+DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts,heading_parts',
+                  'ars': 'clock,command,clock_command'}
 # A hyperparameter a policy file does not name had this value then.
 MISSING_HYPER = {'inputs': 'all', 'turn_iterations': 0}
 HYPER = {'cma': ('sigma', 'refine_sigma', 'direction_iterations', 'turn_iterations', 'popsize',
@@ -273,8 +273,9 @@ def cma_stages(args, config, names):
         first += count
     if args.direction_iterations and 'directions' in spec:
         for d in spec['directions']:
-            parts = ['command_parts/%s%s' % (axis, '+' if v > 0 else '-')
-                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v]
+            parts = ['%s/%s%s' % (kind, axis, '+' if v > 0 else '-')
+                     for axis, v in zip(('vx', 'vy', 'wz'), d) if v
+                     for kind in ('command_parts', 'heading_parts')]
             add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
                 ('speed', tuple(d)))
     if args.turn_iterations:
