@@ -73,9 +73,9 @@ tuning: setup
 soak: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.soak $(ARGS)
 
-## train: the default recipe: a linear walking policy for GurdyWalk-v0 by Augmented Random Search on 2 Ray
-## workers -> build/artifacts/rl/gurdy_walk_base.npz and its learning curve (ARGS, e.g. --variant yaw_joints
-## --resume --address auto)
+## train: the default recipe: a linear walking policy for GurdyWalk-v0 by CMA-ES on 2 Ray workers (~11 min)
+## -> build/artifacts/rl/gurdy_walk_base.npz and its learning curve (ARGS, e.g. --variant yaw_joints
+## --resume --address auto --method ars)
 train: setup
 	@$(ENV) python3 -m my_gurdy_description.rl.train $(ARGS)
 
