@@ -80,8 +80,9 @@ def build_parser():
     ap.add_argument('--popsize', type=int, default=0,
                     help="CMA-ES: candidates per generation (default 0: cma's 4 + 3 ln n).")
     ap.add_argument('--episodes', type=int, default=1,
-                    help='CMA-ES: episodes scoring each candidate (default: 1; each episode asks '
-                         'for every goal direction).')
+                    help='CMA-ES: episodes scoring each candidate (default: 1; a direction stage '
+                         'holds its command, the last stage asks for every goal direction in '
+                         'turn).')
     ap.add_argument('--directions', type=int, default=8,
                     help='ARS: random directions per iteration, two rollouts each (default: 8).')
     ap.add_argument('--top', type=int, default=4,
