@@ -38,18 +38,33 @@ METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
 # direction's gait and its heading correction on their own (DIRECTION_ITERATIONS generations
 # each, that direction's command held), and stops there: the turns on the spot and a last stage
 # of all weights together (--turn-iterations, --iterations beyond the directions) did worse. The
-# runs behind the choice are in docs/learning.md.
-DIRECTION_ITERATIONS = 40
+# runs behind the choice are in docs/learning.md. Sideways gets more generations than forward and
+# backward (its stages were still improving after 40), and every episode is 12 s: over 6 s a gait
+# could spin slowly off course unseen (evaluated over 20 s, its heading drifted 20-72 deg against
+# 4-7 deg after 12-s training; `python3 -m my_gurdy_description.rl.evaluate --policy FILE`).
+DIRECTION_ITERATIONS = (40, 40, 55, 55)      # forward, backward, left, right
 TURN_ITERATIONS = 0
-ITERATIONS = 4 * DIRECTION_ITERATIONS
+ITERATIONS = sum(DIRECTION_ITERATIONS)
+EPISODE_SECONDS = {'cma': 12.0, 'ars': None}  # None: the env config's
 DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts,heading_parts',
                   'ars': 'clock,command,clock_command'}
 # A hyperparameter a policy file does not name had this value then.
 MISSING_HYPER = {'inputs': 'all', 'turn_iterations': 0}
 HYPER = {'cma': ('sigma', 'refine_sigma', 'direction_iterations', 'turn_iterations', 'popsize',
-                 'episodes',
+                 'episodes', 'episode_seconds',
                  'eval_episodes', 'seed', 'inputs'),
          'ars': ('directions', 'top', 'step_size', 'noise', 'eval_episodes', 'seed', 'inputs')}
+
+
+def direction_iterations(text):
+    """--direction-iterations: 'N' or 'N,N,...' -> [N, ...]."""
+    try:
+        counts = [int(v) for v in text.split(',')]
+    except ValueError:
+        raise argparse.ArgumentTypeError('not a number or comma-separated numbers: %r' % text)
+    if any(c < 0 for c in counts):
+        raise argparse.ArgumentTypeError('negative: %r' % text)
+    return counts
 
 
 def build_parser():
@@ -66,10 +81,13 @@ def build_parser():
     ap.add_argument('--iterations', type=int, default=ITERATIONS,
                     help='iterations (CMA-ES generations) in all, a resumed run included '
                          '(default: %d).' % ITERATIONS)
-    ap.add_argument('--direction-iterations', type=int, default=DIRECTION_ITERATIONS,
+    ap.add_argument('--direction-iterations', type=direction_iterations,
+                    default=list(DIRECTION_ITERATIONS),
                     help='CMA-ES: generations searching each goal direction\'s gait alone, '
-                         'before all weights together (0: all together from the start; '
-                         'default: %d).' % DIRECTION_ITERATIONS)
+                         'before all weights together: one number for every direction, or one '
+                         'per direction of the variant\'s command section, comma-separated (0: '
+                         'all together from the start; default: %s).'
+                         % ','.join(map(str, DIRECTION_ITERATIONS)))
     ap.add_argument('--turn-iterations', type=int, default=TURN_ITERATIONS,
                     help='CMA-ES: generations searching each way of turning on the spot alone, '
                          'after the directions (0: none; default: %d).' % TURN_ITERATIONS)
@@ -101,7 +119,8 @@ def build_parser():
                          'weights of the others stay 0 (default: %s with cma, %s with ars).'
                          % (DEFAULT_INPUTS['cma'], DEFAULT_INPUTS['ars']))
     ap.add_argument('--episode-seconds', type=float, default=None,
-                    help='episode length in s of sim (default: the env config\'s).')
+                    help='episode length in s of sim (default: %g with cma, the env config\'s '
+                         'with ars).' % EPISODE_SECONDS['cma'])
     ap.add_argument('--config', default=None,
                     help='environment config YAML (default: config/rl/walk.yaml).')
     ap.add_argument('--seed', type=int, default=0, help='the run\'s seed (default: 0).')
@@ -208,6 +227,10 @@ def _state(args, config, policy_path):
                              % (policy_path, method, args.variant))
         for key in HYPER[args.method]:
             before = t['hyper'].get(key, MISSING_HYPER.get(key))
+            if key == 'episode_seconds' and before is None:
+                before = policy.env_config['episode_seconds']
+            if key == 'direction_iterations' and isinstance(before, int):
+                before = [before]          # a file of when one number was all it could be
             if before != getattr(args, key):
                 raise GurdyError('--resume: %s was trained with --%s %s'
                                  % (policy_path, key.replace('_', '-'), before))
@@ -272,12 +295,16 @@ def cma_stages(args, config, names):
                              'observation.command_parts')
         stages.append((name, first, mask, sigma, command))
         first += count
-    if args.direction_iterations and 'directions' in spec:
-        for d in spec['directions']:
+    counts = args.direction_iterations
+    if any(counts) and 'directions' in spec:
+        if len(counts) not in (1, len(spec['directions'])):
+            raise GurdyError('--direction-iterations: %d numbers for %d directions'
+                             % (len(counts), len(spec['directions'])))
+        for i, d in enumerate(spec['directions']):
             parts = ['%s/%s%s' % (kind, axis, '+' if v > 0 else '-')
                      for axis, v in zip(('vx', 'vy', 'wz'), d) if v
                      for kind in ('command_parts', 'heading_parts')]
-            add('%s alone' % direction_name(d), args.direction_iterations, parts, args.sigma,
+            add('%s alone' % direction_name(d), counts[i % len(counts)], parts, args.sigma,
                 ('speed', tuple(d)))
     if args.turn_iterations:
         rate = config['observation']['command_scale'][2]
@@ -316,6 +343,8 @@ def train(args, say=print):
     """Run the training args describe; returns the LinearPolicy written to the output file."""
     if args.inputs is None:
         args.inputs = DEFAULT_INPUTS[args.method]
+    if args.episode_seconds is None:
+        args.episode_seconds = EPISODE_SECONDS[args.method]
     overrides = {} if args.episode_seconds is None else {'episode_seconds': args.episode_seconds}
     config = load_env_config(args.config, **overrides)
     out = args.out or artifacts_dir('rl', 'gurdy_walk_%s.npz' % args.variant)
