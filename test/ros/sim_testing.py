@@ -1,4 +1,5 @@
 """Helpers shared by the rostest nodes: wait for topics, sample messages, call /gazebo services."""
+import contextlib
 import math
 import os
 import subprocess
@@ -87,6 +88,27 @@ def service(name, srv_type, timeout=WALL_TIMEOUT):
 
 def gazebo(name, srv_type=Empty):
     return service('/gazebo/' + name, srv_type)
+
+
+@contextlib.contextmanager
+def world_rate(max_update_rate):
+    """The world's max_update_rate (steps per wall s; 0: as fast as it goes) set for a while with
+    /gazebo/set_physics_properties, then put back. A test whose subject needs no sim time runs
+    its world at real time, so that a world stepping as fast as it can does not take a core from
+    the processes under test."""
+    get = gazebo('get_physics_properties', gsrv.GetPhysicsProperties)
+    put = gazebo('set_physics_properties', gsrv.SetPhysicsProperties)
+    now = get()
+
+    def set_rate(rate):
+        reply = put(gsrv.SetPhysicsPropertiesRequest(now.time_step, rate, now.gravity,
+                                                     now.ode_config))
+        assert reply.success, reply.status_message
+    set_rate(max_update_rate)
+    try:
+        yield
+    finally:
+        set_rate(now.max_update_rate)
 
 
 def sim_now():

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """gurdy_joint_mover as a user runs it (rosrun), against the real simulation: exit codes, a line
 per move, the summary, the joints named on a timeout, clear messages when nothing is there."""
+import contextlib
 import subprocess
 import time
 import unittest
@@ -26,6 +27,15 @@ def mover(*args, timeout=120):
     proc = subprocess.run(st.rosrun(PKG, 'gurdy_joint_mover') + list(args), stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
     return proc.returncode, proc.stdout
+
+
+@contextlib.contextmanager
+def paused():
+    st.gazebo('pause_physics')()
+    try:
+        yield
+    finally:
+        st.gazebo('unpause_physics')()
 
 
 class JointMover(unittest.TestCase):
@@ -84,7 +94,8 @@ class JointMover(unittest.TestCase):
         self.assertRegex(report, r'^[^:]*: upperlegM2_lowerlegM2_joint off by ')
 
     def test_nothing_publishing_joint_states(self):
-        rc, out = mover('--namespace', '/nobody/gurdy', '--wait-timeout', '6')
+        with st.world_rate(1000.0):        # real time: the mover waits in wall time
+            rc, out = mover('--namespace', '/nobody/gurdy', '--wait-timeout', '6')
         self.assertEqual(rc, 1, out)
         self.assertIn('still waiting for /nobody/gurdy/joint_states', out)
         self.assertIn('gave up waiting for /nobody/gurdy/joint_states after 6 s: nothing published on '
@@ -143,15 +154,17 @@ class JointMover(unittest.TestCase):
         self.assertTrue(sent)
 
     def test_no_controller_params(self):
-        rc, out = mover('--namespace', '/none', '--wait-timeout', '1')
+        with paused():                     # found out before any sim time is needed
+            rc, out = mover('--namespace', '/none', '--wait-timeout', '1')
         self.assertEqual(rc, 1, out)
         self.assertIn('no parameters under /none', out)
 
     def test_bad_options(self):
-        rc, out = mover('--mode', 'hop', '--angle-change', '0.9')
-        self.assertEqual(rc, 1, out)
-        self.assertIn('angle change 0.9 is outside 0.2..0.7', out)
-        rc, out = mover('--mode', 'pose', '--pose', 'nope')
+        with paused():                     # refused before waiting for the robot
+            rc, out = mover('--mode', 'hop', '--angle-change', '0.9')
+            self.assertEqual(rc, 1, out)
+            self.assertIn('angle change 0.9 is outside 0.2..0.7', out)
+            rc, out = mover('--mode', 'pose', '--pose', 'nope')
         self.assertEqual(rc, 1, out)
         self.assertIn('unknown pose nope', out)
 
