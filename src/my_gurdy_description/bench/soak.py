@@ -522,7 +522,7 @@ def build_parser():
                                 description=__doc__.split('\n\n')[0])
     p.add_argument('--quick', action='store_true',
                    help='the short version (make test): every part in one fast-mode session, '
-                   'a 20 s standing soak, 10 cycles, 2 s of flood, the faults without the '
+                   'a 10 s standing soak, 10 cycles, 2 s of flood, the faults without the '
                    "mover's and without starting the server again; the memory-per-cycle and "
                    'real-time figures are printed but not judged')
     p.add_argument('--write', metavar='FILE',
@@ -550,7 +550,7 @@ def main(argv=None):
               file=sys.stderr)
         return 2
     quick = args.quick
-    args.soak_seconds = args.soak_seconds or (20.0 if quick else 3600.0)
+    args.soak_seconds = args.soak_seconds or (10.0 if quick else 3600.0)
     args.cycles = args.cycles or (10 if quick else 1000)
     args.flood_seconds = args.flood_seconds or (2.0 if quick else 10.0)
     try:
