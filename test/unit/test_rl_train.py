@@ -107,3 +107,43 @@ def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
     (tmp_path / 'b.cma.pickle').unlink()
     with pytest.raises(Exception, match='no search state'):
         run(str(tmp_path / 'b.npz'), 9, resume=True)
+
+
+def test_direction_iterations_per_direction_and_the_recipe_defaults():
+    from my_gurdy_description.rl.config import load_env_config
+    parse = train.build_parser().parse_args
+    args = parse([])
+    assert args.direction_iterations == [40, 40, 55, 55] and args.iterations == 190
+    assert args.episode_seconds is None          # 12 s with CMA-ES, set by train()
+    assert train.EPISODE_SECONDS == {'cma': 12.0, 'ars': None}
+    config = load_env_config()
+    names = ['bias', 'command_parts/vx+', 'command_parts/vx-', 'command_parts/vy+',
+             'command_parts/vy-', 'heading_parts/vx+']
+    stages = train.cma_stages(parse(['--direction-iterations', '2,3,4,5', '--inputs', 'all']),
+                              config, names)
+    assert [(name, first) for name, first, *_ in stages] == [
+        ('forward alone', 0), ('backward alone', 2), ('left alone', 5), ('right alone', 9),
+        ('all together', 14)]
+    assert stages[0][2].tolist() == [0, 1, 0, 0, 0, 1]      # forward: its parts only
+    stages = train.cma_stages(parse(['--direction-iterations', '3', '--inputs', 'all']), config,
+                              names)
+    assert [first for _, first, *_ in stages] == [0, 3, 6, 9, 12]
+    with pytest.raises(Exception, match='2 numbers for 4 directions'):
+        train.cma_stages(parse(['--direction-iterations', '2,3', '--inputs', 'all']), config,
+                         names)
+    for bad in ('2,x', '-1'):
+        with pytest.raises(SystemExit):
+            parse(['--direction-iterations', bad])
+
+
+def test_resume_refuses_other_episode_seconds(tmp_path):
+    def run(extra, resume=False):
+        args = train.build_parser().parse_args(
+            ['--iterations', '1', '--out', str(tmp_path / 'e.npz'), '--direction-iterations', '1']
+            + TINY_CMA + extra + (['--resume'] if resume else []))
+        return train.train(args, say=lambda text: None)
+    saved = run([])
+    assert saved.training['hyper']['episode_seconds'] == 0.2
+    assert saved.env_config['episode_seconds'] == 0.2
+    with pytest.raises(Exception, match='trained with --episode-seconds 0.2'):
+        run(['--episode-seconds', '0.4', '--iterations', '2'], resume=True)
