@@ -116,11 +116,12 @@ def test_direction_iterations_per_direction_and_the_recipe_defaults():
     assert args.direction_iterations == [40, 40, 55, 55] and args.iterations == 190
     assert args.episode_seconds is None          # 12 s with CMA-ES, set by train()
     assert train.EPISODE_SECONDS == {'cma': 12.0, 'ars': None}
+    assert args.sigma is None and train.SIGMA == {'base': 0.2, 'yaw_joints': 0.05}
     config = load_env_config()
     names = ['bias', 'command_parts/vx+', 'command_parts/vx-', 'command_parts/vy+',
              'command_parts/vy-', 'heading_parts/vx+']
-    stages = train.cma_stages(parse(['--direction-iterations', '2,3,4,5', '--inputs', 'all']),
-                              config, names)
+    stages = train.cma_stages(parse(['--direction-iterations', '2,3,4,5', '--inputs', 'all',
+                                     '--sigma', '0.2']), config, names)
     assert [(name, first) for name, first, *_ in stages] == [
         ('forward alone', 0), ('backward alone', 2), ('left alone', 5), ('right alone', 9),
         ('all together', 14)]

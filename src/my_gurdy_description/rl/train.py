@@ -46,6 +46,10 @@ DIRECTION_ITERATIONS = (40, 40, 55, 55)      # forward, backward, left, right
 TURN_ITERATIONS = 0
 ITERATIONS = sum(DIRECTION_ITERATIONS)
 EPISODE_SECONDS = {'cma': 12.0, 'ars': None}  # None: the env config's
+# CMA-ES's initial step size on a direction's weights, per variant. On the yaw variant (54
+# weights a direction) 0.2 toppled nearly every candidate (the first generation's mean return
+# -906; after 190 generations every evaluation episode fell); from 0.05 it walks without a fall.
+SIGMA = {'base': 0.2, 'yaw_joints': 0.05}
 DEFAULT_INPUTS = {'cma': 'bias,clock,command_parts,heading_parts',
                   'ars': 'clock,command,clock_command'}
 # A hyperparameter a policy file does not name had this value then.
@@ -91,8 +95,9 @@ def build_parser():
     ap.add_argument('--turn-iterations', type=int, default=TURN_ITERATIONS,
                     help='CMA-ES: generations searching each way of turning on the spot alone, '
                          'after the directions (0: none; default: %d).' % TURN_ITERATIONS)
-    ap.add_argument('--sigma', type=float, default=0.2,
-                    help='CMA-ES: the initial step size on a direction\'s weights (default: 0.2).')
+    ap.add_argument('--sigma', type=float, default=None,
+                    help='CMA-ES: the initial step size on a direction\'s weights (default: %s).'
+                         % ', '.join('%g on %s' % (v, k) for k, v in SIGMA.items()))
     ap.add_argument('--refine-sigma', type=float, default=0.05,
                     help='CMA-ES: the initial step size on all weights together (default: 0.05).')
     ap.add_argument('--popsize', type=int, default=0,
@@ -345,6 +350,8 @@ def train(args, say=print):
         args.inputs = DEFAULT_INPUTS[args.method]
     if args.episode_seconds is None:
         args.episode_seconds = EPISODE_SECONDS[args.method]
+    if args.sigma is None:
+        args.sigma = SIGMA[args.variant]
     overrides = {} if args.episode_seconds is None else {'episode_seconds': args.episode_seconds}
     config = load_env_config(args.config, **overrides)
     out = args.out or artifacts_dir('rl', 'gurdy_walk_%s.npz' % args.variant)
