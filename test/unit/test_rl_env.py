@@ -187,8 +187,8 @@ def test_async_vector_env_matches_single_envs(env):
 def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     """gymnasium.make_vec gives rl/vector.py's GurdyVectorEnv (an AsyncVectorEnv with a lighter
     step): the same observations, rewards, flags and infos as the envs stepped alone, across the
-    automatic reset after truncation (next-step mode, a worker per env; same-step mode with env 0
-    in this process), and the envs' errors raised here."""
+    automatic reset after truncation (next-step mode with env 0 in this process, make_vec's
+    default; same-step mode with a worker per env), and the envs' errors raised here."""
     from gymnasium.vector import AutoresetMode
     from my_gurdy_description.rl.vector import GurdyVectorEnv, make_vec
     steps = env.max_steps + 2                     # truncated at max_steps, reset on the next
@@ -197,7 +197,7 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
     vec = gym.make_vec('GurdyWalk-v0', num_envs=2, **SHORT)
     try:
         assert isinstance(vec, GurdyVectorEnv) and isinstance(vec, gym.vector.AsyncVectorEnv)
-        assert len(vec.processes) == 2
+        assert len(vec.processes) == 1           # env 0 steps here, env 1 in a worker
         obs, _ = vec.reset(seed=[21, 22])
         got = [(obs.copy(), None, None, None)]
         for a in actions:
@@ -206,7 +206,7 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
             assert info['_time'].all() and info['command'].dtype == object
         with pytest.raises(GurdyError, match='actions must have shape'):
             vec.step(actions[0, :1])
-        vec.set_attr('latency', None)             # the workers' env.step fails: raised here
+        vec.set_attr('latency', None)             # every env.step fails: raised here
         with warnings.catch_warnings(), pytest.raises(TypeError):
             warnings.simplefilter('ignore')       # gymnasium logs the workers' tracebacks
             vec.step(actions[0])
@@ -226,14 +226,14 @@ def test_make_vec_steps_as_single_envs_through_resets_and_errors(env):
         assert np.array([g[0][i] for g in got]).tobytes() == np.array([a[0] for a in alone]).tobytes()
         assert [(g[1][i], g[2][i], g[3][i]) for g in got[1:]] == [a[1:] for a in alone[1:]]
     assert any(a[2] for a in alone)
-    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, in_process=True, **SHORT)
+    same = make_vec(1, autoreset_mode=AutoresetMode.SAME_STEP, in_process=False, **SHORT)
     try:
-        assert same.processes == []              # env 0 steps here
+        assert len(same.processes) == 1          # env 0 in a worker
         same.reset(seed=23)
         for a in actions[:env.max_steps, :1]:
             obs, _, _, truncated, info = same.step(a)
         obs, truncated, info = obs.copy(), truncated.copy(), dict(info)
-        same.set_attr('latency', None)            # env 0's step fails: raised as a worker's
+        same.set_attr('latency', None)            # the worker's env.step fails: raised here
         with warnings.catch_warnings(), pytest.raises(TypeError):
             warnings.simplefilter('ignore')
             same.step(actions[0, :1])

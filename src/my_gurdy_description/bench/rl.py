@@ -5,10 +5,10 @@
      steps), an env step and a loop step in turn; also per CPU s of this thread (which other
      processes' load does not stretch). The goal: the env keeps >= 0.9 of the loop's rate.
   2. vector envs of 2 envs against the one env, timed in the same turns: rl/vector.py's make_vec
-     (GurdyVectorEnv, a worker per env: the one the README recommends, the goal), the same
-     with env 0 in this process and one worker (in_process=True) and gymnasium's own
-     AsyncVectorEnv; with each, the CPU time per env step of all its processes (against the one
-     env's) and of this process per vector step.
+     (GurdyVectorEnv, env 0 in this process and one worker: gymnasium.make_vec's, the goal), the
+     same with a worker per env (in_process=False) and gymnasium's own AsyncVectorEnv; with
+     each, the CPU time per env step of all its processes (against the one env's) and of this
+     process per vector step.
   3. the trainer's rollouts (rl/workers.py) on 1, 2 and 4 Ray workers against the same rollouts
      in this process (LocalPool): env steps per wall s, the scaling table. The goal on a 2-core
      machine: 2 workers (and 2 vector envs) >= 1.8 x one process.
@@ -107,8 +107,8 @@ def _long_config():
     return load_env_config(episode_seconds=3600.0, randomisation={'enabled': False})
 
 
-def _make_vec(n=2, in_process=False):
-    """The vector env the README recommends (rl/vector.py)."""
+def _make_vec(n=2, in_process=True):
+    """gymnasium.make_vec's vector env (rl/vector.py)."""
     from ..rl.vector import make_vec
     return make_vec(n, config=_long_config(), in_process=in_process)
 
@@ -121,7 +121,7 @@ def _gym_async(n=2):
 
 
 VECTORS = (('make_vec', _make_vec),
-           ('in_process=True', lambda: _make_vec(in_process=True)),
+           ('in_process=False', lambda: _make_vec(in_process=False)),
            ('AsyncVectorEnv', _gym_async))
 
 
@@ -151,7 +151,7 @@ def round_trips(sample, steps):
     import functools
     from ..rl.vector import GurdyVectorEnv
     out = {}
-    kinds = (('make_vec', functools.partial(GurdyVectorEnv, in_process=False)),
+    kinds = (('in_process=False', functools.partial(GurdyVectorEnv, in_process=False)),
              ('AsyncVectorEnv', gym.vector.AsyncVectorEnv))
     for name, cls in kinds:
         vec = cls([functools.partial(NoWorkEnv, *sample)] * 2)

@@ -5,7 +5,7 @@ the environment ids with gymnasium:
 
     import gymnasium, my_gurdy_description.rl
     env = gymnasium.make('GurdyWalk-v0', variant='yaw_joints')
-    vec = gymnasium.make_vec('GurdyWalk-v0', num_envs=2)      # rl/vector.py: one process per env
+    vec = gymnasium.make_vec('GurdyWalk-v0', num_envs=2)      # rl/vector.py: env 0 here, 1 worker
 """
 ENV_ID = 'GurdyWalk-v0'
 ENTRY_POINT = 'my_gurdy_description.rl.env:GurdyWalkEnv'

@@ -3,17 +3,18 @@
     import gymnasium, my_gurdy_description.rl
     vec = gymnasium.make_vec('GurdyWalk-v0', num_envs=2)          # = rl.vector.make_vec(2)
     vec = my_gurdy_description.rl.vector.make_vec(4, variant='yaw_joints', context='forkserver')
-    vec = my_gurdy_description.rl.vector.make_vec(2, in_process=True)   # env 0 in this process
+    vec = my_gurdy_description.rl.vector.make_vec(2, in_process=False)  # a process per env
 
-`GurdyVectorEnv` is a `gymnasium.vector.AsyncVectorEnv` (one process per env; the same reset,
-call, get_attr, set_attr, close, autoreset modes and error reporting) with a cheaper step. With
-in_process=True env 0 runs in the calling process instead: a step sends the other envs their
+`GurdyVectorEnv` is a `gymnasium.vector.AsyncVectorEnv` (the same reset, call, get_attr,
+set_attr, close, autoreset modes and error reporting) with a cheaper step. make_vec runs env 0 in
+the calling process and each other env in a worker process: a step sends the workers their
 actions, steps env 0 here, then reads the workers' replies, so the caller's share of a step
-(sending, merging) overlaps the workers' physics, with one process fewer. On this 2-core machine
-neither form was consistently the faster: in ten runs of `python3 -m
-my_gurdy_description.bench.rl` (which times both, in turns with a lone env) each was ahead about
-half the time, by as much as the machine's own speed varied from run to run. So the default stays
-a process per env, which keeps an env that crashes its process from taking the caller with it.
+(sending, merging) overlaps the workers' physics, and n envs take n processes, one per core.
+in_process=False gives every env a worker, as gymnasium's AsyncVectorEnv does: an env that
+crashes its process then cannot take the caller with it, at the cost of one process more than
+there are envs. `python3 -m my_gurdy_description.bench.rl` times both in turns with a lone env:
+on this 2-core machine env 0 here was the faster in 10 of 12 runs (1.76-1.85x a lone env on an
+idle machine, against 1.46-1.73x; docs/learning.md).
 
 Why: one env step is 20 ms of simulated time, about 1.35 ms of CPU, and a vector env steps its
 envs in lockstep: every step is a round trip to every worker, and what the round trip costs is
@@ -311,10 +312,10 @@ def _worker(index, env_fn, pipe, parent_pipe, shared_memory, error_queue, autore
 
 
 def make_vec(num_envs=2, context=None, copy=True, autoreset_mode=AutoresetMode.NEXT_STEP,
-             in_process=False, **env_kwargs):
+             in_process=True, **env_kwargs):
     """GurdyVectorEnv of `num_envs` GurdyWalk-v0 envs, each gymnasium.make(ENV_ID, **env_kwargs)
-    (variant=, config=, render_mode=, overrides), env 0 in this process with in_process=True;
-    also the id's vector entry point:
+    (variant=, config=, render_mode=, overrides), env 0 in this process (in_process=False: a
+    worker process per env); also the id's vector entry point:
     gymnasium.make_vec('GurdyWalk-v0', num_envs=n, **env_kwargs)."""
     if int(num_envs) < 1:
         raise GurdyError('num_envs must be at least 1, got %r' % (num_envs,))
