@@ -14,17 +14,45 @@ exec 9>"$BUILD/.setup.lock"; flock 9
 say() { echo "[setup] $*"; }
 
 # 1. Debian packages, pinned, installed only when something is missing or at another version.
+#    Debian's security archive keeps only its newest build of a package: when a pinned version
+#    has been superseded there (apt-cache madison no longer lists it), the newer build of the
+#    same Debian release is taken, with one line saying so (bump the pin to silence it).
 want=$(grep -v '^\s*#' "$ROOT/setup/apt-packages.txt" | grep -v '^\s*$')
+available() { apt-cache madison "$1" 2>/dev/null | awk -F'|' '{gsub(/ /, "", $2); print $2}'; }
+has_version() { available "$1" | grep -xF "$2" >/dev/null; }
+newest_after() {  # newest version of $1 the archive has above $2, or nothing
+  local v best=""
+  for v in $(available "$1"); do
+    dpkg --compare-versions "$v" gt "$2" || continue
+    [[ -z "$best" ]] || dpkg --compare-versions "$v" gt "$best" && best=$v
+  done
+  echo "$best"
+}
 missing=()
+updated=0
 for spec in $want; do
   name=${spec%%=*}; ver=${spec#*=}
   have=$(dpkg-query -W -f='${Status} ${Version}' "$name" 2>/dev/null || true)
-  [[ "$have" == "install ok installed $ver" ]] || missing+=("$spec")
+  [[ "$have" == "install ok installed $ver" ]] && continue
+  if [[ "$have" == "install ok installed "* ]] && dpkg --compare-versions "${have##* }" gt "$ver" \
+     && ! has_version "$name" "$ver"; then
+    continue  # the security update installed in place of a pin the archive has dropped
+  fi
+  if ((!updated)); then
+    SUDO=""; [[ $(id -u) == 0 ]] || SUDO=sudo
+    $SUDO apt-get update -qq
+    updated=1
+  fi
+  if ! has_version "$name" "$ver"; then
+    newer=$(newest_after "$name" "$ver")
+    [[ -n "$newer" ]] || { echo "[setup] error: $name=$ver is not in the archive and no newer build is" >&2; exit 1; }
+    say "$name $ver is no longer in the archive: installing Debian's update $newer"
+    spec="$name=$newer"
+  fi
+  missing+=("$spec")
 done
 if ((${#missing[@]})); then
   say "installing ${#missing[@]} Debian packages"
-  SUDO=""; [[ $(id -u) == 0 ]] || SUDO=sudo
-  $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >"$BUILD/.apt.log" 2>&1 \
     || { tail -20 "$BUILD/.apt.log"; echo "[setup] error: apt-get install failed (see build/.apt.log)" >&2; exit 1; }
 fi
