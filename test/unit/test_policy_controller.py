@@ -110,6 +110,24 @@ def test_commands_beyond_the_training_ranges_are_clamped(env, tmp_path):
         assert c.command_received == (0.03, 0.0, 0.0)
 
 
+@pytest.mark.parametrize('model', ['base', 'yaw_joints'])
+def test_the_shipped_limits_take_every_training_command(env, yaw_env, model):
+    """The committed policy under config/control/policy_controller.yaml: every command the env
+    trains it on (each direction at the top speed) reaches the policy as sent."""
+    e = env if model == 'base' else yaw_env
+    path = str(resource('config', 'policy', model + '.npz'))
+    spec = LinearPolicy.load(path).env_config['command'][model]
+    top = max(spec['speed'])
+    with harness_for(e, path) as h:
+        (c,) = h.load('policy_controller')
+        for direction in spec['directions']:
+            command = tuple(top * k for k in direction)
+            assert c.set_command(*command) == OK, command
+            assert c.command_received == pytest.approx(command), command
+        assert c.set_command(1.5 * top, 0.0, 0.0) == CLAMPED
+        assert c.command_received == pytest.approx((top, 0.0, 0.0))
+
+
 def bad_files(env, tmp_path):
     yaw = LinearPolicy.zeros(env.io, variant='yaw_joints', env_config=env.config)
     renamed = LinearPolicy.zeros(env.io, variant='base', env_config=env.config)
