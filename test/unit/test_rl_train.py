@@ -109,6 +109,21 @@ def test_cma_searches_each_direction_then_all_and_resumes_exactly(tmp_path):
         run(str(tmp_path / 'b.npz'), 9, resume=True)
 
 
+def test_the_command_line_with_the_default_step_size(tmp_path, capsys):
+    """`python3 -m my_gurdy_description.rl.train` as typed (no --sigma): one generation of the
+    first direction stage; bad numbers stop it with the usage line."""
+    out = str(tmp_path / 'cli.npz')
+    assert train.main(['--iterations', '1'] + TINY_CMA + ['--out', out]) == 0
+    saved = LinearPolicy.load(out)
+    assert saved.training['hyper']['sigma'] == train.SIGMA['base']
+    assert saved.training['curve'][0]['stage'] == 'forward alone'
+    for bad in (['--sigma', '0'], ['--sigma', 'nan'], ['--noise', '-1']):
+        with pytest.raises(SystemExit) as stop:
+            train.main(['--iterations', '1'] + TINY_CMA + ['--out', out] + bad)
+        assert stop.value.code == 2
+        assert 'must be > 0' in capsys.readouterr().err
+
+
 def test_direction_iterations_per_direction_and_the_recipe_defaults():
     from my_gurdy_description.rl.config import load_env_config
     parse = train.build_parser().parse_args

@@ -435,8 +435,8 @@ def main(argv=None):
         parser.error('--eval-episodes, --workers and --popsize must be >= 0')
     if args.popsize == 1:
         parser.error('--popsize must be 0 (the default) or >= 2')
-    numbers = (args.step_size, args.noise, args.sigma)
-    if not all(v > 0 and math.isfinite(v) for v in numbers):
+    numbers = [v for v in (args.step_size, args.noise, args.sigma) if v is not None]
+    if not all(v > 0 and math.isfinite(v) for v in numbers):     # --sigma None: the variant's
         parser.error('--step-size, --noise and --sigma must be > 0')
     status = 0
     try:
