@@ -4,7 +4,7 @@
 # position controllers on them are stopped). Its rate is the policy's (the policy file's
 # policy_rate); cmd_vel is taken as by the walking controller (config/control/walk_controller.yaml),
 # the velocity bounds narrowed to the command ranges the policy was trained on (the committed
-# policies: 0.03 m/s for the base model, 0.07 m/s for the yaw variant, no turning), so the bounds
+# policies: 0.03 m/s for the base model, 0.075 m/s for the yaw variant, no turning), so the bounds
 # here are only the outer ones.
 gurdy:
   policy_controller:

@@ -17,7 +17,7 @@ imu_noise_seed: 0             # the IMU's noise stream (the URDF's gaussianNoise
 command_seconds: 1.5           # s: 3 gait cycles a direction, all four in a 6-s episode
 command:
   base:       {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.02, 0.03]}
-  yaw_joints: {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.06, 0.07]}
+  yaw_joints: {directions: [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]], speed: [0.065, 0.075]}
 # What a policy sees besides the robot's own state (rl/policy_io.py): the command divided by
 # command_scale (so it is of order 1, as the other entries are), and with clock_command the command
 # times the gait clock, which lets a linear policy reverse its gait with the command. bias: a

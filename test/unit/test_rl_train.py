@@ -127,12 +127,26 @@ def test_the_command_line_with_the_default_step_size(tmp_path, capsys):
 def test_direction_iterations_per_direction_and_the_recipe_defaults():
     from my_gurdy_description.rl.config import load_env_config
     parse = train.build_parser().parse_args
-    args = parse([])
-    assert args.direction_iterations == [40, 40, 55, 55] and args.iterations == 190
-    assert args.episode_seconds is None          # 12 s with CMA-ES, set by train()
-    assert train.EPISODE_SECONDS == {'cma': 12.0, 'ars': None}
-    assert args.sigma is None and train.SIGMA == {'base': 0.2, 'yaw_joints': 0.05}
     config = load_env_config()
+    args = parse([])
+    assert args.direction_iterations is None and args.iterations is None   # set by train()
+    train.stage_defaults(args, config)
+    assert args.direction_iterations == [40, 40, 55, 55] and args.iterations == 190
+    args = parse(['--variant', 'yaw_joints'])
+    train.stage_defaults(args, config)
+    assert args.direction_iterations == [55, 55, 55, 55] and args.iterations == 220
+    for given, end in ((['--direction-iterations', '3'], 12),
+                       (['--direction-iterations', '3', '--turn-iterations', '2'], 16),
+                       (['--direction-iterations', '3', '--iterations', '5'], 5),
+                       (['--method', 'ars'], train.ARS_ITERATIONS)):
+        args = parse(given)
+        train.stage_defaults(args, config)
+        assert args.iterations == end, given
+    with pytest.raises(Exception, match='give --iterations'):
+        train.stage_defaults(parse(['--direction-iterations', '0']), config)
+    assert parse([]).episode_seconds is None          # 12 s with CMA-ES, set by train()
+    assert train.EPISODE_SECONDS == {'cma': 12.0, 'ars': None}
+    assert parse([]).sigma is None and train.SIGMA == {'base': 0.2, 'yaw_joints': 0.05}
     names = ['bias', 'command_parts/vx+', 'command_parts/vx-', 'command_parts/vy+',
              'command_parts/vy-', 'heading_parts/vx+']
     stages = train.cma_stages(parse(['--direction-iterations', '2,3,4,5', '--inputs', 'all',

@@ -21,11 +21,14 @@ from ..errors import GurdyError
 from .metrics import summarise, walk_metrics
 from .policy import LinearPolicy
 
-# The walking goals per variant: commanded speeds (m/s) and the limits summarise() checks.
+# The walking goals per variant: commanded speeds (m/s) and the limits summarise() checks. The
+# yaw variant is told 0.065-0.075 m/s so that its floor, 0.06 m/s (the hand-written gait's best is
+# ~0.04), is within the speed error allowed (0.8 x 0.075): told 0.06-0.07, a policy 3 % slow at the
+# low end failed the floor while well within the accuracy goal.
 GOALS = {
     'base': {'speed': (0.02, 0.03), 'speed_error': 0.2, 'heading_drift': math.radians(15.0),
              'fall_fraction': 0.05, 'min_speed': 0.0},
-    'yaw_joints': {'speed': (0.06, 0.07), 'speed_error': 0.2,
+    'yaw_joints': {'speed': (0.065, 0.075), 'speed_error': 0.2,
                    'heading_drift': math.radians(15.0), 'fall_fraction': 0.05,
                    'min_speed': 0.06},
 }

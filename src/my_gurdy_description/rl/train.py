@@ -38,13 +38,17 @@ METHODS = {'cma': 'CMA-ES', 'ars': 'ARS V2-t'}
 # direction's gait and its heading correction on their own (DIRECTION_ITERATIONS generations
 # each, that direction's command held), and stops there: the turns on the spot and a last stage
 # of all weights together (--turn-iterations, --iterations beyond the directions) did worse. The
-# runs behind the choice are in docs/learning.md. Sideways gets more generations than forward and
-# backward (its stages were still improving after 40), and every episode is 12 s: over 6 s a gait
-# could spin slowly off course unseen (evaluated over 20 s, its heading drifted 20-72 deg against
-# 4-7 deg after 12-s training; `python3 -m my_gurdy_description.rl.evaluate --policy FILE`).
-DIRECTION_ITERATIONS = (40, 40, 55, 55)      # forward, backward, left, right
+# runs behind the choice are in docs/learning.md. On the base model sideways gets more generations
+# than forward and backward (its stages were still improving after 40); the yaw variant (54
+# weights a direction) gets 55 in every direction (after 40, its forward and backward gaits were
+# 13-21 % off with 9-14 deg of drift, after 55 13 % and 7-11 deg). Every episode is 12 s: over
+# 6 s a gait could spin slowly off course unseen (evaluated over 20 s, its heading drifted
+# 20-72 deg against 4-7 deg after 12-s training; `python3 -m my_gurdy_description.rl.evaluate
+# --policy FILE`).
+DIRECTION_ITERATIONS = {'base': (40, 40, 55, 55),           # forward, backward, left, right
+                        'yaw_joints': (55, 55, 55, 55)}
+ARS_ITERATIONS = 190
 TURN_ITERATIONS = 0
-ITERATIONS = sum(DIRECTION_ITERATIONS)
 EPISODE_SECONDS = {'cma': 12.0, 'ars': None}  # None: the env config's
 # CMA-ES's initial step size on a direction's weights, per variant. On the yaw variant (54
 # weights a direction) 0.2 toppled nearly every candidate (the first generation's mean return
@@ -82,16 +86,20 @@ def build_parser():
     ap.add_argument('--method', choices=sorted(METHODS), default='cma',
                     help='cma: CMA-ES (rl/cmaes.py); ars: Augmented Random Search (rl/ars.py) '
                          '(default: cma).')
-    ap.add_argument('--iterations', type=int, default=ITERATIONS,
+    ap.add_argument('--iterations', type=int, default=None,
                     help='iterations (CMA-ES generations) in all, a resumed run included '
-                         '(default: %d).' % ITERATIONS)
+                         '(default: CMA-ES, the end of the direction and turning stages: %s; '
+                         'ARS, %d).' % (', '.join('%d on %s' % (sum(v), k)
+                                                  for k, v in DIRECTION_ITERATIONS.items()),
+                                        ARS_ITERATIONS))
     ap.add_argument('--direction-iterations', type=direction_iterations,
-                    default=list(DIRECTION_ITERATIONS),
+                    default=None,
                     help='CMA-ES: generations searching each goal direction\'s gait alone, '
                          'before all weights together: one number for every direction, or one '
                          'per direction of the variant\'s command section, comma-separated (0: '
                          'all together from the start; default: %s).'
-                         % ','.join(map(str, DIRECTION_ITERATIONS)))
+                         % ', '.join('%s on %s' % (','.join(map(str, v)), k)
+                                     for k, v in DIRECTION_ITERATIONS.items()))
     ap.add_argument('--turn-iterations', type=int, default=TURN_ITERATIONS,
                     help='CMA-ES: generations searching each way of turning on the spot alone, '
                          'after the directions (0: none; default: %d).' % TURN_ITERATIONS)
@@ -321,6 +329,25 @@ def cma_stages(args, config, names):
     return stages
 
 
+def stage_defaults(args, config):
+    """Set --direction-iterations and --iterations where they were not given: the variant's
+    DIRECTION_ITERATIONS, and for CMA-ES the end of the direction and turning stages."""
+    if args.direction_iterations is None:
+        args.direction_iterations = list(DIRECTION_ITERATIONS[args.variant])
+    if args.iterations is not None:
+        return
+    if args.method != 'cma':
+        args.iterations = ARS_ITERATIONS
+        return
+    spec = config['command'][args.variant]
+    counts = args.direction_iterations
+    directions = len(spec.get('directions', ())) if any(counts) else 0
+    end = sum(counts[i % len(counts)] for i in range(directions)) + 2 * args.turn_iterations
+    if end < 1:
+        raise GurdyError('no direction or turning stages: give --iterations')
+    args.iterations = end
+
+
 def _cma_iteration(args, search, it, pool, stages, speeds):
     k = max(i for i, stage in enumerate(stages) if stage[1] <= it)
     name, _, mask, sigma, command = stages[k]
@@ -354,6 +381,7 @@ def train(args, say=print):
         args.sigma = SIGMA[args.variant]
     overrides = {} if args.episode_seconds is None else {'episode_seconds': args.episode_seconds}
     config = load_env_config(args.config, **overrides)
+    stage_defaults(args, config)
     out = args.out or artifacts_dir('rl', 'gurdy_walk_%s.npz' % args.variant)
     if not out.endswith('.npz'):
         out += '.npz'
@@ -429,7 +457,7 @@ def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
     for key in ('iterations', 'directions', 'top', 'episodes'):
-        if getattr(args, key) < 1:
+        if getattr(args, key) is not None and getattr(args, key) < 1:
             parser.error('--%s must be >= 1' % key)
     if args.eval_episodes < 0 or args.workers < 0 or args.popsize < 0:
         parser.error('--eval-episodes, --workers and --popsize must be >= 0')
