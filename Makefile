@@ -73,7 +73,7 @@ tuning: setup
 soak: setup
 	@$(ENV) python3 -m my_gurdy_description.bench.soak $(ARGS)
 
-## train: the default recipe: a linear walking policy for GurdyWalk-v0 by CMA-ES on 2 Ray workers (~25 min)
+## train: the default recipe: a linear walking policy for GurdyWalk-v0 by CMA-ES on 2 Ray workers (~25 min; ARGS="--variant yaw_joints" ~40 min)
 ## -> build/artifacts/rl/gurdy_walk_base.npz and its learning curve (ARGS, e.g. --variant yaw_joints
 ## --resume --address auto --method ars)
 train: setup
