@@ -24,7 +24,7 @@ newest_after() {  # newest version of $1 the archive has above $2, or nothing
   local v best=""
   for v in $(available "$1"); do
     dpkg --compare-versions "$v" gt "$2" || continue
-    [[ -z "$best" ]] || dpkg --compare-versions "$v" gt "$best" && best=$v
+    if [[ -z "$best" ]] || dpkg --compare-versions "$v" gt "$best"; then best=$v; fi
   done
   echo "$best"
 }
